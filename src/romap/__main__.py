@@ -1,0 +1,5 @@
+"""Allow ``python -m romap``."""
+
+from romap.cli import main
+
+raise SystemExit(main())

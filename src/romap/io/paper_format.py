@@ -1,0 +1,121 @@
+"""Reader and writer of the paper's labelled segment files (``*.map``).
+
+One segment a line: ``L<h>_<i>:  (x1,y1) -- (x2,y2) T`` where ``L<h>`` names the hallway and
+``T`` is W, D or O. Coordinates in the file are in an unstated unit of about 10 m (a door is
+about 0.085 long): :data:`PAPER_UNIT_METRES` converts them to metres and is a parameter of
+:func:`read_paper_map` and :func:`write_paper_map`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+from romap.errors import InputError
+from romap.hallways.frames import assign_hallway_frames
+from romap.io.atomic import atomic_write_text, read_text
+from romap.labels import UNLABELLED, Label
+from romap.segment_map import NO_SIDE, SegmentMap
+
+#: Metres per unit of the paper's files, estimated from door widths (0.085 units ~ 0.85 m).
+PAPER_UNIT_METRES = 10.0
+
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf|infinity)"
+_LINE = re.compile(
+    rf"^\s*(?P<id>L(?P<hall>\d+)_\S+?)\s*:\s*"
+    rf"\(\s*(?P<x1>{_NUMBER})\s*,\s*(?P<y1>{_NUMBER})\s*\)\s*--\s*"
+    rf"\(\s*(?P<x2>{_NUMBER})\s*,\s*(?P<y2>{_NUMBER})\s*\)"
+    rf"(?:\s+(?P<label>\S+))?\s*$",
+    re.IGNORECASE,
+)
+_EXPECTED = "expected 'L<h>_<i>:  (x1,y1) -- (x2,y2) T'"
+
+
+def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PAPER_UNIT_METRES,
+                    *, estimate_frames: bool = True) -> SegmentMap:
+    """Parse the text of a paper segment file; coordinates are multiplied by ``scale``.
+
+    Raises :class:`InputError` naming the line for malformed lines, non-finite coordinates,
+    zero-length segments, unknown labels, duplicate ids, and for a file with no segment.
+    """
+    if not (math.isfinite(scale) and scale > 0):
+        raise InputError(path, f"scale must be a positive number, got {scale!r}")
+    ids: list[str] = []
+    seen: dict[str, int] = {}
+    coords: list[tuple[float, float, float, float]] = []
+    halls: list[int] = []
+    labels: list[int] = []
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        match = _LINE.match(line)
+        if match is None:
+            raise InputError(path, f"malformed segment line {_shorten(line)!r}, {_EXPECTED}",
+                             number)
+        seg_id = match["id"]
+        if seg_id in seen:
+            raise InputError(path, f"duplicate segment id {seg_id!r} (first on line "
+                             f"{seen[seg_id]})", number)
+        seen[seg_id] = number
+        xy = tuple(float(match[k]) for k in ("x1", "y1", "x2", "y2"))
+        if not all(math.isfinite(v) for v in xy):
+            raise InputError(path, f"segment {seg_id!r} has a non-finite coordinate", number)
+        if xy[0] == xy[2] and xy[1] == xy[3]:
+            raise InputError(path, f"segment {seg_id!r} has zero length", number)
+        code = match["label"]
+        if code is None:
+            label = UNLABELLED
+        else:
+            try:
+                label = int(Label.from_code(code))
+            except ValueError:
+                raise InputError(path, f"segment {seg_id!r} has unknown label {code!r}, "
+                                 "expected W, D or O", number) from None
+        ids.append(seg_id)
+        coords.append(xy)  # type: ignore[arg-type]
+        halls.append(int(match["hall"]))
+        labels.append(label)
+    if not ids:
+        raise InputError(path, "no segments in file (empty or only comments)")
+    arr = np.asarray(coords, dtype=float) * scale
+    if not np.all(np.isfinite(arr)):
+        raise InputError(path, "coordinates overflow after scaling")
+    seg_map = SegmentMap(
+        starts=arr[:, :2], ends=arr[:, 2:], ids=ids, hallways=np.asarray(halls),
+        sides=np.full(len(ids), NO_SIDE), true_labels=np.asarray(labels),
+        labels=np.full(len(ids), UNLABELLED), source=str(path) if path is not None else "",
+    )
+    return assign_hallway_frames(seg_map) if estimate_frames else seg_map
+
+
+def read_paper_map(path: str | Path, scale: float = PAPER_UNIT_METRES) -> SegmentMap:
+    """Read a paper segment file from disk (see :func:`parse_paper_map`)."""
+    return parse_paper_map(read_text(path), path, scale)
+
+
+def format_paper_map(seg_map: SegmentMap, scale: float = PAPER_UNIT_METRES,
+                     *, use_predicted: bool = False) -> str:
+    """The paper's text format for a map; labels are the true ones unless ``use_predicted``."""
+    labels = seg_map.labels if use_predicted else seg_map.true_labels
+    lines = []
+    for i, seg_id in enumerate(seg_map.ids):
+        x1, y1 = seg_map.starts[i] / scale
+        x2, y2 = seg_map.ends[i] / scale
+        name = seg_id if re.match(r"^L\d+_\S+$", seg_id) else f"L{max(0, seg_map.hallways[i])}_{seg_id}"
+        code = "" if labels[i] < 0 else " " + Label(int(labels[i])).code
+        lines.append(f"{name}:  ({x1:.10g},{y1:.10g}) -- ({x2:.10g},{y2:.10g}){code}")
+    return "\n".join(lines) + "\n"
+
+
+def write_paper_map(seg_map: SegmentMap, path: str | Path, scale: float = PAPER_UNIT_METRES,
+                    *, use_predicted: bool = False) -> None:
+    """Write a map in the paper's format, atomically."""
+    atomic_write_text(path, format_paper_map(seg_map, scale, use_predicted=use_predicted))
+
+
+def _shorten(text: str, limit: int = 60) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
