@@ -59,6 +59,7 @@ class SegmentMap:
         marginals: (N, 3) float array of predicted label probabilities, or None.
         frames: hallway index -> :class:`HallwayFrame`.
         support: optional (N,) int array, laser points supporting each segment (from fusion).
+        scan_support: optional (N,) int array, number of scans supporting each segment.
         units, frame, source: metadata written with the map.
     """
 
@@ -72,6 +73,7 @@ class SegmentMap:
     marginals: np.ndarray | None = None
     frames: dict[int, HallwayFrame] = field(default_factory=dict)
     support: np.ndarray | None = None
+    scan_support: np.ndarray | None = None
     units: str = "m"
     frame: str = "map"
     source: str = ""
@@ -89,6 +91,8 @@ class SegmentMap:
             self.marginals = np.asarray(self.marginals, dtype=float).reshape(n, N_LABELS)
         if self.support is not None:
             self.support = np.asarray(self.support, dtype=np.int64).reshape(n)
+        if self.scan_support is not None:
+            self.scan_support = np.asarray(self.scan_support, dtype=np.int64).reshape(n)
         if len(self.ends) != n or len(self.ids) != n:
             msg = f"inconsistent sizes: {n} starts, {len(self.ends)} ends, {len(self.ids)} ids"
             raise ValueError(msg)
@@ -183,6 +187,7 @@ class SegmentMap:
             labels=self.labels[idx],
             marginals=None if self.marginals is None else self.marginals[idx],
             support=None if self.support is None else self.support[idx],
+            scan_support=None if self.scan_support is None else self.scan_support[idx],
             frames={h: f for h, f in self.frames.items() if h in kept_hallways},
         )
 

@@ -13,7 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from romap.segment_map import LEFT, NO_HALLWAY, RIGHT, HallwayFrame, SegmentMap
+from romap.segment_map import LEFT, RIGHT, HallwayFrame, SegmentMap
 
 #: Segments within this angle of the axis count as parallel (radians).
 PARALLEL_TOLERANCE = np.deg2rad(20.0)

@@ -105,7 +105,8 @@ def format_paper_map(seg_map: SegmentMap, scale: float = PAPER_UNIT_METRES,
     for i, seg_id in enumerate(seg_map.ids):
         x1, y1 = seg_map.starts[i] / scale
         x2, y2 = seg_map.ends[i] / scale
-        name = seg_id if re.match(r"^L\d+_\S+$", seg_id) else f"L{max(0, seg_map.hallways[i])}_{seg_id}"
+        hall = max(0, int(seg_map.hallways[i]))
+        name = seg_id if re.match(r"^L\d+_\S+$", seg_id) else f"L{hall}_{seg_id}"
         code = "" if labels[i] < 0 else " " + Label(int(labels[i])).code
         lines.append(f"{name}:  ({x1:.10g},{y1:.10g}) -- ({x2:.10g},{y2:.10g}){code}")
     return "\n".join(lines) + "\n"
