@@ -178,5 +178,5 @@ def _run_tasks(tasks: list[tuple[str, EstimatorFactory, int, int]],
     from joblib import Parallel, delayed  # noqa: PLC0415 - spawn machinery only when parallel
 
     parallel = Parallel(n_jobs=jobs, return_as="generator")
-    return iter(parallel(delayed(run_fold)(n, f, environments, t, r, base_seed)
+    return iter(parallel(delayed(run_fold)(n, f, environments, t, r, base_seed=base_seed)
                          for n, f, r, t in tasks))
