@@ -1,0 +1,85 @@
+"""Generative sub-models whose log-likelihoods are the feature values of the templates.
+
+Fitted on labelled training maps: a Gaussian (lengths, indentation) and a smoothed histogram
+(distance and angle to the Wall line, which are far from Gaussian). Both serialise to plain dicts.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+LOG_2PI = math.log(2.0 * math.pi)
+
+
+@dataclass
+class Gaussian:
+    """Normal density with ``mean`` and standard deviation ``std`` (> 0)."""
+
+    mean: float = 0.0
+    std: float = 1.0
+
+    @classmethod
+    def fit(cls, values: np.ndarray, *, min_std: float, default: Gaussian | None = None
+            ) -> Gaussian:
+        """Maximum-likelihood fit; ``std`` floored at ``min_std``; ``default`` when empty."""
+        values = np.asarray(values, dtype=float)
+        if len(values) == 0:
+            return default if default is not None else cls(0.0, max(1.0, min_std))
+        std = float(values.std()) if len(values) > 1 else 0.0
+        return cls(float(values.mean()), max(std, min_std))
+
+    def logpdf(self, x: np.ndarray | float) -> np.ndarray | float:
+        """Log density at ``x``."""
+        z = (np.asarray(x, dtype=float) - self.mean) / self.std
+        return -0.5 * z * z - math.log(self.std) - 0.5 * LOG_2PI
+
+    def to_dict(self) -> dict:
+        return {"mean": self.mean, "std": self.std}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> Gaussian:
+        return cls(float(d["mean"]), float(d["std"]))
+
+
+@dataclass
+class Histogram:
+    """Piecewise-constant log density on ``[lo, lo + width * len(logp))``; outside values are
+    clamped to the first or last bin.
+
+    ``logp`` are log probabilities per bin (not divided by the bin width).
+    """
+
+    lo: float
+    width: float
+    logp: np.ndarray
+
+    @classmethod
+    def fit(cls, values: np.ndarray, *, lo: float, hi: float, bins: int,
+            pseudo_count: float = 0.5) -> Histogram:
+        """Counts smoothed with the kernel ``[1, 2, 1] / 4`` plus ``pseudo_count`` per bin."""
+        width = (hi - lo) / bins
+        idx = np.clip(np.floor((np.asarray(values, float) - lo) / width), 0, bins - 1)
+        counts = np.bincount(idx.astype(np.int64), minlength=bins).astype(float)
+        padded = np.concatenate([counts[:1], counts, counts[-1:]])
+        smooth = 0.25 * padded[:-2] + 0.5 * padded[1:-1] + 0.25 * padded[2:]
+        smooth += pseudo_count
+        return cls(float(lo), float(width), np.log(smooth / smooth.sum()))
+
+    def bin_index(self, x: np.ndarray) -> np.ndarray:
+        """Bin of each value (clamped)."""
+        idx = np.floor((np.asarray(x, float) - self.lo) / self.width)
+        return np.clip(idx, 0, len(self.logp) - 1).astype(np.int64)
+
+    def logpdf(self, x: np.ndarray) -> np.ndarray:
+        """Log probability of the bin of each value."""
+        return self.logp[self.bin_index(x)]
+
+    def to_dict(self) -> dict:
+        return {"lo": self.lo, "width": self.width, "logp": [float(v) for v in self.logp]}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> Histogram:
+        return cls(float(d["lo"]), float(d["width"]), np.asarray(d["logp"], dtype=float))

@@ -1,0 +1,95 @@
+"""Wall objects by physical aggregation: one line per hallway side through its Wall segments.
+
+The line is the length-weighted total-least-squares fit to the Wall segments of a side using the
+exact integral of each segment's second moments (every point of a segment counts, so a segment
+weighs by its length). It is kept as sufficient statistics ``[count, L, ∫x, ∫y, ∫xx, ∫xy, ∫yy]``
+summed over the side's Wall segments, so adding or removing a segment is O(1). The line's unit
+normal points away from the hallway centre, so signed distances are positive outward. A side
+with ``count == 0`` has no Wall object; features then use the "no wall" state (never NaN).
+
+The scalar functions here are written with :mod:`math` only so that the numba kernel compiles
+the very same code (identical arithmetic in both samplers).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from romap.labels import Label
+from romap.model.instance import HallwayInstance
+
+#: Columns of a side's statistics row.
+N_STATS = 7
+WALL = int(Label.WALL)
+
+
+def line_from_stats(st: np.ndarray, ox: float, oy: float) -> tuple[float, float, float]:
+    """Line ``n·p = c`` (unit normal oriented along ``(ox, oy)``) from one side's statistics.
+
+    The direction is the major principal axis of the length-weighted scatter matrix; for an
+    isotropic scatter ``atan2(0, 0) = 0`` still defines it. Call only when ``st[0] > 0``.
+    """
+    length = st[1]
+    cx = st[2] / length
+    cy = st[3] / length
+    cxx = st[4] - st[2] * cx
+    cxy = st[5] - st[2] * cy
+    cyy = st[6] - st[3] * cy
+    theta = 0.5 * math.atan2(2.0 * cxy, cxx - cyy)
+    nx = -math.sin(theta)
+    ny = math.cos(theta)
+    if nx * ox + ny * oy < 0.0:
+        nx = -nx
+        ny = -ny
+    return nx, ny, nx * cx + ny * cy
+
+
+@dataclass
+class WallStats:
+    """Sufficient statistics of the two Wall objects of a hallway, shape (2, ``N_STATS``)."""
+
+    stats: np.ndarray
+
+    @classmethod
+    def from_labels(cls, inst: HallwayInstance, labels: np.ndarray) -> WallStats:
+        """Full recomputation from a labelling."""
+        stats = np.zeros((2, N_STATS))
+        for s in (0, 1):
+            members = inst.members(s)
+            walls = members[labels[members] == WALL]
+            stats[s, 0] = len(walls)
+            stats[s, 1:] = inst.moments[walls].sum(axis=0)
+        return cls(stats)
+
+    def copy(self) -> WallStats:
+        return WallStats(self.stats.copy())
+
+    def changed(self, inst: HallwayInstance, k: int, old: int, new: int) -> WallStats:
+        """Statistics after segment ``k`` changes label ``old`` -> ``new`` (O(1); self kept)."""
+        s = int(inst.side[k])
+        if s < 0 or (old == WALL) == (new == WALL):
+            return self
+        out = self.copy()
+        sign = 1.0 if new == WALL else -1.0
+        out.stats[s, 0] += sign
+        out.stats[s, 1:] += sign * inst.moments[k]
+        return out
+
+    def has_wall(self, s: int) -> bool:
+        """True when side ``s`` has at least one Wall segment."""
+        return bool(self.stats[s, 0] > 0.5)
+
+    def lines(self, inst: HallwayInstance) -> tuple[np.ndarray, np.ndarray]:
+        """(2, 3) rows ``[nx, ny, c]`` per side and (2,) bool "side has a Wall object".
+
+        Rows of sides without a Wall object are zero and must not be used as lines.
+        """
+        out = np.zeros((2, 3))
+        has = np.array([self.has_wall(0), self.has_wall(1)])
+        for s in (0, 1):
+            if has[s]:
+                out[s] = line_from_stats(self.stats[s], *inst.outward[s])
+        return out, has
