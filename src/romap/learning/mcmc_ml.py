@@ -12,11 +12,17 @@ with ``d = w - w_r`` and the stored differences ``D_js = f_js - t_j`` (as in the
     -w·t_j + log Z_j(w) = const_j + log mean_s exp(d·D_js),
 
 a smooth convex surrogate of ``L`` (up to a constant) whose gradient is the reweighted mean of
-``D``. Each round minimises the surrogate with L-BFGS-B inside a box trust region of ``max_step``
-around ``w_r``, then backs off along the step until the effective sample size (ESS) of every
-map's importance weights is at least ``min_ess`` of its samples, and resamples there with
-persistent chains (continued from their last states, so the short ``burn_in`` of later rounds
-suffices).
+``D``. Each round minimises the surrogate with L-BFGS-B inside a box trust region around ``w_r``,
+then backs off along the step until the effective sample size (ESS) of every map's importance
+weights is at least ``min_ess`` of its samples, and resamples there with persistent chains
+(continued from their last states, so the short ``burn_in`` of later rounds suffices).
+
+The trust region is a box of ``max_step`` in weight units. A scale-free box (``max_step / s_k``
+with ``s_k`` the sampled std of feature ``k``) was tried and rejected: log-likelihood features
+have heavy tails under poor weights (a Door many metres from a Wall line fitted to a
+perpendicular segment gives a huge negative log-likelihood), so ``s_k`` is dominated by exactly
+the states learning must move away from, and the weights froze. The ESS back-off is what keeps
+each step inside the region where the reweighted samples are trustworthy.
 
 Model-agnostic: anything that samples feature vectors of a training map at given weights fits
 (:class:`ChainSampler`); :mod:`romap.learning.ro_map_sampler` adapts the RO-Map model.
@@ -56,8 +62,8 @@ class MCMCSettings:
         burn_in: sweeps discarded in later rounds (persistent chains, small weight change).
         n_samples: kept sweeps per chain and round.
         min_ess: smallest accepted effective-sample-size fraction of the importance weights.
-        max_step: half side of the box trust region of one round's step (weight units).
-        tol: stop when a round's step is below this in every coordinate.
+        max_step: half side of the box trust region of one round (weight units).
+        tol: stop when a round's full (not backed-off) step is below ``tol`` in every weight.
     """
 
     sigma: float = 1.0
@@ -66,13 +72,13 @@ class MCMCSettings:
     burn_in: int = 10
     n_samples: int = 50
     min_ess: float = 0.5
-    max_step: float = 1.0
+    max_step: float = 0.5
     tol: float = 0.01
 
 
 @dataclass
 class MCMCResult:
-    """Fitted weights and a per-round trace (surrogate decrease, step size, ESS)."""
+    """Fitted weights and a per-round trace (surrogate decrease, step, back-off, ESS)."""
 
     weights: np.ndarray
     rounds: int
@@ -108,10 +114,14 @@ def ess_fraction(w: np.ndarray, w_ref: np.ndarray, diffs: Sequence[np.ndarray]) 
     return worst
 
 
-def _step(w_ref: np.ndarray, diffs: Sequence[np.ndarray], settings: MCMCSettings
-          ) -> tuple[np.ndarray, float]:
-    """Minimise the surrogate in the trust box, then back off until the ESS is acceptable."""
-    bounds = [(v - settings.max_step, v + settings.max_step) for v in w_ref]
+def _step(w_ref: np.ndarray, diffs: Sequence[np.ndarray], settings: MCMCSettings,
+          lower: np.ndarray) -> tuple[np.ndarray, float, float]:
+    """Minimise the surrogate in the trust box, then back off until the ESS is acceptable.
+
+    Returns the new weights, their ESS fraction and the back-off factor (1 = full step).
+    """
+    bounds = [(max(v - settings.max_step, lo), v + settings.max_step)
+              for v, lo in zip(w_ref, lower, strict=True)]
     res = minimize(surrogate, w_ref, args=(w_ref, diffs, settings.sigma), jac=True,
                    method="L-BFGS-B", bounds=bounds, options={"maxiter": 200})
     target = np.asarray(res.x, float)
@@ -120,11 +130,12 @@ def _step(w_ref: np.ndarray, diffs: Sequence[np.ndarray], settings: MCMCSettings
     while ess < settings.min_ess and shrink > 1e-3:
         shrink *= 0.5
         ess = ess_fraction(w_ref + shrink * (target - w_ref), w_ref, diffs)
-    return w_ref + shrink * (target - w_ref), ess
+    return w_ref + shrink * (target - w_ref), ess, shrink
 
 
 def fit_mcmc(true_features: Sequence[np.ndarray], sampler: ChainSampler, w0: np.ndarray,
              settings: MCMCSettings | None = None, *, seed: int = 0,
+             lower: np.ndarray | None = None,
              on_round: Callable[[int, dict[str, float]], None] | None = None) -> MCMCResult:
     """Minimise ``L(w)`` from ``w0`` (e.g. the pseudo-likelihood weights).
 
@@ -134,11 +145,14 @@ def fit_mcmc(true_features: Sequence[np.ndarray], sampler: ChainSampler, w0: np.
         w0: starting weights (K,).
         settings: see :class:`MCMCSettings`.
         seed: base seed; round ``r`` on map ``j`` uses a seed derived from ``(seed, r, j)``.
+        lower: optional (K,) lower bounds of the weights (``-inf`` for none), e.g. 0 for
+            log-likelihood features; ``w0`` is clipped to them.
         on_round: called after every round with its trace entry (e.g. a progress bar).
     """
     settings = settings or MCMCSettings()
     truths = [np.asarray(t, float) for t in true_features]
-    w = np.asarray(w0, float).copy()
+    lower = np.full(len(w0), -np.inf) if lower is None else np.asarray(lower, float)
+    w = np.maximum(np.asarray(w0, float), lower)
     states: list[object | None] = [None] * len(truths)
     history: list[dict[str, float]] = []
     converged = False
@@ -151,18 +165,17 @@ def fit_mcmc(true_features: Sequence[np.ndarray], sampler: ChainSampler, w0: np.
             samples, states[j] = sampler(j, w, states[j], burn_in=burn,
                                          n_samples=settings.n_samples, seed=run_seed)
             diffs.append(np.asarray(samples, float) - t)
-        grad_norm = float(np.linalg.norm(surrogate(w, w, diffs, settings.sigma)[1]))
-        new_w, ess = _step(w, diffs, settings)
+        start_value, start_grad = surrogate(w, w, diffs, settings.sigma)
+        new_w, ess, shrink = _step(w, diffs, settings, lower)
         step = float(np.max(np.abs(new_w - w))) if len(w) else 0.0
-        decrease = surrogate(w, w, diffs, settings.sigma)[0] - \
-            surrogate(new_w, w, diffs, settings.sigma)[0]
-        entry = {"round": float(rounds), "step": step, "ess": ess, "grad_norm": grad_norm,
-                 "decrease": float(decrease)}
+        entry = {"round": float(rounds), "step": step, "backoff": shrink, "ess": ess,
+                 "grad_norm": float(np.linalg.norm(start_grad)),
+                 "decrease": float(start_value - surrogate(new_w, w, diffs, settings.sigma)[0])}
         history.append(entry)
         if on_round is not None:
             on_round(rounds, entry)
         w = new_w
-        if step < settings.tol:
+        if step < settings.tol and shrink == 1.0:
             converged = True
             break
     return MCMCResult(w, rounds, converged, history)
