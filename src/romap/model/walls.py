@@ -26,25 +26,44 @@ N_STATS = 7
 WALL = int(Label.WALL)
 
 
-def line_from_stats(st: np.ndarray, ox: float, oy: float) -> tuple[float, float, float]:
-    """Line ``n·p = c`` (unit normal oriented along ``(ox, oy)``) from one side's statistics.
+def line_from_moments(length: float, sx: float, sy: float, sxx: float, sxy: float, syy: float,
+                      ox: float, oy: float) -> tuple[float, float, float]:
+    """Line ``n·p = c`` (unit normal oriented along ``(ox, oy)``) from summed moments.
 
-    The direction is the major principal axis of the length-weighted scatter matrix; for an
-    isotropic scatter ``atan2(0, 0) = 0`` still defines it. Call only when ``st[0] > 0``.
+    The direction is the major principal axis of the length-weighted scatter matrix (computed
+    with square roots only, stable for every angle); an isotropic scatter gives the x axis.
+    Requires ``length > 0``.
     """
-    length = st[1]
-    cx = st[2] / length
-    cy = st[3] / length
-    cxx = st[4] - st[2] * cx
-    cxy = st[5] - st[2] * cy
-    cyy = st[6] - st[3] * cy
-    theta = 0.5 * math.atan2(2.0 * cxy, cxx - cyy)
-    nx = -math.sin(theta)
-    ny = math.cos(theta)
+    cx = sx / length
+    cy = sy / length
+    cxx = sxx - sx * cx
+    cxy = sxy - sx * cy
+    cyy = syy - sy * cy
+    # major axis (cos t, sin t) from the half-angle of (cos 2t, sin 2t), without trigonometry
+    dxx = cxx - cyy
+    r = math.sqrt(dxx * dxx + 4.0 * cxy * cxy)
+    if r <= 0.0:
+        ct, st = 1.0, 0.0
+    elif dxx >= 0.0:
+        ct = math.sqrt(0.5 * (1.0 + dxx / r))
+        st = cxy / (r * ct)
+    else:
+        st = math.sqrt(0.5 * (1.0 - dxx / r))
+        if cxy < 0.0:
+            st = -st
+        ct = cxy / (r * st)
+    nx = -st
+    ny = ct
     if nx * ox + ny * oy < 0.0:
         nx = -nx
         ny = -ny
     return nx, ny, nx * cx + ny * cy
+
+
+def line_from_stats(st: np.ndarray, ox: float, oy: float) -> tuple[float, float, float]:
+    """:func:`line_from_moments` of one side's statistics row (call only when ``st[0] > 0``)."""
+    return line_from_moments(float(st[1]), float(st[2]), float(st[3]), float(st[4]),
+                             float(st[5]), float(st[6]), float(ox), float(oy))
 
 
 @dataclass
