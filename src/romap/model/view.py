@@ -7,7 +7,6 @@ follow from it, plus the per-segment geometry relative to the Wall line of the s
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np

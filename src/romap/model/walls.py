@@ -26,8 +26,9 @@ N_STATS = 7
 WALL = int(Label.WALL)
 
 
-def line_from_moments(length: float, sx: float, sy: float, sxx: float, sxy: float, syy: float,
-                      ox: float, oy: float) -> tuple[float, float, float]:
+def line_from_moments(  # noqa: PLR0917 - scalar arguments, compiled by numba too
+        length: float, sx: float, sy: float, sxx: float, sxy: float, syy: float,
+        ox: float, oy: float) -> tuple[float, float, float]:
     """Line ``n·p = c`` (unit normal oriented along ``(ox, oy)``) from summed moments.
 
     The direction is the major principal axis of the length-weighted scatter matrix (computed
