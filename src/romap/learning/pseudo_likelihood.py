@@ -4,7 +4,8 @@ Minimises ``Σ_maps Σ_k -log p(y_k | y_-k, x, w) + |w|² / (2 σ²)`` over ``w`
 conditional uses the true labels of the other segments; its three local feature vectors
 (:meth:`RomapModel.conditional_local`) are computed once, so every objective evaluation is one
 tensor contraction. The objective is convex; its gradient is
-``Σ_k (E_{p(y_k|·)}[f_k] - f_k(y_k)) + w / σ²``.
+``Σ_k (E_{p(y_k|·)}[f_k] - f_k(y_k)) + w / σ²``. Weights of log-likelihood features are
+bounded below by 0 (:meth:`RomapModel.weight_bounds`).
 """
 
 from __future__ import annotations
@@ -69,6 +70,8 @@ def fit_pseudo_likelihood(model: RomapModel, maps: Sequence[SegmentMap], *,
     """
     data = PseudoLikelihoodData.from_maps(model, maps)
     start = model.initial_weights() if w0 is None else np.asarray(w0, dtype=float)
+    bounds = model.weight_bounds()
+    start = np.clip(start, [b[0] if b[0] is not None else -np.inf for b in bounds], None)
     result = minimize(objective, start, args=(data, sigma), jac=True, method="L-BFGS-B",
-                      options={"maxiter": max_iter})
+                      bounds=bounds, options={"maxiter": max_iter})
     return np.asarray(result.x, dtype=float)

@@ -24,9 +24,6 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     "all": ("bias", "length", "neighbors", "wall_alignment", "door_indentation",
             "wall_relation", "no_wall", "indentation_variance"),
 }
-#: Templates whose features are log-likelihoods (initial weight 1 in :meth:`initial_weights`).
-_LOG_LIKELIHOOD = {"length", "wall_alignment", "door_indentation", "wall_relation",
-                   "indentation_variance"}
 
 
 class RomapModel:
@@ -85,11 +82,18 @@ class RomapModel:
 
     def initial_weights(self) -> np.ndarray:
         """1 for log-likelihood features, 0 for indicators: a naive-Bayes-like start."""
-        w = np.zeros(self.n_features)
+        return self.log_likelihood_mask().astype(float)
+
+    def log_likelihood_mask(self) -> np.ndarray:
+        """(F,) True for features that are log-likelihoods (weights constrained >= 0)."""
+        mask = np.zeros(self.n_features, dtype=bool)
         for t in self.templates:
-            if t.name in _LOG_LIKELIHOOD:
-                w[self.slices[t.name]] = 1.0
-        return w
+            mask[self.slices[t.name]] = t.log_likelihood
+        return mask
+
+    def weight_bounds(self) -> list[tuple[float | None, float | None]]:
+        """L-BFGS-B bounds: ``(0, None)`` for log-likelihood weights, free otherwise."""
+        return [(0.0, None) if m else (None, None) for m in self.log_likelihood_mask()]
 
     # ----- sub-models -------------------------------------------------------------------
     def fit_submodels(self, maps: Sequence[SegmentMap]) -> RomapModel:

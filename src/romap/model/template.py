@@ -39,6 +39,9 @@ class Template(ABC):
     wall_dependent: ClassVar[bool] = False
     #: True when :meth:`fit` must run before the features can be computed.
     needs_fit: ClassVar[bool] = False
+    #: True for log-likelihood features: their weights are kept >= 0 when learning, since a
+    #: negative weight on an unbounded-below log-likelihood rewards arbitrarily bad fits.
+    log_likelihood: ClassVar[bool] = False
 
     def __init__(self) -> None:
         self.fitted = not self.needs_fit

@@ -48,6 +48,7 @@ class SegmentLength(Template):
 
     name = "length"
     kernel_slot = layout.LENGTH
+    log_likelihood = True
     needs_fit = True
 
     def __init__(self) -> None:

@@ -77,6 +77,7 @@ class WallAlignment(SideTemplate):
 
     name = "wall_alignment"
     kernel_slot = layout.ALIGNMENT
+    log_likelihood = True
     needs_fit = True
 
     def __init__(self) -> None:
@@ -112,6 +113,7 @@ class DoorIndentation(SideTemplate):
 
     name = "door_indentation"
     kernel_slot = layout.INDENTATION
+    log_likelihood = True
     needs_fit = True
 
     def __init__(self) -> None:
@@ -152,6 +154,7 @@ class WallRelation(SideTemplate):
 
     name = "wall_relation"
     kernel_slot = layout.RELATION
+    log_likelihood = True
     needs_fit = True
     labels = (DOOR, OTHER)
 
@@ -229,6 +232,7 @@ class IndentationVariance(Template):
 
     name = "indentation_variance"
     kernel_slot = layout.VARIANCE
+    log_likelihood = True
     wall_dependent = True
     needs_fit = True
 

@@ -1,0 +1,147 @@
+"""`Labeler`: the RO-Map as a scikit-learn style estimator (fit / predict / save / load).
+
+``Labeler(...)`` only stores parameters; :meth:`Labeler.fit` estimates the templates'
+sub-models from labelled maps and the weights by maximum pseudo-likelihood, setting the
+attributes that end in ``_``. :meth:`Labeler.predict` runs the Gibbs sampler.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from romap.errors import InputError, RomapError
+from romap.inference.gibbs import GibbsResult, gibbs
+from romap.io.atomic import atomic_write_text, read_text
+from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
+from romap.model import RomapModel
+from romap.segment_map import SegmentMap
+
+FORMAT_NAME = "romap-model"
+FORMAT_VERSION = 1
+_PARAMS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend")
+
+
+class Labeler:
+    """Label segments Wall / Door / Other with an RO-Map.
+
+    Args:
+        features: feature set name (``lengths``, ``lengths+neighbors``, ``all``) or a list of
+            registered template names.
+        sigma: std of the Gaussian prior on each weight (pseudo-likelihood fit), default 3.0.
+        n_chains: Gibbs chains per hallway (default 4).
+        n_sweeps: sweeps per chain including burn-in (default 1000).
+        burn_in: sweeps discarded per chain (default 200).
+        seed: random seed of the sampler.
+        backend: ``auto`` (numba kernel when possible), ``numba`` or ``numpy``.
+    """
+
+    def __init__(self, features: str | Sequence[str] = "all", *, sigma: float = DEFAULT_SIGMA,
+                 n_chains: int = 4, n_sweeps: int = 1000, burn_in: int = 200, seed: int = 0,
+                 backend: str = "auto") -> None:
+        self.features = features
+        self.sigma = sigma
+        self.n_chains = n_chains
+        self.n_sweeps = n_sweeps
+        self.burn_in = burn_in
+        self.seed = seed
+        self.backend = backend
+
+    # ----- estimator protocol -----------------------------------------------------------
+    def get_params(self) -> dict[str, Any]:
+        """Constructor parameters."""
+        return {k: getattr(self, k) for k in _PARAMS}
+
+    def fit(self, maps: SegmentMap | Sequence[SegmentMap]) -> Labeler:
+        """Fit sub-models and weights on maps whose segments all have true labels."""
+        maps = [maps] if isinstance(maps, SegmentMap) else list(maps)
+        if not maps:
+            msg = "fit needs at least one labelled map"
+            raise RomapError(msg)
+        model = RomapModel.from_feature_set(self.features).fit_submodels(maps)
+        model.weights = fit_pseudo_likelihood(model, maps, sigma=self.sigma)
+        self._set_model(model)
+        return self
+
+    @classmethod
+    def from_model(cls, model: RomapModel, **params: Any) -> Labeler:
+        """A fitted labeler around an existing model (e.g. weights learned by MCMC)."""
+        labeler = cls(features=[t.name for t in model.templates], **params)
+        labeler._set_model(model)
+        return labeler
+
+    def _set_model(self, model: RomapModel) -> None:
+        self.model_ = model
+        self.weights_ = model.weights.copy()
+        self.feature_names_ = model.feature_names
+        self.submodels_ = {t.name: t.get_params() for t in model.templates}
+
+    def _fitted_model(self) -> RomapModel:
+        model = getattr(self, "model_", None)
+        if model is None:
+            msg = "this Labeler is not fitted yet: call fit(maps) or Labeler.load(path) first"
+            raise RomapError(msg)
+        return model
+
+    def sample(self, seg_map: SegmentMap, *, keep_samples: bool = False) -> GibbsResult:
+        """Run the Gibbs sampler on ``seg_map`` with this labeler's settings."""
+        return gibbs(self._fitted_model(), seg_map, n_chains=self.n_chains,
+                     n_sweeps=self.n_sweeps, burn_in=self.burn_in, seed=self.seed,
+                     backend=self.backend, keep_samples=keep_samples)
+
+    def predict(self, seg_map: SegmentMap) -> SegmentMap:
+        """A copy of ``seg_map`` with ``labels`` (most frequent sampled) and ``marginals``."""
+        result = self.sample(seg_map)
+        return replace(seg_map.copy(), labels=result.labels, marginals=result.marginals)
+
+    def predict_proba(self, seg_map: SegmentMap) -> np.ndarray:
+        """(N, 3) sampled marginals of W, D, O."""
+        return self.sample(seg_map).marginals
+
+    # ----- persistence ------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        """The saved document: format name and version, parameters, model."""
+        params = self.get_params()
+        if not isinstance(params["features"], str):
+            params["features"] = list(params["features"])
+        return {"format": FORMAT_NAME, "format_version": FORMAT_VERSION, "params": params,
+                "model": self._fitted_model().to_dict()}
+
+    def save(self, path: str | Path) -> None:
+        """Write the fitted labeler as JSON, atomically."""
+        atomic_write_text(path, json.dumps(self.to_dict(), indent=1) + "\n")
+
+    @classmethod
+    def load(cls, path: str | Path) -> Labeler:
+        """Read a labeler saved by :meth:`save`; refuses other formats and versions."""
+        text = read_text(path)
+        try:
+            doc = json.loads(text)
+        except json.JSONDecodeError as err:
+            raise InputError(path, f"not valid JSON: {err.msg}", err.lineno) from None
+        if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
+            raise InputError(path, f"not a romap model file (expected \"format\": "
+                             f"\"{FORMAT_NAME}\")")
+        version = doc.get("format_version")
+        if version != FORMAT_VERSION:
+            raise InputError(path, f"unsupported model format_version {version!r}, this romap "
+                             f"reads version {FORMAT_VERSION}")
+        try:
+            params = {k: doc["params"][k] for k in _PARAMS if k in doc["params"]}
+            model = RomapModel.from_dict(doc["model"])
+        except (KeyError, TypeError, ValueError) as err:
+            raise InputError(path, f"malformed model file: {type(err).__name__} {err}") from None
+        except RomapError as err:
+            raise InputError(path, f"malformed model file: {err}") from None
+        if model.feature_names != list(doc["model"].get("feature_names", model.feature_names)):
+            raise InputError(path, "feature names do not match the templates")
+        if not np.all(np.isfinite(model.weights)):
+            raise InputError(path, "model weights must be finite numbers")
+        labeler = cls(**params)
+        labeler._set_model(model)
+        return labeler
