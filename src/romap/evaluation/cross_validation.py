@@ -23,6 +23,7 @@ import numpy as np
 
 from romap.errors import InputError
 from romap.io.paper_format import PAPER_UNIT_METRES, read_paper_map
+from romap.learning.threads import single_blas_thread
 from romap.segment_map import SegmentMap
 
 
@@ -132,11 +133,12 @@ def run_fold(method: str, factory: EstimatorFactory, environments: Sequence[Envi
     seed = fold_seed(base_seed, repeat, held_out.name)
     train = [h for i, env in enumerate(environments) if i != test for h in env.hallways]
     estimator = factory(seed)
-    start = time.perf_counter()
-    estimator.fit(train)
-    fitted = time.perf_counter()
-    predicted = [_labels_of(estimator.predict(h), len(h), method) for h in held_out.hallways]
-    done = time.perf_counter()
+    with single_blas_thread():
+        start = time.perf_counter()
+        estimator.fit(train)
+        fitted = time.perf_counter()
+        predicted = [_labels_of(estimator.predict(h), len(h), method) for h in held_out.hallways]
+        done = time.perf_counter()
     return FoldResult(method, repeat, held_out.name, seed,
                       [h.true_labels.copy() for h in held_out.hallways], predicted,
                       fitted - start, done - fitted)
