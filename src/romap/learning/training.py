@@ -69,6 +69,8 @@ class RomapLearner(Labeler):
     def _fit(self, maps: list[SegmentMap],
              on_round: Callable[[int, dict[str, float]], None] | None) -> RomapLearner:
         super().fit(maps)
+        self.n_hallways_ = len(maps)
+        self.n_segments_ = sum(len(m) for m in maps)
         self.pl_weights_ = self.weights_.copy()
         self.mcmc_result_: MCMCResult | None = None
         if self.method == "mcmc":

@@ -1,0 +1,64 @@
+"""Labelled training maps from files and folders (``romap train MAP_OR_DIR...``)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from romap.errors import InputError
+from romap.io.paper_format import PAPER_UNIT_METRES, read_paper_map
+from romap.segment_map import SegmentMap
+
+#: File suffixes picked up from a folder.
+MAP_SUFFIXES = (".map", ".json")
+
+
+def read_labelled_map(path: Path, scale: float = PAPER_UNIT_METRES) -> SegmentMap:
+    """One map file; every segment must have a true label.
+
+    ``.map`` is the paper's format; other formats go through ``romap.io.formats.read_map`` when
+    that module exists.
+    """
+    if path.suffix.lower() == ".map":
+        seg_map = read_paper_map(path, scale)
+    else:
+        try:
+            from romap.io.formats import read_map  # noqa: PLC0415 - optional reader module
+        except ImportError:
+            raise InputError(path, "only .map files can be read by this romap build") from None
+        seg_map = read_map(path, scale=scale)
+    missing = int(np.sum(seg_map.true_labels < 0))
+    if missing:
+        raise InputError(path, f"{missing} of {len(seg_map)} segments have no true label; "
+                         "training needs labelled maps")
+    return seg_map
+
+
+def expand_paths(paths: Sequence[str | Path]) -> list[Path]:
+    """Files as given, folders replaced by their map files (sorted); error when none found."""
+    out: list[Path] = []
+    for raw in paths:
+        path = Path(raw)
+        if path.is_dir():
+            found = sorted(p for p in path.iterdir() if p.suffix.lower() in MAP_SUFFIXES
+                           and p.is_file())
+            if not found:
+                raise InputError(path, "folder holds no .map or .json map files")
+            out.extend(found)
+        elif path.is_file():
+            out.append(path)
+        else:
+            raise InputError(path, "no such file or directory")
+    return out
+
+
+def load_training_maps(paths: Sequence[str | Path], scale: float = PAPER_UNIT_METRES
+                       ) -> tuple[list[SegmentMap], list[Path]]:
+    """The hallways of every labelled map under ``paths``, and the files they came from."""
+    files = expand_paths(paths)
+    hallways: list[SegmentMap] = []
+    for path in files:
+        hallways.extend(read_labelled_map(path, scale).split_hallways())
+    return hallways, files

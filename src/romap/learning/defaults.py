@@ -1,0 +1,36 @@
+"""The default model shipped with romap: ``romap/data/default_model.json``.
+
+Trained on all four shared environments (``a``, ``l``, ``n``, ``u`` of the paper's data) with the
+``all`` feature set; the file's ``training.command`` is the exact command that rebuilt it.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from romap.errors import RomapError
+from romap.labeler import Labeler
+from romap.learning.model_file import read_training_record
+
+DEFAULT_MODEL_FILE = "default_model.json"
+
+
+def default_model_path() -> Path:
+    """Where the packaged default model lives."""
+    return Path(str(resources.files("romap") / "data" / DEFAULT_MODEL_FILE))
+
+
+def default_model() -> Labeler:
+    """The packaged default labeller, ready to ``predict``."""
+    path = default_model_path()
+    if not path.is_file():
+        msg = f"the default model {path} is missing from this romap installation"
+        raise RomapError(msg)
+    return Labeler.load(path)
+
+
+def default_model_info() -> dict[str, Any]:
+    """The default model's ``training`` record (data files, method, rebuild command)."""
+    return read_training_record(default_model_path())
