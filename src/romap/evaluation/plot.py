@@ -45,8 +45,9 @@ def _bars(ax: object, summaries: Sequence[MethodSummary]) -> None:
         values = [s.per_environment[e] for e in envs[:-1]] + [s.pooled_accuracy]
         errors = [s.per_environment_std[e] for e in envs[:-1]] + [s.pooled_accuracy_std]
         offset = (k - (len(summaries) - 1) / 2) * width
-        ax.bar(x + offset, 100 * np.asarray(values), width, yerr=100 * np.asarray(errors),
-               label=s.name, capsize=2)
+        spread = 100 * np.asarray(errors) if np.any(np.asarray(errors) > 0) else None
+        ax.bar(x + offset, 100 * np.asarray(values), width, yerr=spread, label=s.name,
+               capsize=2)
     ax.set_xticks(x, envs)
     ax.set_ylim(0, 100)
     ax.set_ylabel("accuracy (%)")
