@@ -49,3 +49,22 @@ def test_evaluate_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str]) 
     assert "--seeds must be at least 1" in capsys.readouterr().err
     assert main(["evaluate", str(tmp_path), "--features", "--baselines"]) == 1
     assert "nothing to evaluate" in capsys.readouterr().err
+
+
+def test_evaluate_romap_feature_set_serial_equals_parallel(map_dir: Path, tmp_path: Path,
+                                                           capsys: pytest.CaptureFixture[str]
+                                                           ) -> None:
+    docs = []
+    for jobs in ("1", "2"):
+        out = tmp_path / f"out{jobs}.json"
+        status = main(["evaluate", str(map_dir), "--features", "lengths+neighbors",
+                       "--baselines", "--scale", "1", "--jobs", jobs, "--seeds", "2",
+                       "--json", str(out), "--quiet"])
+        assert status == 0
+        docs.append(json.loads(out.read_text()))
+    assert "Table 2 [lengths+neighbors]" in capsys.readouterr().out
+    first, second = (d["feature_sets"]["lengths+neighbors"] for d in docs)
+    for key in ("pooled_accuracy", "per_environment", "confusion", "pooled_accuracy_per_seed"):
+        assert first[key] == second[key]
+    assert first["pooled_accuracy"] > 0.8
+    assert docs[0]["settings"]["romap"]["sigma"] > 0

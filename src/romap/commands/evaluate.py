@@ -19,6 +19,7 @@ from romap.evaluation.methods import (
     FEATURE_SETS,
     available_baselines,
     baseline_factory,
+    learner_settings,
     romap_factory,
 )
 from romap.evaluation.report import evaluation_json, format_table1, format_table2
@@ -84,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
         settings = {"directory": str(args.directory), "method": args.method,
                     "seeds": args.seeds, "seed": args.seed, "jobs": args.jobs,
                     "scale": args.scale, "wall_seconds": round(wall, 3),
-                    "skipped_baselines": skipped}
+                    "skipped_baselines": skipped, "romap": learner_settings(args.method)}
         doc = evaluation_json(romap_rows, summaries[len(args.features):], settings)
         atomic_write_text(args.json, json.dumps(doc, indent=2) + "\n")
     if args.plot:

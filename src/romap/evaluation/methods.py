@@ -32,6 +32,22 @@ def romap_factory(features: str, method: str = "pl") -> EstimatorFactory:
     return partial(_romap_estimator, features, method)
 
 
+def learner_settings(method: str) -> dict[str, object]:
+    """The fixed hyper-parameters of the RO-Map learners (recorded in the evaluation JSON)."""
+    from dataclasses import asdict  # noqa: PLC0415
+
+    from romap.learning.training import DEFAULT_MCMC, make_labeler  # noqa: PLC0415
+
+    learner = make_labeler("all", method=method)
+    settings: dict[str, object] = {k: v for k, v in learner.get_params().items()
+                                   if k not in {"features", "seed"}}
+    settings["method"] = method
+    if method == "mcmc":
+        settings["mcmc"] = {**asdict(DEFAULT_MCMC), "sigma": learner.sigma,
+                            "chains_per_hallway": learner.mcmc_chains}
+    return settings
+
+
 def baseline_factory(name: str) -> EstimatorFactory:
     """Factory of the baseline ``name`` (one of :data:`BASELINES`)."""
     if name == "majority":
