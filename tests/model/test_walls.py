@@ -1,0 +1,88 @@
+"""Wall objects: exact moments, TLS line against an eigen-decomposition, O(1) updates."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from romap.model import LabelView, WallStats, build_instances
+from romap.model.instance import segment_moments
+from romap.model.walls import line_from_moments
+from tests.model.factories import synthetic_map
+
+
+def test_moments_match_numerical_integration() -> None:
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=(5, 2)), rng.normal(size=(5, 2))
+    t = (np.arange(20000) + 0.5) / 20000
+    for i in range(5):
+        pts = a[i] + t[:, None] * (b[i] - a[i])
+        length = np.hypot(*(b[i] - a[i]))
+        want = length * np.array([1.0, *pts.mean(0), (pts[:, 0] ** 2).mean(),
+                                  (pts[:, 0] * pts[:, 1]).mean(), (pts[:, 1] ** 2).mean()])
+        np.testing.assert_allclose(segment_moments(a[i : i + 1], b[i : i + 1])[0], want,
+                                   rtol=1e-7, atol=1e-9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_line_is_smallest_eigenvector(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 6))
+    a = rng.normal(size=(n, 2)) * rng.uniform(0.1, 5)
+    b = a + rng.normal(size=(n, 2))
+    m = segment_moments(a, b).sum(0)
+    out = rng.normal(size=2)
+    nx, ny, c = line_from_moments(*m, *out)
+    centroid = m[1:3] / m[0]
+    cov = np.array([[m[3], m[4]], [m[4], m[5]]]) - m[0] * np.outer(centroid, centroid)
+    vals, vecs = np.linalg.eigh(cov)
+    assert np.hypot(nx, ny) == pytest.approx(1.0, abs=1e-12)
+    assert nx * out[0] + ny * out[1] >= 0
+    if vals[1] - vals[0] > 1e-9 * max(vals[1], 1e-300):
+        assert abs(vecs[:, 0] @ [nx, ny]) == pytest.approx(1.0, abs=1e-9)
+    assert c == pytest.approx(nx * centroid[0] + ny * centroid[1], abs=1e-12)
+
+
+def test_single_segment_line_passes_through_it() -> None:
+    a, b = np.array([[1.0, 2.0]]), np.array([[4.0, 6.0]])
+    nx, ny, c = line_from_moments(*segment_moments(a, b)[0], 0.0, 1.0)
+    for p in (a[0], b[0]):
+        assert nx * p[0] + ny * p[1] - c == pytest.approx(0.0, abs=1e-12)
+
+
+def test_isotropic_scatter_gives_defined_line() -> None:
+    # a "plus" of two equal perpendicular segments: isotropic scatter, still a finite line
+    a, b = np.array([[-1.0, 0.0], [0.0, -1.0]]), np.array([[1.0, 0.0], [0.0, 1.0]])
+    line = line_from_moments(*segment_moments(a, b).sum(0), 0.0, 1.0)
+    assert np.all(np.isfinite(line))
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_incremental_stats_equal_full(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    inst = build_instances(synthetic_map(rng, int(rng.integers(1, 30))))[0]
+    labels = rng.integers(0, 3, inst.n)
+    walls = WallStats.from_labels(inst, labels)
+    for _ in range(40):
+        k, new = int(rng.integers(inst.n)), int(rng.integers(3))
+        walls = walls.changed(inst, k, int(labels[k]), new)
+        labels[k] = new
+        full = WallStats.from_labels(inst, labels)
+        np.testing.assert_allclose(walls.stats, full.stats, rtol=0, atol=1e-9)
+        (l1, h1), (l2, h2) = walls.lines(inst), full.lines(inst)
+        np.testing.assert_array_equal(h1, h2)
+        np.testing.assert_allclose(l1, l2, rtol=0, atol=1e-9)
+
+
+def test_side_without_walls_has_no_line() -> None:
+    rng = np.random.default_rng(1)
+    inst = build_instances(synthetic_map(rng, 10))[0]
+    view = LabelView.create(inst, np.full(inst.n, 1))
+    assert not view.has_wall.any()
+    assert np.all(np.isfinite(view.lines))
+    g = view.geometry(np.arange(inst.n))
+    assert not g.has.any()
