@@ -15,7 +15,7 @@ from romap.model import FEATURE_SETS, LabelView, RomapModel, build_instances
 from tests.model.factories import fitted_model, synthetic_map
 
 
-def _line(inst, labels, s):  # noqa: ANN001, ANN202 - test helper
+def _line(inst, labels, s):
     """TLS line of side s by eigen-decomposition of the exact scatter (independent code)."""
     walls = [i for i in range(inst.n) if inst.side[i] == s and labels[i] == 0]
     if not walls:
@@ -34,7 +34,7 @@ def _line(inst, labels, s):  # noqa: ANN001, ANN202 - test helper
     return n, float(n @ c)
 
 
-def _brute(model: RomapModel, inst, labels) -> dict[str, float]:  # noqa: ANN001
+def _brute(model: RomapModel, inst, labels) -> dict[str, float]:
     """Features by explicit loops over cliques, from the fitted sub-model parameters."""
     f: dict[str, float] = dict.fromkeys(model.feature_names, 0.0)
     lines = {s: _line(inst, labels, s) for s in (0, 1)}
