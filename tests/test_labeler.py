@@ -1,0 +1,138 @@
+"""Labeler estimator contract, persistence, and the ``romap label`` verb."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from romap.cli import main
+from romap.errors import InputError, RomapError
+from romap.io.paper_format import read_paper_map, write_paper_map
+from romap.labeler import FORMAT_VERSION, Labeler
+from tests.model.factories import synthetic_map
+
+FAST = {"n_chains": 2, "n_sweeps": 120, "burn_in": 20}
+
+
+@pytest.fixture(scope="module")
+def train_maps() -> list:
+    rng = np.random.default_rng(0)
+    return [synthetic_map(rng, 40) for _ in range(3)]
+
+
+@pytest.fixture(scope="module")
+def fitted(train_maps: list) -> Labeler:
+    return Labeler("all", **FAST).fit(train_maps)
+
+
+def test_fit_sets_attributes_and_predicts(fitted: Labeler) -> None:
+    assert fitted.weights_.shape == (21,)
+    assert fitted.feature_names_[0] == "bias:W"
+    assert set(fitted.submodels_) >= {"length", "wall_alignment", "wall_relation"}
+    test = synthetic_map(np.random.default_rng(9), 40)
+    out = fitted.predict(test)
+    assert out is not test and np.all(test.labels == -1)
+    assert out.marginals.shape == (40, 3)
+    np.testing.assert_array_equal(out.labels, np.argmax(out.marginals, axis=1))
+    assert (out.labels == test.true_labels).mean() > 0.8
+    np.testing.assert_allclose(fitted.predict_proba(test), out.marginals)
+
+
+@pytest.mark.parametrize("features", ["lengths", "lengths+neighbors"])
+def test_feature_sets_fit(train_maps: list, features: str) -> None:
+    lab = Labeler(features, **FAST).fit(train_maps[0])
+    assert lab.predict_proba(train_maps[1]).shape == (40, 3)
+
+
+def test_unfitted_predict_is_a_clear_error() -> None:
+    with pytest.raises(RomapError, match="not fitted"):
+        Labeler().predict(synthetic_map(np.random.default_rng(0), 3))
+
+
+def test_fit_needs_true_labels() -> None:
+    seg_map = synthetic_map(np.random.default_rng(0), 5)
+    seg_map.true_labels[0] = -1
+    with pytest.raises(RomapError, match="without a true label"):
+        Labeler("lengths").fit([seg_map])
+
+
+def test_save_load_round_trip(fitted: Labeler, tmp_path: Path) -> None:
+    path = tmp_path / "model.json"
+    fitted.save(path)
+    again = Labeler.load(path)
+    assert again.get_params() == fitted.get_params()
+    np.testing.assert_array_equal(again.weights_, fitted.weights_)
+    test = synthetic_map(np.random.default_rng(3), 20)
+    np.testing.assert_array_equal(again.predict(test).marginals, fitted.predict(test).marginals)
+
+
+@pytest.mark.parametrize(("edit", "message"), [
+    (lambda d: d.update(format_version=FORMAT_VERSION + 1), "unsupported model format_version 2"),
+    (lambda d: d.update(format="romap-map"), "not a romap model file"),
+    (lambda d: d["model"]["templates"][0].update(name="colour"), "unknown template 'colour'"),
+    (lambda d: d["model"].update(weights=[1.0]), "expected 21 weights"),
+    (lambda d: d["model"]["templates"][1]["params"].pop("log_length"), "malformed model file"),
+])
+def test_load_refuses_bad_files(fitted: Labeler, tmp_path: Path, edit, message: str) -> None:  # noqa: ANN001
+    doc = fitted.to_dict()
+    edit(doc)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(doc))
+    with pytest.raises(InputError, match=message) as info:
+        Labeler.load(path)
+    assert str(info.value).startswith(str(path))
+    assert "\n" not in str(info.value)
+
+
+def test_load_reports_json_syntax_line(tmp_path: Path) -> None:
+    path = tmp_path / "broken.json"
+    path.write_text('{\n "format": "romap-model",\n oops\n}')
+    with pytest.raises(InputError, match=r"broken.json:3: not valid JSON"):
+        Labeler.load(path)
+
+
+def test_cli_label_writes_json(fitted: Labeler, tmp_path: Path,
+                               capsys: pytest.CaptureFixture) -> None:
+    model_path, map_path = tmp_path / "m.json", tmp_path / "test.map"
+    fitted.save(model_path)
+    test = synthetic_map(np.random.default_rng(4), 30)
+    write_paper_map(test, map_path)
+    out = tmp_path / "out" / "labelled.json"
+    code = main(["label", str(map_path), "--model", str(model_path), "--out", str(out),
+                 "--seed", "3", "--sweeps", "60", "--burn-in", "10"])
+    assert code == 0
+    assert "accuracy" in capsys.readouterr().out
+    doc = json.loads(out.read_text())
+    assert len(doc["segments"]) == 30
+    seg = doc["segments"][0]
+    assert seg["label"] in "WDO" and len(seg["marginals"]) == 3
+    assert seg["id"] == read_paper_map(map_path).ids[0]
+    assert pytest.approx(sum(seg["marginals"])) == 1.0
+
+
+def test_cli_label_bad_model_is_one_line_error(tmp_path: Path,
+                                               capsys: pytest.CaptureFixture) -> None:
+    map_path = tmp_path / "t.map"
+    write_paper_map(synthetic_map(np.random.default_rng(5), 4), map_path)
+    code = main(["label", str(map_path), "--model", str(tmp_path / "missing.json"), "--out",
+                 str(tmp_path / "o.json")])
+    err = capsys.readouterr().err.strip()
+    assert code == 1
+    assert err == f"romap label: error: {tmp_path / 'missing.json'}: no such file"
+
+
+def test_cli_label_shared_maps(segments_dir: Path, tmp_path: Path) -> None:
+    """Leave-one-environment-out on the paper's data: fit on three, label the fourth."""
+    maps = {e: read_paper_map(segments_dir / f"{e}.map") for e in "alnu"}
+    labeler = Labeler("all", n_chains=2, n_sweeps=300, burn_in=60)
+    labeler.fit([maps["a"], maps["l"], maps["n"]]).save(tmp_path / "m.json")
+    out = tmp_path / "u.json"
+    assert main(["label", str(segments_dir / "u.map"), "--model", str(tmp_path / "m.json"),
+                 "--out", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    truth = [s["true_label"] for s in doc["segments"]]
+    pred = [s["label"] for s in doc["segments"]]
+    assert np.mean(np.array(truth) == np.array(pred)) > 0.85
