@@ -76,7 +76,7 @@ def test_save_load_round_trip(fitted: Labeler, tmp_path: Path) -> None:
     (lambda d: d["model"].update(weights=[1.0]), "expected 21 weights"),
     (lambda d: d["model"]["templates"][1]["params"].pop("log_length"), "malformed model file"),
 ])
-def test_load_refuses_bad_files(fitted: Labeler, tmp_path: Path, edit, message: str) -> None:  # noqa: ANN001
+def test_load_refuses_bad_files(fitted: Labeler, tmp_path: Path, edit, message: str) -> None:
     doc = fitted.to_dict()
     edit(doc)
     path = tmp_path / "bad.json"

@@ -11,7 +11,7 @@ from romap.model import LabelView, build_instances
 from tests.model.factories import fitted_model, synthetic_map
 
 
-def _setup(features: str = "all", seed: int = 0):  # noqa: ANN202
+def _setup(features: str = "all", seed: int = 0):
     rng = np.random.default_rng(seed)
     model = fitted_model(features, seed=seed)
     maps = [synthetic_map(rng, 15), synthetic_map(rng, 10, n_hallways=2)]
