@@ -24,6 +24,13 @@ from romap.inference.draw import draw_label
 from romap.model import layout
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
+from romap.model.templates_local import SegmentLength
+from romap.model.templates_wall import (
+    DoorIndentation,
+    IndentationVariance,
+    WallAlignment,
+    WallRelation,
+)
 from romap.model.view import LabelView, angle_thresholds
 from romap.model.walls import line_from_moments
 
@@ -323,27 +330,25 @@ class KernelSweeper:
             w[self.index[sl]] = model.weights[sl]
         self.w = w
         self.use_walls = model.wall_dependent
-        names = {t.name: t for t in model.templates}
         self.len_table = np.zeros((inst.n, 3))
-        if "length" in names:
-            view = LabelView.create(inst, np.zeros(inst.n, dtype=np.int64))
-            self.len_table = np.ascontiguousarray(names["length"].table(view))
         align_std, ind_mean, ind_std, self.sv = 0.03, 0.1, 0.1, 0.05
         dlo, dwidth, alo, awidth = -2.0, 0.1, 0.0, 0.2
         self.dlogp, self.alogp = np.zeros((2, 1)), np.zeros((2, 1))
-        if "wall_alignment" in names:
-            align_std = names["wall_alignment"].std
-        if "door_indentation" in names:
-            ind_mean, ind_std = names["door_indentation"].model.mean, \
-                names["door_indentation"].model.std
-        if "indentation_variance" in names:
-            self.sv = names["indentation_variance"].std
-        if "wall_relation" in names:
-            rel = names["wall_relation"]
-            dlo, dwidth = rel.distance[0].lo, rel.distance[0].width
-            alo, awidth = rel.angle[0].lo, rel.angle[0].width
-            self.dlogp = np.stack([h.logp for h in rel.distance])
-            self.alogp = np.stack([h.logp for h in rel.angle])
+        for t in model.templates:
+            if isinstance(t, SegmentLength):
+                view = LabelView.create(inst, np.zeros(inst.n, dtype=np.int64))
+                self.len_table = np.ascontiguousarray(t.table(view))
+            elif isinstance(t, WallAlignment):
+                align_std = t.std
+            elif isinstance(t, DoorIndentation):
+                ind_mean, ind_std = t.model.mean, t.model.std
+            elif isinstance(t, IndentationVariance):
+                self.sv = t.std
+            elif isinstance(t, WallRelation):
+                dlo, dwidth = t.distance[0].lo, t.distance[0].width
+                alo, awidth = t.angle[0].lo, t.angle[0].width
+                self.dlogp = np.stack([h.logp for h in t.distance])
+                self.alogp = np.stack([h.logp for h in t.angle])
         self.ace, self.ase = angle_thresholds(alo, awidth, self.alogp.shape[1])
         const = -0.5 * math.log(2 * math.pi)
         self.p = (float(align_std), -math.log(align_std) + const, float(ind_mean),

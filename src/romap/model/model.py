@@ -181,7 +181,7 @@ def _labels_or_truth(seg_map: SegmentMap, labels: np.ndarray | None) -> np.ndarr
 
 def training_views(maps: Sequence[SegmentMap]) -> list[LabelView]:
     """One view per hallway of every map, labelled with the true labels."""
-    views = []
+    views: list[LabelView] = []
     for seg_map in maps:
         labels = _labels_or_truth(seg_map, None)
         views.extend(LabelView.create(inst, labels[inst.index])
