@@ -23,6 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 
 import numba  # noqa: E402
+from tests.model.factories import fitted_model, synthetic_map  # noqa: E402
 
 from romap.hallways.frames import assign_hallway_frames  # noqa: E402
 from romap.inference.kernel import KernelSweeper  # noqa: E402
@@ -31,7 +32,6 @@ from romap.io.paper_format import read_paper_map  # noqa: E402
 from romap.labeler import Labeler  # noqa: E402
 from romap.model import build_instances  # noqa: E402
 from romap.segment_map import SegmentMap  # noqa: E402
-from tests.model.factories import fitted_model, synthetic_map  # noqa: E402
 
 SEGMENTS = ROOT.parent / "shared" / "data" / "radish-segments"
 
@@ -51,7 +51,7 @@ def machine() -> dict:
             "numba": numba.__version__, "platform": platform.platform()}
 
 
-def best(fn, repeats: int) -> tuple[float, float]:  # noqa: ANN001
+def best(fn, repeats: int) -> tuple[float, float]:
     """Minimum wall and CPU seconds of ``fn()`` over ``repeats`` runs."""
     walls, cpus = [], []
     for _ in range(repeats):
@@ -62,7 +62,7 @@ def best(fn, repeats: int) -> tuple[float, float]:  # noqa: ANN001
     return min(walls), min(cpus)
 
 
-def kernel_time(model, inst, n_sweeps: int, repeats: int) -> tuple[float, float]:  # noqa: ANN001
+def kernel_time(model, inst, n_sweeps: int, repeats: int) -> tuple[float, float]:
     sweeper = KernelSweeper(model, inst)
     rng = np.random.default_rng(0)
     labels = rng.integers(0, 3, inst.n)
@@ -73,8 +73,8 @@ def kernel_time(model, inst, n_sweeps: int, repeats: int) -> tuple[float, float]
 
 def many_hallways(rng: np.random.Generator, n_hallways: int, per: int) -> SegmentMap:
     maps = [synthetic_map(rng, per) for _ in range(n_hallways)]
-    starts = np.concatenate([m.starts + [0, 40.0 * h] for h, m in enumerate(maps)])
-    ends = np.concatenate([m.ends + [0, 40.0 * h] for h, m in enumerate(maps)])
+    starts = np.concatenate([m.starts + np.array([0.0, 40.0 * h]) for h, m in enumerate(maps)])
+    ends = np.concatenate([m.ends + np.array([0.0, 40.0 * h]) for h, m in enumerate(maps)])
     halls = np.repeat(np.arange(n_hallways), per)
     truth = np.concatenate([m.true_labels for m in maps])
     return assign_hallway_frames(SegmentMap.from_arrays(starts, ends, hallways=halls,
