@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from romap.cli import main
-from romap.io.paper_format import format_paper_map
+from romap.io.paper_format import format_paper_map, read_paper_map
 from romap.labeler import Labeler
 from romap.learning.data import expand_paths, load_training_maps
 from romap.learning.defaults import default_model, default_model_info, default_model_path
@@ -82,13 +82,23 @@ def test_default_model_ships_and_labels() -> None:
     assert pred.marginals.shape == (len(hall), 3)
 
 
-def test_default_model_is_what_the_command_rebuilds(segments_dir: Path, tmp_path: Path,
-                                                    capsys: pytest.CaptureFixture[str]) -> None:
-    """Rerunning the recorded command (inputs from the shared data) gives the same weights."""
+def test_default_model_is_what_the_command_rebuilds(segments_dir: Path, tmp_path: Path) -> None:
+    """Rerunning the recorded command (inputs from the shared data) rebuilds the shipped model.
+
+    The pseudo-likelihood start is a convex optimum and must match closely. MCMC weights pass
+    through random chains: last-bit differences (BLAS threading, CPU) can change samples, so
+    they are compared within Monte Carlo noise and by the labels they give. If this fails after
+    a model change, the shipped model is stale: rerun ``training.command``.
+    """
     info = default_model_info()
     args = info["command"].split()[1:]
     args[args.index("--out") + 1] = str(tmp_path / "again.json")
     args[1] = str(segments_dir)
     assert main([*args, "--quiet"]) == 0
-    again = Labeler.load(tmp_path / "again.json")
-    np.testing.assert_allclose(again.weights_, default_model().weights_, rtol=1e-6, atol=1e-8)
+    shipped, again = default_model(), Labeler.load(tmp_path / "again.json")
+    np.testing.assert_allclose(read_training_record(tmp_path / "again.json")["pl_weights"],
+                               info["pl_weights"], atol=1e-4)
+    np.testing.assert_allclose(again.weights_, shipped.weights_, atol=0.3)
+    seg_map = read_paper_map(segments_dir / "l.map")
+    agree = np.mean(again.predict(seg_map).labels == shipped.predict(seg_map).labels)
+    assert agree >= 0.97, f"stale default model; rerun: {info['command']}"

@@ -36,7 +36,6 @@ from typing import Protocol
 
 import numpy as np
 from scipy.optimize import minimize
-from scipy.special import logsumexp
 
 
 class ChainSampler(Protocol):
@@ -86,6 +85,13 @@ class MCMCResult:
     history: list[dict[str, float]] = field(default_factory=list)
 
 
+def logsumexp(x: np.ndarray) -> float:
+    """``log(sum(exp(x)))`` of a 1-D array, stable (scipy's version costs ~100 us a call in
+    array-API dispatch, which dominated learning time)."""
+    top = float(np.max(x))
+    return top + float(np.log(np.sum(np.exp(x - top))))
+
+
 def surrogate(w: np.ndarray, w_ref: np.ndarray, diffs: Sequence[np.ndarray], sigma: float
               ) -> tuple[float, np.ndarray]:
     """Importance-sampling estimate of ``L(w)`` up to a constant, and its gradient.
@@ -97,7 +103,7 @@ def surrogate(w: np.ndarray, w_ref: np.ndarray, diffs: Sequence[np.ndarray], sig
     grad = np.asarray(w, float) / sigma**2
     for x in diffs:
         logits = x @ d
-        lse = float(logsumexp(logits))
+        lse = logsumexp(logits)
         value += lse - np.log(len(x))
         grad = grad + np.exp(logits - lse) @ x
     return value, grad
