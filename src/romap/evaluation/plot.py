@@ -70,4 +70,6 @@ def _confusion(ax: object, summary: MethodSummary, *, show_ylabel: bool) -> None
     ax.set_xlabel("inferred")
     if show_ylabel:
         ax.set_ylabel("truth")
-    ax.set_title(f"{summary.name}\n{100 * summary.pooled_per_repeat[0]:.1f}%", fontsize="medium")
+    which = " (first seed)" if len(summary.pooled_per_repeat) > 1 else ""
+    ax.set_title(f"{summary.name}\n{100 * summary.pooled_per_repeat[0]:.1f}%{which}",
+                 fontsize="medium")
