@@ -144,3 +144,17 @@ def test_fit_mcmc_with_gibbs_chains_and_determinism() -> None:
     assert got - best < 0.15 * (start - best)
     again = fit_mcmc(truths, sampler, np.zeros(K), settings, seed=4)
     np.testing.assert_array_equal(result.weights, again.weights)
+
+
+def test_averaging_returns_the_mean_of_late_iterates() -> None:
+    _, truths = _tables()
+    settings = MCMCSettings(sigma=SIGMA, max_rounds=6, n_samples=300, max_step=0.5, tol=0.0,
+                            average_from=0.5)
+    result = fit_mcmc(truths, ExactSampler(), np.zeros(K), settings, seed=8)
+    assert result.iterates is not None and result.iterates.shape == (7, K)
+    np.testing.assert_allclose(result.weights, result.iterates[4:].mean(axis=0))
+    last = fit_mcmc(truths, ExactSampler(), np.zeros(K),
+                    MCMCSettings(sigma=SIGMA, max_rounds=6, n_samples=300, max_step=0.5,
+                                 tol=0.0), seed=8)
+    np.testing.assert_allclose(last.weights, last.iterates[-1])
+    np.testing.assert_allclose(last.iterates, result.iterates)

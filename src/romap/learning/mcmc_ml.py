@@ -63,6 +63,9 @@ class MCMCSettings:
         min_ess: smallest accepted effective-sample-size fraction of the importance weights.
         max_step: half side of the box trust region of one round (weight units).
         tol: stop when a round's full (not backed-off) step is below ``tol`` in every weight.
+        average_from: return the mean of the iterates after this fraction of the rounds run
+            (Polyak-Ruppert averaging, damps the Monte Carlo noise of the last steps);
+            1.0 returns the last iterate.
     """
 
     sigma: float = 1.0
@@ -73,16 +76,19 @@ class MCMCSettings:
     min_ess: float = 0.5
     max_step: float = 0.5
     tol: float = 0.01
+    average_from: float = 1.0
 
 
 @dataclass
 class MCMCResult:
-    """Fitted weights and a per-round trace (surrogate decrease, step, back-off, ESS)."""
+    """Fitted weights, the iterates (start first) and a per-round trace (surrogate decrease,
+    step, back-off, ESS, gradient norm at the round's start)."""
 
     weights: np.ndarray
     rounds: int
     converged: bool
     history: list[dict[str, float]] = field(default_factory=list)
+    iterates: np.ndarray | None = None
 
 
 def logsumexp(x: np.ndarray) -> float:
@@ -163,6 +169,7 @@ def fit_mcmc(true_features: Sequence[np.ndarray], sampler: ChainSampler, w0: np.
     history: list[dict[str, float]] = []
     converged = False
     rounds = 0
+    iterates = [w.copy()]
     for rounds in range(1, settings.max_rounds + 1):
         burn = settings.first_burn_in if rounds == 1 else settings.burn_in
         diffs = []
@@ -181,7 +188,10 @@ def fit_mcmc(true_features: Sequence[np.ndarray], sampler: ChainSampler, w0: np.
         if on_round is not None:
             on_round(rounds, entry)
         w = new_w
+        iterates.append(w.copy())
         if step < settings.tol and shrink == 1.0:
             converged = True
             break
-    return MCMCResult(w, rounds, converged, history)
+    first = min(int(settings.average_from * rounds) + 1, rounds)
+    final = np.mean(iterates[first:], axis=0) if settings.average_from < 1.0 else w
+    return MCMCResult(np.asarray(final, float), rounds, converged, history, np.asarray(iterates))

@@ -30,9 +30,12 @@ from romap.learning.threads import single_blas_thread
 from romap.segment_map import SegmentMap
 
 METHODS = ("pl", "mcmc")
-#: MCMC learning settings used by ``romap train/evaluate --method mcmc`` (fixed beforehand).
-DEFAULT_MCMC = MCMCSettings(max_rounds=8, first_burn_in=50, burn_in=10, n_samples=50,
-                            min_ess=0.5, max_step=0.5, tol=0.01)
+#: MCMC learning settings used by ``romap train/evaluate --method mcmc`` (fixed beforehand from
+#: the spread of the weights learned on all training maps with 5 seeds: mean std 0.10 for 8
+#: rounds, last iterate; 0.042 for 16 rounds; 0.028 for 16 rounds averaging the second half;
+#: 0.012 for 32 rounds averaged, whose mean is within 0.03 of the 16-round one but twice slower).
+DEFAULT_MCMC = MCMCSettings(max_rounds=16, first_burn_in=50, burn_in=10, n_samples=50,
+                            min_ess=0.5, max_step=0.5, tol=0.01, average_from=0.5)
 
 
 class RomapLearner(Labeler):
