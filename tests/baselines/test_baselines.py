@@ -104,3 +104,14 @@ def test_frames_are_used_when_present() -> None:
     rotated.frames = {}
     rotated = assign_hallway_frames(rotated)
     np.testing.assert_allclose(segment_features(rotated), segment_features(hall), atol=1e-6)
+
+
+def test_missing_sklearn_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys  # noqa: PLC0415
+
+    for name in [m for m in sys.modules if m == "sklearn" or m.startswith("sklearn.")]:
+        monkeypatch.delitem(sys.modules, name)
+    monkeypatch.setitem(sys.modules, "sklearn", None)
+    assert not sklearn_available()
+    with pytest.raises(RomapError, match="pip install 'romap\\[baselines\\]'"):
+        SegmentClassifier().fit([synthetic_hallway(np.random.default_rng(0))])

@@ -68,3 +68,15 @@ def test_evaluate_romap_feature_set_serial_equals_parallel(map_dir: Path, tmp_pa
         assert first[key] == second[key]
     assert first["pooled_accuracy"] > 0.8
     assert docs[0]["settings"]["romap"]["sigma"] > 0
+
+
+def test_sklearn_baselines_skipped_with_a_note(map_dir: Path, monkeypatch: pytest.MonkeyPatch,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    from romap.evaluation import methods  # noqa: PLC0415
+
+    monkeypatch.setattr(methods, "sklearn_available", lambda: False)
+    assert methods.available_baselines() == (["majority"], ["gbt", "logreg"])
+    assert main(["evaluate", str(map_dir), "--features", "--scale", "1", "--quiet"]) == 0
+    captured = capsys.readouterr()
+    assert "baseline 'gbt' skipped, scikit-learn is not installed" in captured.err
+    assert "majority" in captured.out and "gbt" not in captured.out

@@ -133,15 +133,15 @@ def test_fit_mcmc_with_gibbs_chains_and_determinism() -> None:
         return maps[j][0].sample(weights, state, burn_in=burn_in, n_samples=n_samples,
                                  seed=seed)
 
-    settings = MCMCSettings(sigma=SIGMA, max_rounds=8, first_burn_in=10, burn_in=2,
-                            n_samples=60, max_step=0.75, tol=0.0)
+    settings = MCMCSettings(sigma=SIGMA, max_rounds=5, first_burn_in=10, burn_in=2,
+                            n_samples=25, max_step=0.75, tol=0.0)
     result = fit_mcmc(truths, sampler, np.zeros(K), settings, seed=4)
     exact_w = _exact_minimum()
     tables, _ = _tables()
     start = exact_objective(tables, truths, np.zeros(K), SIGMA)[0]
     best = exact_objective(tables, truths, exact_w, SIGMA)[0]
     got = exact_objective(tables, truths, result.weights, SIGMA)[0]
-    assert got - best < 0.15 * (start - best)
+    assert got - best < 0.05 * (start - best)  # seen: 0.008
     again = fit_mcmc(truths, sampler, np.zeros(K), settings, seed=4)
     np.testing.assert_array_equal(result.weights, again.weights)
 
