@@ -80,3 +80,17 @@ def test_sklearn_baselines_skipped_with_a_note(map_dir: Path, monkeypatch: pytes
     captured = capsys.readouterr()
     assert "baseline 'gbt' skipped, scikit-learn is not installed" in captured.err
     assert "majority" in captured.out and "gbt" not in captured.out
+
+
+def test_evaluate_nested_sigma(map_dir: Path, tmp_path: Path,
+                               capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "nested.json"
+    assert main(["evaluate", str(map_dir), "--features", "lengths", "--baselines", "--scale",
+                 "1", "--nested-sigma", "0.5", "3", "--json", str(out), "--quiet"]) == 0
+    assert "nested choice [lengths]" in capsys.readouterr().out
+    doc = json.loads(out.read_text())
+    chosen = doc["feature_sets"]["lengths"]["chosen_per_fold"]
+    assert set(chosen) == {"e0", "e1", "e2"}
+    assert all(c[0] in {"sigma=0.5", "sigma=3"} for c in chosen.values())
+    assert doc["settings"]["nested_sigma"] == [0.5, 3.0]
+    assert main(["evaluate", str(map_dir), "--nested-sigma", "0", "--quiet"]) == 1

@@ -40,6 +40,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="weight learning: pseudo-likelihood or MCMC maximum likelihood")
     parser.add_argument("--baselines", nargs="*", choices=BASELINES, default=list(BASELINES),
                         help="per-segment baselines (give none to skip them)")
+    parser.add_argument("--nested-sigma", nargs="+", type=float, default=None, metavar="SIGMA",
+                        help="choose the prior sigma per fold among these values by nested "
+                        "leave-one-environment-out validation inside the training environments "
+                        "(default: fixed sigma)")
     parser.add_argument("--seeds", type=int, default=1,
                         help="repetitions with different seeds (mean and spread reported)")
     parser.add_argument("--json", default=None, metavar="OUT", help="write the results as JSON")
@@ -64,7 +68,10 @@ def run(args: argparse.Namespace) -> int:
     for name in skipped:
         print(f"romap evaluate: note: baseline {name!r} skipped, scikit-learn is not installed "
               "(pip install 'romap[baselines]')", file=sys.stderr)
-    methods = {f: romap_factory(f, args.method) for f in args.features}
+    if args.nested_sigma and not all(s > 0 for s in args.nested_sigma):
+        msg = f"--nested-sigma values must be positive, got {args.nested_sigma}"
+        raise RomapError(msg)
+    methods = {f: romap_factory(f, args.method, args.nested_sigma) for f in args.features}
     methods.update({b: baseline_factory(b) for b in baselines})
     start = time.perf_counter()
     result = cross_validate(methods, environments, n_repeats=args.seeds, base_seed=args.seed,
@@ -79,10 +86,15 @@ def run(args: argparse.Namespace) -> int:
         print()
     counts = ", ".join(f"{e.name}: {len(e.hallways)} hallways, {e.n_segments} segments"
                        for e in environments)
+    for summary in romap_rows:
+        if summary.chosen:
+            picks = ", ".join(f"{e}: {'/'.join(c)}" for e, c in summary.chosen.items())
+            print(f"nested choice [{summary.name}]: {picks}")
     print(f"environments: {counts}; method {args.method}; {args.seeds} seed(s) from "
           f"{args.seed}; {wall:.1f} s wall clock with {args.jobs} job(s)")
     if args.json:
         settings = {"directory": str(args.directory), "method": args.method,
+                    "nested_sigma": args.nested_sigma,
                     "seeds": args.seeds, "seed": args.seed, "jobs": args.jobs,
                     "scale": args.scale, "wall_seconds": round(wall, 3),
                     "skipped_baselines": skipped, "romap": learner_settings(args.method)}

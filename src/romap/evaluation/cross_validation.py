@@ -95,6 +95,7 @@ class FoldResult:
     predicted: list[np.ndarray]
     fit_seconds: float
     predict_seconds: float
+    chosen: str | None = None
 
     @property
     def seconds(self) -> float:
@@ -139,9 +140,10 @@ def run_fold(method: str, factory: EstimatorFactory, environments: Sequence[Envi
         fitted = time.perf_counter()
         predicted = [_labels_of(estimator.predict(h), len(h), method) for h in held_out.hallways]
         done = time.perf_counter()
+    chosen = getattr(estimator, "chosen_", None)
     return FoldResult(method, repeat, held_out.name, seed,
                       [h.true_labels.copy() for h in held_out.hallways], predicted,
-                      fitted - start, done - fitted)
+                      fitted - start, done - fitted, None if chosen is None else str(chosen))
 
 
 def cross_validate(methods: Mapping[str, EstimatorFactory], environments: Sequence[Environment],

@@ -9,6 +9,7 @@ first column and the "RO-Map without relations" baseline at once.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import partial
 
 from romap.baselines.classifiers import MajorityClassifier, SegmentClassifier, sklearn_available
@@ -21,15 +22,26 @@ BASELINES = ("gbt", "logreg", "majority")
 _SKLEARN_KIND = {"gbt": "gradient_boosting", "logreg": "logistic_regression"}
 
 
-def _romap_estimator(features: str, method: str, seed: int) -> Estimator:
+def _romap_estimator(features: str, method: str, sigma: float | None, seed: int) -> Estimator:
     from romap.learning.training import make_labeler  # noqa: PLC0415 - model import is heavy
 
-    return make_labeler(features, method=method, seed=seed)
+    params = {} if sigma is None else {"sigma": sigma}
+    return make_labeler(features, method=method, seed=seed, **params)
 
 
-def romap_factory(features: str, method: str = "pl") -> EstimatorFactory:
-    """Factory of RO-Map labellers of ``features`` trained by ``method`` (``pl`` or ``mcmc``)."""
-    return partial(_romap_estimator, features, method)
+def romap_factory(features: str, method: str = "pl",
+                  sigmas: Sequence[float] | None = None) -> EstimatorFactory:
+    """Factory of RO-Map labellers of ``features`` trained by ``method`` (``pl`` or ``mcmc``).
+
+    With several ``sigmas`` the prior's sigma is chosen per fold by nested leave-one-environment
+    -out validation inside the training environments (:mod:`romap.evaluation.nested`).
+    """
+    if not sigmas:
+        return partial(_romap_estimator, features, method, None)
+    from romap.evaluation.nested import nested_factory  # noqa: PLC0415
+
+    return nested_factory([(f"sigma={s:g}", partial(_romap_estimator, features, method, s))
+                           for s in sigmas])
 
 
 def learner_settings(method: str) -> dict[str, object]:

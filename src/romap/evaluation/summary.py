@@ -35,6 +35,7 @@ class MethodSummary:
     seconds_per_fold: float
     seconds_per_fold_max: float
     seconds_total: float
+    chosen: dict[str, list[str]] | None = None
 
     def to_json(self) -> dict[str, object]:
         """A JSON-ready dict (NaN written as null)."""
@@ -52,6 +53,7 @@ class MethodSummary:
             "seconds": _num(self.seconds_per_fold),
             "seconds_per_fold_max": _num(self.seconds_per_fold_max),
             "seconds_total": _num(self.seconds_total),
+            **({"chosen_per_fold": self.chosen} if self.chosen else {}),
         }
 
 
@@ -89,6 +91,8 @@ def summarize(result: CVResult, method: str) -> MethodSummary:
         pooled.append(_pooled(folds))
         confusions.append(_confusion(folds))
     seconds = [f.seconds for f in result.of(method)]
+    chosen = {env: [f.chosen for f in result.of(method) if f.fold == env and f.chosen]
+              for env in envs}
     precision, recall = precision_recall(confusions[0])
     ddof = 1 if result.n_repeats > 1 else 0
     return MethodSummary(
@@ -103,4 +107,5 @@ def summarize(result: CVResult, method: str) -> MethodSummary:
         precision=precision, recall=recall,
         seconds_per_fold=float(np.mean(seconds)), seconds_per_fold_max=float(np.max(seconds)),
         seconds_total=float(np.sum(seconds)),
+        chosen={e: c for e, c in chosen.items() if c} or None,
     )
