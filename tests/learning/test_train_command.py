@@ -98,7 +98,8 @@ def test_default_model_is_what_the_command_rebuilds(segments_dir: Path, tmp_path
     shipped, again = default_model(), Labeler.load(tmp_path / "again.json")
     np.testing.assert_allclose(read_training_record(tmp_path / "again.json")["pl_weights"],
                                info["pl_weights"], atol=1e-4)
-    np.testing.assert_allclose(again.weights_, shipped.weights_, atol=0.3)
+    tolerance = 1e-4 if info["method"] == "pl" else 0.3  # a convex optimum, or MC noise
+    np.testing.assert_allclose(again.weights_, shipped.weights_, atol=tolerance)
     seg_map = read_paper_map(segments_dir / "l.map")
     agree = np.mean(again.predict(seg_map).labels == shipped.predict(seg_map).labels)
     assert agree >= 0.97, f"stale default model; rerun: {info['command']}"
