@@ -1,13 +1,14 @@
 """The numba Gibbs kernel for the built-in templates (same samples as the numpy reference).
 
-A step at segment ``k`` on side ``s`` needs one pass over the other segments of side ``s``: the
-alternatives that flip ``k``'s Wall membership move the side's Wall line, so every
-wall-dependent term of that side is re-evaluated under the moved line. Terms under the current
-line come from a per-side cache (linear energy, door count, Σ indentation, Σ indentation²),
-updated on acceptance and rebuilt from scratch with the Wall statistics at the start of every
-sweep, so no rounding drift accumulates. The hot loop calls only scalar functions (no array
-arguments, hence no reference counting). Feature vectors are recomputed from scratch after each
-sweep. Everything is compiled with ``cache=True`` so a second process starts fast.
+A step at segment ``k`` on side ``s`` evaluates ``p(y_k | y_-k)`` for W, D, O. The alternatives
+that flip ``k``'s Wall membership move the side's Wall line, so every wall-dependent term of the
+side is re-evaluated under the moved line: the Walls' alignment terms in O(1) from a quadratic
+form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by one pass
+over the side's current non-Wall segments (kept in per-side lists). Terms under the current
+line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
+acceptance. Statistics, lists and caches are rebuilt from scratch at the start of every sweep
+and the feature vector after it, so no rounding drift accumulates. Compiled with
+``cache=True`` so a second process starts fast.
 """
 
 # numba kernels take flat positional arrays by design.
@@ -31,7 +32,7 @@ from romap.model.templates_wall import (
     WallAlignment,
     WallRelation,
 )
-from romap.model.view import LabelView, angle_thresholds
+from romap.model.view import LabelView
 from romap.model.walls import line_from_moments
 
 _line = njit(cache=True)(line_from_moments)
@@ -39,11 +40,14 @@ _draw = njit(cache=True)(draw_label)
 _PAIR = layout.PAIR_INDEX
 #: Returned as the distance bin of a Door/Other whose side has no Wall object.
 _NO_WALL = -2
+#: Columns of the kernel's side statistics: the Wall-line moments (as in ``WallStats``), then
+#: the 1/L-weighted moments ``Σ mid``, ``Σ ∫pp^T dl / L`` for the alignment quadratic form.
+N_STATS = 12
 
 
 @njit(cache=True)
-def _bin(x, lo, width, nb):
-    j = math.floor((x - lo) / width)
+def _bin(x, lo, inv_width, nb):
+    j = math.floor((x - lo) * inv_width)
     if j < 0:
         return 0
     if j > nb - 1:
@@ -52,122 +56,40 @@ def _bin(x, lo, width, nb):
 
 
 @njit(cache=True)
-def _seg(lab, has, ax, ay, bx, by, dx, dy, nx, ny, c, p):
-    """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
-    distance bin, |sin|, |cos| of the angle to the line); distance bin -1 for Walls,
-    ``_NO_WALL`` without a Wall line.
+def _fold(x):
+    d = x - math.pi * math.floor(x * (1.0 / math.pi))
+    if d > math.pi / 2:
+        return math.pi - d
+    return d
 
-    ``p`` = (align std, align const, ind mean, ind std, ind const, dist lo, dist width,
-    dist bins, unused, unused, unused, then the weights read by :func:`_energy`).
+
+@njit(cache=True)
+def _seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
+    """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
+    distance bin, angle bin); distance bin -1 for Walls, ``_NO_WALL`` without a Wall line.
+
+    ``p`` = (align std, align const, ind mean, 1 / ind std, ind const, dist lo,
+    1 / dist width, dist bins, angle lo, 1 / angle width, angle bins, then the weights read by
+    :func:`_energy`).
     """
     if lab == 0:
         if not has:
-            return 0.0, 0.0, 0.0, -1, 0.0, 0.0
+            return 0.0, 0.0, 0.0, -1, -1
         da = nx * ax + ny * ay - c
         db = nx * bx + ny * by - c
         msd = (da * da + da * db + db * db) / 3.0
-        return -msd / (2.0 * p[0] ** 2) + p[1], 0.0, 0.0, -1, 0.0, 0.0
+        return -msd / (2.0 * p[0] ** 2) + p[1], 0.0, 0.0, -1, -1
     if not has:
-        return 0.0, 0.0, 0.0, _NO_WALL, 0.0, 0.0
+        return 0.0, 0.0, 0.0, _NO_WALL, -1
     da = nx * ax + ny * ay - c
     db = nx * bx + ny * by - c
     dbin = _bin(0.5 * (da + db), p[5], p[6], int(p[7]))
-    dn = abs(dx * nx + dy * ny)
-    dt = abs(dx * ny - dy * nx)
+    abin = _bin(_fold(phi - psi), p[8], p[9], int(p[10]))
     if lab == 1:
         ind = min(abs(da), abs(db))
-        z = (ind - p[2]) / p[3]
-        return 0.0, -0.5 * z * z + p[4], ind, dbin, dn, dt
-    return 0.0, 0.0, 0.0, dbin, dn, dt
-
-
-@njit(cache=True)
-def _abin(dn, dt, ace, ase):
-    """Angle bin: number of inner edges reached (see ``romap.model.view.angle_thresholds``)."""
-    j = 0
-    for q in range(ace.shape[0]):
-        if dn * ace[q] >= dt * ase[q]:
-            j += 1
-    return j
-
-
-@njit(cache=True)
-def _variance(n, s1, s2, std):
-    if n < 0.5:
-        return 0.0
-    return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
-
-
-@njit(cache=True)
-def _side_terms(s, labels, has, nx, ny, c, a, b, dirs, side_ptr, members, p, dlogp, alogp,
-                ace, ase, out):
-    """Add the features of all segments on side ``s`` to the kernel-layout vector ``out``;
-    return the door statistics (n, Σ ind, Σ ind²)."""
-    nd = s1 = s2 = 0.0
-    for t in range(side_ptr[s], side_ptr[s + 1]):
-        i = members[t]
-        li = labels[i]
-        al, il, ind, dbin, dn, dt = _seg(li, has, a[i, 0], a[i, 1], b[i, 0], b[i, 1], dirs[i, 0],
-                                       dirs[i, 1], nx, ny, c, p)
-        if li == 0:
-            out[12] += al
-        elif dbin == _NO_WALL:
-            out[17 + li] += 1.0
-        else:
-            out[12 + 2 * li] += dlogp[li - 1, dbin]
-            out[13 + 2 * li] += alogp[li - 1, _abin(dn, dt, ace, ase)]
-            if li == 1:
-                out[13] += il
-                nd += 1.0
-                s1 += ind
-                s2 += ind * ind
-    return nd, s1, s2
-
-
-@njit(cache=True)
-def _features(labels, len_table, pairs, side, lines, has, a, b, dirs, side_ptr, members, p,
-              dlogp, alogp, ace, ase, sv, use_walls, out):
-    """The kernel-layout feature vector of a labelling (Wall statistics already synced)."""
-    out[:] = 0.0
-    for i in range(labels.shape[0]):
-        out[labels[i]] += 1.0
-        out[3 + labels[i]] += len_table[i, labels[i]]
-        if side[i] < 0 and labels[i] > 0:
-            out[17 + labels[i]] += 1.0
-    for q in range(pairs.shape[0]):
-        out[6 + _PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
-    if use_walls:
-        n0, a0, b0 = _side_terms(0, labels, has[0], lines[0, 0], lines[0, 1], lines[0, 2], a, b,
-                                 dirs, side_ptr, members, p, dlogp, alogp, ace, ase, out)
-        n1, a1, b1 = _side_terms(1, labels, has[1], lines[1, 0], lines[1, 1], lines[1, 2], a, b,
-                                 dirs, side_ptr, members, p, dlogp, alogp, ace, ase, out)
-        out[20] = _variance(n0 + n1, a0 + a1, b0 + b1, sv)
-
-
-@njit(cache=True)
-def _sync(labels, moments, outward, side_ptr, members, geo, p, ew, ace, ase, stats, lines,
-          has, cache):
-    """Rebuild Wall statistics, lines and the per-side energy caches from the labels.
-
-    ``ew`` = weighted tables (distance D, angle D, distance O, angle O) stacked (4, bins) and
-    ``cache[s]`` = (linear energy, doors, Σ ind, Σ ind²). Weights ``wv`` sit in ``p[11:]``.
-    """
-    for s in range(2):
-        stats[s, :] = 0.0
-        for t in range(side_ptr[s], side_ptr[s + 1]):
-            i = members[t]
-            if labels[i] == 0:
-                stats[s, 0] += 1.0
-                for q in range(6):
-                    stats[s, 1 + q] += moments[i, q]
-        has[s] = stats[s, 0] > 0.5
-        if has[s]:
-            nx, ny, c = _line(stats[s, 1], stats[s, 2], stats[s, 3], stats[s, 4], stats[s, 5],
-                              stats[s, 6], outward[s, 0], outward[s, 1])
-            lines[s, 0], lines[s, 1], lines[s, 2] = nx, ny, c
-        e, nd, s1, s2 = _energy_pass(s, -1, labels, has[s], lines[s, 0], lines[s, 1],
-                                     lines[s, 2], geo, side_ptr, members, p, ew, ace, ase)
-        cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
+        z = (ind - p[2]) * p[3]
+        return 0.0, -0.5 * z * z + p[4], ind, dbin, abin
+    return 0.0, 0.0, 0.0, dbin, abin
 
 
 @njit(cache=True)
@@ -184,48 +106,143 @@ def _energy(li, al, il, dbin, look, p):
 
 
 @njit(cache=True)
-def _energy_pass(s, skip, labels, has, nx, ny, c, geo, side_ptr, members, p, ew, ace, ase):
-    """Linear wall-dependent energy and door statistics of side ``s`` (segment ``skip``
-    excluded) under the line ``n·p = c``. ``geo`` rows are the side members' geometry."""
-    ea = nd = s1 = s2 = 0.0
-    for t in range(side_ptr[s], side_ptr[s + 1]):
-        i = members[t]
-        if i == skip:
-            continue
-        li = labels[i]
-        al, il, ind, dbin, dn, dt = _seg(li, has, geo[t, 0], geo[t, 1], geo[t, 2], geo[t, 3],
-                                         geo[t, 4], geo[t, 5], nx, ny, c, p)
-        look = ew[2 * li - 2, dbin] + ew[2 * li - 1, _abin(dn, dt, ace, ase)] \
-            if dbin >= 0 else 0.0
-        ea += _energy(li, al, il, dbin, look, p)
-        if li == 1 and dbin >= 0:
-            nd += 1.0
-            s1 += ind
-            s2 += ind * ind
-    return ea, nd, s1, s2
+def _variance(n, s1, s2, std):
+    if n < 0.5:
+        return 0.0
+    return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
 
 
 @njit(cache=True)
-def run_sweeps(labels, uniforms, w, len_table, a, b, dirs, side, outward, moments, pairs,
-               nbr_ptr, nbr_idx, side_ptr, members, geo, p, dlogp, alogp, ew, ace, ase, sv,
-               use_walls, trace, feats):
+def _line_psi(st, ox, oy, out):
+    """Line of a statistics row into ``out = [nx, ny, c, psi]`` (psi: direction angle)."""
+    nx, ny, c = _line(st[1], st[2], st[3], st[4], st[5], st[6], ox, oy)
+    out[0], out[1], out[2], out[3] = nx, ny, c, math.atan2(nx, -ny)
+
+
+@njit(cache=True)
+def _side_terms(s, labels, has, line, a, b, phi, side_ptr, members, p, dlogp, alogp, out):
+    """Add the features of side ``s`` to the kernel-layout vector ``out``; return door stats."""
+    nd = s1 = s2 = 0.0
+    for t in range(side_ptr[s], side_ptr[s + 1]):
+        i = members[t]
+        li = labels[i]
+        al, il, ind, dbin, abin = _seg(li, has, a[i, 0], a[i, 1], b[i, 0], b[i, 1], phi[i],
+                                       line[0], line[1], line[2], line[3], p)
+        if li == 0:
+            out[12] += al
+        elif dbin == _NO_WALL:
+            out[17 + li] += 1.0
+        else:
+            out[12 + 2 * li] += dlogp[li - 1, dbin]
+            out[13 + 2 * li] += alogp[li - 1, abin]
+            if li == 1:
+                out[13] += il
+                nd += 1.0
+                s1 += ind
+                s2 += ind * ind
+    return nd, s1, s2
+
+
+@njit(cache=True)
+def _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,
+              dlogp, alogp, sv, use_walls, out):
+    """The kernel-layout feature vector of a labelling (Wall lines already synced)."""
+    out[:] = 0.0
+    for i in range(labels.shape[0]):
+        out[labels[i]] += 1.0
+        out[3 + labels[i]] += len_table[i, labels[i]]
+        if side[i] < 0 and labels[i] > 0:
+            out[17 + labels[i]] += 1.0
+    for q in range(pairs.shape[0]):
+        out[6 + _PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
+    if use_walls:
+        n0, a0, b0 = _side_terms(0, labels, has[0], lines[0], a, b, phi, side_ptr, members, p,
+                                 dlogp, alogp, out)
+        n1, a1, b1 = _side_terms(1, labels, has[1], lines[1], a, b, phi, side_ptr, members, p,
+                                 dlogp, alogp, out)
+        out[20] = _variance(n0 + n1, a0 + a1, b0 + b1, sv)
+
+
+@njit(cache=True)
+def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines, has,
+          cache, lists, counts, pos):
+    """Rebuild statistics, lines, non-Wall lists and energy caches from the labels.
+
+    ``cache[s]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²), computed
+    segment by segment (the step uses the O(1) quadratic form only for moved lines).
+    """
+    for s in range(2):
+        stats[s, :] = 0.0
+        counts[s] = 0
+        for t in range(side_ptr[s], side_ptr[s + 1]):
+            i = members[t]
+            if labels[i] == 0:
+                stats[s, 0] += 1.0
+                for q in range(11):
+                    stats[s, 1 + q] += moments[i, q]
+                pos[i] = -1
+            else:
+                lists[s, counts[s]] = i
+                pos[i] = counts[s]
+                counts[s] += 1
+        has[s] = stats[s, 0] > 0.5
+        if has[s]:
+            _line_psi(stats[s], outward[s, 0], outward[s, 1], lines[s])
+        e = nd = s1 = s2 = 0.0
+        for t in range(side_ptr[s], side_ptr[s + 1]):
+            i = members[t]
+            li = labels[i]
+            al, il, ind, dbin, abin = _seg(li, has[s], a[i, 0], a[i, 1], b[i, 0], b[i, 1],
+                                           phi[i], lines[s, 0], lines[s, 1], lines[s, 2],
+                                           lines[s, 3], p)
+            look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
+            e += _energy(li, al, il, dbin, look, p)
+            if li == 1 and dbin >= 0:
+                nd += 1.0
+                s1 += ind
+                s2 += ind * ind
+        cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
+
+
+@njit(cache=True)
+def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
+    """Alignment energy of ``cnt`` Wall segments with 1/L-weighted moment sums under a line:
+    ``Σ msd = n^T Q n - 2 c n·q + c² cnt``."""
+    if cnt < 0.5:
+        return 0.0
+    msd = nx * nx * qxx + 2.0 * nx * ny * qxy + ny * ny * qyy - 2.0 * c * (nx * qx + ny * qy)
+    msd += c * c * cnt
+    return p[11] * (-msd / (2.0 * p[0] ** 2) + cnt * p[1])
+
+
+@njit(cache=True)
+def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments, pairs,
+               nbr_ptr, nbr_idx, side_ptr, members, p, dlogp, alogp, ew, sv, use_walls,
+               trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
-    ``w`` kernel-layout weights, ``p`` scalar parameters (see :func:`_seg`, then the weights
-    of alignment, indentation, no-wall D, no-wall O), ``sv`` the variance template's std.
+    ``w`` kernel-layout weights; ``p`` scalar parameters (see :func:`_seg`); ``moments`` (n, 11)
+    per-segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy, x̄, ȳ, ∫xx/L, ∫xy/L, ∫yy/L]`` (a side's statistics
+    row is the count followed by their sums); ``ew`` weighted histogram tables (distance D, angle D, distance O, angle O).
     """
     n = labels.shape[0]
-    stats = np.zeros((2, 7))
-    lines = np.zeros((2, 3))
+    stats = np.zeros((2, N_STATS))
+    excl = np.zeros(N_STATS)
+    alt = np.zeros(N_STATS)
+    lines = np.zeros((2, 4))
+    aline = np.zeros(4)
     has = np.zeros(2, dtype=np.bool_)
     cache = np.zeros((2, 4))
     new_cache = np.zeros((3, 4))
+    lists = np.zeros((2, max(n, 1)), dtype=np.int64)
+    counts = np.zeros(2, dtype=np.int64)
+    pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
     wv = w[20]
     for sweep in range(uniforms.shape[0]):
         if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, geo, p, ew, ace, ase, stats,
-                  lines, has, cache)
+            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
+                  has, cache, lists, counts, pos)
         for k in range(n):
             cur = labels[k]
             for lab in range(3):
@@ -236,29 +253,45 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, dirs, side, outward, moment
                     e[lab] += w[6 + _PAIR[lab, yj]]
             s = side[k]
             alt_has = False
-            anx = any_ = ac = 0.0
             if use_walls and s < 0:
                 e[1] += p[13]
                 e[2] += p[14]
             elif use_walls:
                 sign = -1.0 if cur == 0 else 1.0
-                cnt = stats[s, 0] + sign
-                alt_has = cnt > 0.5
+                alt[0] = stats[s, 0] + sign
+                for q in range(11):
+                    alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
+                alt_has = alt[0] > 0.5
                 if alt_has:
-                    anx, any_, ac = _line(
-                        stats[s, 1] + sign * moments[k, 0], stats[s, 2] + sign * moments[k, 1],
-                        stats[s, 3] + sign * moments[k, 2], stats[s, 4] + sign * moments[k, 3],
-                        stats[s, 5] + sign * moments[k, 4], stats[s, 6] + sign * moments[k, 5],
-                        outward[s, 0], outward[s, 1])
-                # the other segments of the side under the moved line
-                ea, nd, s1, s2 = _energy_pass(s, k, labels, alt_has, anx, any_, ac, geo,
-                                              side_ptr, members, p, ew, ace, ase)
-                # the other segments under the current line: cache minus k's own terms
-                al, il, ind, dbin, dn, dt = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
-                                               dirs[k, 0], dirs[k, 1], lines[s, 0],
-                                               lines[s, 1], lines[s, 2], p)
-                look = (ew[2 * cur - 2, dbin] + ew[2 * cur - 1, _abin(dn, dt, ace, ase)]
-                        if dbin >= 0 else 0.0)
+                    _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                # Walls other than k under the moved line: O(1) quadratic form
+                for q in range(N_STATS):
+                    excl[q] = alt[q] if cur == 0 else stats[s, q]
+                ea = 0.0
+                if alt_has:
+                    ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
+                                       aline[0], aline[1], aline[2], p)
+                # Doors and Others other than k under the moved line: one pass
+                nd = s1 = s2 = 0.0
+                for t in range(counts[s]):
+                    i = lists[s, t]
+                    if i == k:
+                        continue
+                    li = labels[i]
+                    al, il, ind, dbin, abin = _seg(li, alt_has, a[i, 0], a[i, 1], b[i, 0],
+                                                   b[i, 1], phi[i], aline[0], aline[1],
+                                                   aline[2], aline[3], p)
+                    look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
+                    ea += _energy(li, al, il, dbin, look, p)
+                    if li == 1 and dbin >= 0:
+                        nd += 1.0
+                        s1 += ind
+                        s2 += ind * ind
+                # the other segments under the current line: the cache minus k's own terms
+                al, il, ind, dbin, abin = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
+                                               phi[k], lines[s, 0], lines[s, 1], lines[s, 2],
+                                               lines[s, 3], p)
+                look = ew[2 * cur - 2, dbin] + ew[2 * cur - 1, abin] if dbin >= 0 else 0.0
                 door = 1.0 if cur == 1 and dbin >= 0 else 0.0
                 ec = cache[s, 0] - _energy(cur, al, il, dbin, look, p)
                 nc = cache[s, 1] - door
@@ -266,29 +299,26 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, dirs, side, outward, moment
                 c2 = cache[s, 3] - door * ind * ind
                 o = 1 - s
                 for lab in range(3):
-                    same = (lab == 0) == (cur == 0)
                     if lab == cur:
                         for q in range(4):
                             new_cache[lab, q] = cache[s, q]
-                        e[lab] += cache[s, 0] + wv * _variance(
-                            cache[s, 1] + cache[o, 1], cache[s, 2] + cache[o, 2],
-                            cache[s, 3] + cache[o, 3], sv)
-                        continue
-                    if same:
-                        hh, lx, ly, lc = has[s], lines[s, 0], lines[s, 1], lines[s, 2]
-                        base_e, base_n, base_1, base_2 = ec, nc, c1, c2
                     else:
-                        hh, lx, ly, lc = alt_has, anx, any_, ac
-                        base_e, base_n, base_1, base_2 = ea, nd, s1, s2
-                    al, il, ind, dbin, dn, dt = _seg(lab, hh, a[k, 0], a[k, 1], b[k, 0], b[k, 1],
-                                                   dirs[k, 0], dirs[k, 1], lx, ly, lc, p)
-                    look = (ew[2 * lab - 2, dbin] + ew[2 * lab - 1, _abin(dn, dt, ace, ase)]
-                            if dbin >= 0 else 0.0)
-                    door = 1.0 if lab == 1 and dbin >= 0 else 0.0
-                    new_cache[lab, 0] = base_e + _energy(lab, al, il, dbin, look, p)
-                    new_cache[lab, 1] = base_n + door
-                    new_cache[lab, 2] = base_1 + door * ind
-                    new_cache[lab, 3] = base_2 + door * ind * ind
+                        if (lab == 0) == (cur == 0):
+                            hh, line = has[s], lines[s]
+                            be, bn, b1, b2 = ec, nc, c1, c2
+                        else:
+                            hh, line = alt_has, aline
+                            be, bn, b1, b2 = ea, nd, s1, s2
+                        al, il, ind, dbin, abin = _seg(lab, hh, a[k, 0], a[k, 1], b[k, 0],
+                                                       b[k, 1], phi[k], line[0], line[1],
+                                                       line[2], line[3], p)
+                        look = (ew[2 * lab - 2, dbin] + ew[2 * lab - 1, abin]
+                                if dbin >= 0 else 0.0)
+                        door = 1.0 if lab == 1 and dbin >= 0 else 0.0
+                        new_cache[lab, 0] = be + _energy(lab, al, il, dbin, look, p)
+                        new_cache[lab, 1] = bn + door
+                        new_cache[lab, 2] = b1 + door * ind
+                        new_cache[lab, 3] = b2 + door * ind * ind
                     e[lab] += new_cache[lab, 0] + wv * _variance(
                         new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
                         new_cache[lab, 3] + cache[o, 3], sv)
@@ -297,21 +327,30 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, dirs, side, outward, moment
                 labels[k] = new
                 if use_walls and s >= 0:
                     if (new == 0) != (cur == 0):
-                        sign = -1.0 if cur == 0 else 1.0
-                        stats[s, 0] += sign
-                        for q in range(6):
-                            stats[s, 1 + q] += sign * moments[k, q]
+                        for q in range(N_STATS):
+                            stats[s, q] = alt[q]
                         has[s] = alt_has
-                        lines[s, 0], lines[s, 1], lines[s, 2] = anx, any_, ac
+                        for q in range(4):
+                            lines[s, q] = aline[q]
+                        if new == 0:  # k leaves the non-Wall list (swap with the last)
+                            last = lists[s, counts[s] - 1]
+                            lists[s, pos[k]] = last
+                            pos[last] = pos[k]
+                            pos[k] = -1
+                            counts[s] -= 1
+                        else:
+                            lists[s, counts[s]] = k
+                            pos[k] = counts[s]
+                            counts[s] += 1
                     for q in range(4):
                         cache[s, q] = new_cache[new, q]
         if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, geo, p, ew, ace, ase, stats,
-                  lines, has, cache)
+            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
+                  has, cache, lists, counts, pos)
         for i in range(n):
             trace[sweep, i] = labels[i]
-        _features(labels, len_table, pairs, side, lines, has, a, b, dirs, side_ptr, members,
-                  p, dlogp, alogp, ace, ase, sv, use_walls, feats[sweep])
+        _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,
+                  dlogp, alogp, sv, use_walls, feats[sweep])
 
 
 class KernelSweeper:
@@ -349,11 +388,11 @@ class KernelSweeper:
                 alo, awidth = t.angle[0].lo, t.angle[0].width
                 self.dlogp = np.stack([h.logp for h in t.distance])
                 self.alogp = np.stack([h.logp for h in t.angle])
-        self.ace, self.ase = angle_thresholds(alo, awidth, self.alogp.shape[1])
         const = -0.5 * math.log(2 * math.pi)
         self.p = (float(align_std), -math.log(align_std) + const, float(ind_mean),
-                  float(ind_std), -math.log(ind_std) + const, float(dlo), float(dwidth),
-                  float(self.dlogp.shape[1]), float(alo), float(awidth),
+                  1.0 / float(ind_std), -math.log(ind_std) + const, float(dlo),
+                  1.0 / float(dwidth), float(self.dlogp.shape[1]), float(alo),
+                  1.0 / float(awidth),
                   float(self.alogp.shape[1]), float(w[12]), float(w[13]), float(w[18]),
                   float(w[19]))
         width = max(self.dlogp.shape[1], self.alogp.shape[1])
@@ -362,9 +401,10 @@ class KernelSweeper:
             ew[2 * j, : self.dlogp.shape[1]] = w[14 + 2 * j] * self.dlogp[j]
             ew[2 * j + 1, : self.alogp.shape[1]] = w[15 + 2 * j] * self.alogp[j]
         self.ew = ew
-        m = inst.side_members
-        self.geo = np.ascontiguousarray(np.concatenate([inst.a[m], inst.b[m], inst.dirs[m]],
-                                                       axis=1))
+        m = inst.moments
+        length = np.maximum(m[:, :1], 1e-300)
+        self.moments = np.ascontiguousarray(np.concatenate(
+            [m, m[:, 1:3] / length, m[:, 3:6] / length], axis=1))
 
     def __call__(self, labels: np.ndarray, uniforms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         inst = self.inst
@@ -373,9 +413,8 @@ class KernelSweeper:
         feats = np.zeros((n_sweeps, layout.N_KERNEL))
         lab = np.ascontiguousarray(labels, dtype=np.int64)
         run_sweeps(lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
-                   inst.a, inst.b, inst.dirs, inst.side, inst.outward, inst.moments,
-                   inst.pairs, inst.nbr_ptr, inst.nbr_idx, inst.side_ptr, inst.side_members,
-                   self.geo, self.p, self.dlogp, self.alogp, self.ew, self.ace, self.ase, self.sv,
-                   self.use_walls, trace, feats)
+                   inst.a, inst.b, inst.phi, inst.side, inst.outward, self.moments, inst.pairs,
+                   inst.nbr_ptr, inst.nbr_idx, inst.side_ptr, inst.side_members, self.p,
+                   self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, trace, feats)
         labels[:] = lab
         return trace, feats[:, self.index]

@@ -36,7 +36,10 @@ class HallwayInstance:
         a, b: (n, 2) endpoints, metres, shifted by ``offset``.
         offset: (2,) shift subtracted from the map coordinates.
         lengths, log_lengths: (n,) segment lengths (m) and their natural logs.
-        dirs: (n, 2) unit directions.
+        dirs: (n, 2) unit directions; phi: (n,) their angles ``atan2(dy, dx)``.
+        rotation: (2, 2) rows = hallway axis and normal: instance coordinates are
+            ``rotation @ (p - offset)``, so sides are ``v > 0`` / ``v < 0`` and walls are
+            nearly horizontal (well-conditioned line statistics).
         side: (n,) int64 side index, 0 = LEFT, 1 = RIGHT, -1 = no side.
         outward: (2, 2) unit normal pointing away from the hallway centre for each side.
         moments: (n, 6) per-segment integrals along the segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy]``.
@@ -53,6 +56,8 @@ class HallwayInstance:
     lengths: np.ndarray
     log_lengths: np.ndarray
     dirs: np.ndarray
+    phi: np.ndarray
+    rotation: np.ndarray
     side: np.ndarray
     outward: np.ndarray
     moments: np.ndarray
@@ -127,19 +132,20 @@ def build_instance(seg_map: SegmentMap, index: np.ndarray, hallway: int) -> Hall
     starts, ends = seg_map.starts[index], seg_map.ends[index]
     n = len(index)
     offset = (0.5 * (starts + ends)).mean(axis=0) if n else np.zeros(2)
-    a, b = starts - offset, ends - offset
-    vec = b - a
-    lengths = np.hypot(vec[:, 0], vec[:, 1])
-    dirs = vec / np.maximum(lengths, 1e-300)[:, None]
     side = np.full(n, NO_SIDE_INDEX, dtype=np.int64)
-    outward = np.array([[0.0, 1.0], [0.0, -1.0]])
+    rotation = np.eye(2)
     if hallway != NO_HALLWAY and n:
         raw = seg_map.sides[index]
         side[raw == LEFT] = 0
         side[raw == RIGHT] = 1
         frame = seg_map.frames.get(hallway) or estimate_frame(starts, ends)
-        normal = np.asarray(frame.normal, dtype=float)
-        outward = np.stack([normal, -normal])
+        rotation = np.array([frame.axis, frame.normal], dtype=float)
+    # left of the axis is +v: outward is +v on the left side and -v on the right side
+    outward = np.array([[0.0, 1.0], [0.0, -1.0]])
+    a, b = (starts - offset) @ rotation.T, (ends - offset) @ rotation.T
+    vec = b - a
+    lengths = np.hypot(vec[:, 0], vec[:, 1])
+    dirs = vec / np.maximum(lengths, 1e-300)[:, None]
     pairs = neighbour_pairs(a, b)
     nbr_ptr, nbr_idx = _csr(n, pairs)
     order = np.argsort(side, kind="stable")
@@ -150,7 +156,8 @@ def build_instance(seg_map: SegmentMap, index: np.ndarray, hallway: int) -> Hall
     )
     return HallwayInstance(
         hallway=int(hallway), index=index, a=a, b=b, offset=offset, lengths=lengths,
-        log_lengths=np.log(np.maximum(lengths, 1e-300)), dirs=dirs, side=side,
+        log_lengths=np.log(np.maximum(lengths, 1e-300)), dirs=dirs,
+        phi=np.arctan2(dirs[:, 1], dirs[:, 0]), rotation=rotation, side=side,
         outward=outward, moments=segment_moments(a, b), pairs=pairs, nbr_ptr=nbr_ptr,
         nbr_idx=nbr_idx, side_ptr=side_ptr, side_members=order.astype(np.int64),
     )

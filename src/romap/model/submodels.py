@@ -69,8 +69,9 @@ class Histogram:
         return cls(float(lo), float(width), np.log(smooth / smooth.sum()))
 
     def bin_index(self, x: np.ndarray) -> np.ndarray:
-        """Bin of each value (clamped)."""
-        idx = np.floor((np.asarray(x, float) - self.lo) / self.width)
+        """Bin of each value (clamped): ``floor((x - lo) * (1 / width))`` (a multiplication,
+        as in the numba kernel, so both give the same bins)."""
+        idx = np.floor((np.asarray(x, float) - self.lo) * (1.0 / self.width))
         return np.clip(idx, 0, len(self.logp) - 1).astype(np.int64)
 
     def logpdf(self, x: np.ndarray) -> np.ndarray:

@@ -17,7 +17,7 @@ from romap.labels import Label
 from romap.model import layout
 from romap.model.submodels import Gaussian, Histogram
 from romap.model.template import Template, register_template
-from romap.model.view import LabelView, angle_bins, angle_thresholds
+from romap.model.view import LabelView
 
 WALL, DOOR, OTHER = int(Label.WALL), int(Label.DOOR), int(Label.OTHER)
 #: Floors of fitted standard deviations (metres).
@@ -148,8 +148,7 @@ class WallRelation(SideTemplate):
     Log-likelihoods under smoothed histograms estimated per label (the paper applies them to
     Others; fitting them for Doors too makes them label-specific, hence discriminative):
     signed midpoint distance (m, outward positive) on ``DISTANCE_RANGE`` and the angle between
-    segment and Wall line (rad) on ``ANGLE_RANGE`` (binned without atan2, see
-    :func:`~romap.model.view.angle_thresholds`; all labels share the bin edges).
+    segment and Wall line (rad) on ``ANGLE_RANGE`` (all labels share the bin edges).
     """
 
     name = "wall_relation"
@@ -179,20 +178,14 @@ class WallRelation(SideTemplate):
             self.angle.append(Histogram.fit(ang, lo=alo, hi=ahi, bins=an))
         self.fitted = True
 
-    def thresholds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Angle bin edges as cos/sin pairs (see :func:`~romap.model.view.angle_thresholds`)."""
-        h = self.angle[0]
-        return angle_thresholds(h.lo, h.width, len(h.logp))
-
     def terms(self, view: LabelView, idx: np.ndarray) -> np.ndarray:
         g = view.geometry(idx)
-        normal_part, along_part, _ = view.angle_parts(idx)
-        abin = angle_bins(normal_part, along_part, *self.thresholds())
+        ang = view.angles(idx)
         out = np.zeros((len(idx), 2 * len(self.labels)))
         for j, lab in enumerate(self.labels):
             mask = g.has & (view.labels[idx] == lab)
             out[:, 2 * j] = np.where(mask, self.distance[j].logpdf(g.mid), 0.0)
-            out[:, 2 * j + 1] = np.where(mask, self.angle[j].logp[abin], 0.0)
+            out[:, 2 * j + 1] = np.where(mask, self.angle[j].logpdf(ang), 0.0)
         return out
 
     def get_params(self) -> dict:

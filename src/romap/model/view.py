@@ -91,36 +91,21 @@ class LabelView:
         db = np.where(has, b[:, 0] * line[:, 0] + b[:, 1] * line[:, 1] - line[:, 2], 0.0)
         return SideGeometry(idx, has, da, db)
 
-    def angle_parts(self, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``|sin|`` and ``|cos|`` of the angle between each segment and its side's Wall line
-        (as ``|d·n|``, ``|d×n|`` of unit vectors) and the "has a Wall line" mask."""
+    def angles(self, idx: np.ndarray) -> np.ndarray:
+        """Angle (rad, [0, pi/2]) between each segment and its side's Wall line (0 if none)."""
         idx = np.asarray(idx, dtype=np.int64)
         side = self.inst.side[idx]
         has = (side >= 0) & self.has_wall[np.maximum(side, 0)]
         line = self.lines[np.maximum(side, 0)]
-        d = self.inst.dirs[idx]
-        normal_part = np.abs(d[:, 0] * line[:, 0] + d[:, 1] * line[:, 1])
-        along_part = np.abs(d[:, 0] * line[:, 1] - d[:, 1] * line[:, 0])
-        return normal_part, along_part, has
-
-    def angles(self, idx: np.ndarray) -> np.ndarray:
-        """Angle (rad, [0, pi/2]) between each segment and its side's Wall line (0 if none)."""
-        normal_part, along_part, has = self.angle_parts(idx)
-        return np.where(has, np.arctan2(normal_part, along_part), 0.0)
+        psi = np.arctan2(line[:, 0], -line[:, 1])
+        return np.where(has, fold_angle(self.inst.phi[idx] - psi), 0.0)
 
 
-def angle_thresholds(lo: float, width: float, bins: int) -> tuple[np.ndarray, np.ndarray]:
-    """cos and sin of the inner bin edges ``lo + j·width``, j = 1 .. bins-1.
+def fold_angle(x: np.ndarray) -> np.ndarray:
+    """Angle between two undirected lines from the difference of their directions: [0, pi/2].
 
-    The angle bin of a segment is the number of edges it reaches, ``Σ_j [|sin|·cos_j >=
-    |cos|·sin_j]``: equal to ``floor((θ - lo) / width)`` clamped to the bins, without atan2.
+    ``d = x mod pi``, then ``min(d, pi - d)``; written with the same operations as the kernel's
+    scalar version so both give identical bits.
     """
-    edges = lo + width * np.arange(1, bins)
-    return np.cos(edges), np.sin(edges)
-
-
-def angle_bins(normal_part: np.ndarray, along_part: np.ndarray, cos_e: np.ndarray,
-               sin_e: np.ndarray) -> np.ndarray:
-    """Vectorised angle bins (see :func:`angle_thresholds`)."""
-    reached = normal_part[:, None] * cos_e[None, :] >= along_part[:, None] * sin_e[None, :]
-    return reached.sum(axis=1).astype(np.int64)
+    d = x - np.pi * np.floor(x * (1.0 / np.pi))
+    return np.where(d > np.pi / 2, np.pi - d, d)
