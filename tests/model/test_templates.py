@@ -116,8 +116,9 @@ def test_incremental_features_equal_full_recomputation(seed: int) -> None:
     """Random label changes applied with O(1) Wall updates vs recomputation from scratch.
 
     Wall statistics and lines agree to 1e-9 absolute; features and energies to 1e-9 absolute
-    or 1e-12 relative (random labellings make Wall lines through Others, whose log-likelihood
-    terms reach ~1e4, so a 1e-14 change of the line moves them by ~1e-10).
+    or 1e-10 relative: random labellings put Doors metres from their Wall line, where the
+    indentation log-likelihood changes by ~2e3 per metre per door, so the ~1e-13 rounding
+    difference between updated and recomputed lines moves the sums by up to ~1e-9.
     """
     rng = np.random.default_rng(seed)
     model = fitted_model("all", seed=seed % 3)
@@ -135,9 +136,9 @@ def test_incremental_features_equal_full_recomputation(seed: int) -> None:
         np.testing.assert_allclose(view.lines, full.lines, rtol=0, atol=1e-9)
         want = model.features(full)
         # the running vector sums terms of size up to ~1e6 (misaligned random walls): relative
-        np.testing.assert_allclose(feats, want, rtol=1e-12, atol=1e-9)
-        np.testing.assert_allclose(cond[new], want, rtol=1e-12, atol=1e-9)
-        assert model.energy(view) == pytest.approx(float(model.weights @ want), rel=1e-12,
+        np.testing.assert_allclose(feats, want, rtol=1e-10, atol=1e-9)
+        np.testing.assert_allclose(cond[new], want, rtol=1e-10, atol=1e-9)
+        assert model.energy(view) == pytest.approx(float(model.weights @ want), rel=1e-10,
                                                    abs=1e-9)
 
 

@@ -223,7 +223,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
 
     ``w`` kernel-layout weights; ``p`` scalar parameters (see :func:`_seg`); ``moments`` (n, 11)
     per-segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy, x̄, ȳ, ∫xx/L, ∫xy/L, ∫yy/L]`` (a side's statistics
-    row is the count followed by their sums); ``ew`` weighted histogram tables (distance D, angle D, distance O, angle O).
+    row is the count followed by their sums); ``ew`` weighted histogram tables (distance D,
+    angle D, distance O, angle O).
     """
     n = labels.shape[0]
     stats = np.zeros((2, N_STATS))
