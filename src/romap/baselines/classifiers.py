@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
@@ -65,7 +66,7 @@ class SegmentClassifier:
         self.kind = kind
         self.seed = seed
 
-    def _make(self) -> object:
+    def _make(self) -> Any:  # a scikit-learn classifier (optional dependency)
         if self.kind not in KINDS:
             msg = f"unknown baseline {self.kind!r}, expected one of {', '.join(KINDS)}"
             raise RomapError(msg)

@@ -27,7 +27,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from romap.hallways.frames import estimate_frame
-from romap.segment_map import SegmentMap
+from romap.segment_map import HallwayFrame, SegmentMap
 
 FEATURE_NAMES = ("log_length", "axis_angle", "offset_ratio", "side_offset", "local_offset",
                  "depth", "nearest_endpoint", "n_neighbours")
@@ -56,7 +56,7 @@ def segment_features(seg_map: SegmentMap) -> np.ndarray:
     return out
 
 
-def _hallway_features(starts: np.ndarray, ends: np.ndarray, frame: object) -> np.ndarray:
+def _hallway_features(starts: np.ndarray, ends: np.ndarray, frame: HallwayFrame) -> np.ndarray:
     uv0, uv1 = frame.to_frame(starts), frame.to_frame(ends)
     lengths = np.maximum(np.hypot(*(ends - starts).T), _MIN_LENGTH)
     along, across = np.abs(uv1[:, 0] - uv0[:, 0]), np.abs(uv1[:, 1] - uv0[:, 1])

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import partial
+from typing import cast
 
 from romap.evaluation.cross_validation import (
     Environment,
@@ -70,4 +71,4 @@ def _nested(candidates: tuple[tuple[str, EstimatorFactory], ...], seed: int) -> 
 
 def nested_factory(candidates: Sequence[tuple[str, EstimatorFactory]]) -> EstimatorFactory:
     """A picklable factory of :class:`NestedSelection` over ``candidates``."""
-    return partial(_nested, tuple(candidates))
+    return cast(EstimatorFactory, partial(_nested, tuple(candidates)))

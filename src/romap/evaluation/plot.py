@@ -5,12 +5,16 @@ from __future__ import annotations
 import io
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from romap.errors import InputError
 from romap.evaluation.summary import MethodSummary
 from romap.io.atomic import atomic_write_bytes
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 
 def plot_evaluation(summaries: Sequence[MethodSummary], path: str | Path,
@@ -37,7 +41,7 @@ def plot_evaluation(summaries: Sequence[MethodSummary], path: str | Path,
     atomic_write_bytes(path, buffer.getvalue())
 
 
-def _bars(ax: object, summaries: Sequence[MethodSummary]) -> None:
+def _bars(ax: Axes, summaries: Sequence[MethodSummary]) -> None:
     envs = [*summaries[0].environments, "pooled"]
     x = np.arange(len(envs))
     width = 0.8 / len(summaries)
@@ -56,7 +60,7 @@ def _bars(ax: object, summaries: Sequence[MethodSummary]) -> None:
     ax.set_title("accuracy per test environment (mean over hallways) and pooled")
 
 
-def _confusion(ax: object, summary: MethodSummary, *, show_ylabel: bool) -> None:
+def _confusion(ax: Axes, summary: MethodSummary, *, show_ylabel: bool) -> None:
     counts = summary.confusion
     rows = counts.sum(axis=1, keepdims=True)
     share = np.divide(counts, rows, out=np.zeros(counts.shape), where=rows > 0)
