@@ -94,3 +94,18 @@ def test_evaluate_nested_sigma(map_dir: Path, tmp_path: Path,
     assert all(c[0] in {"sigma=0.5", "sigma=3"} for c in chosen.values())
     assert doc["settings"]["nested_sigma"] == [0.5, 3.0]
     assert main(["evaluate", str(map_dir), "--nested-sigma", "0", "--quiet"]) == 1
+
+
+def test_output_paths_checked_before_the_run(map_dir: Path, tmp_path: Path,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["evaluate", str(map_dir), "--json", str(tmp_path), "--quiet"]) == 1
+    assert "is a directory" in capsys.readouterr().err
+    assert main(["evaluate", str(map_dir), "--plot", str(tmp_path / "x.gif"), "--quiet"]) == 1
+    assert "unknown file type '.gif'" in capsys.readouterr().err
+    assert main(["train", str(map_dir), "--out", str(tmp_path), "--quiet"]) == 1
+    assert "is a directory" in capsys.readouterr().err
+    blocked = tmp_path / "file"
+    blocked.write_text("")
+    assert main(["train", str(map_dir), "--scale", "1", "--out", str(blocked / "m.json"),
+                 "--quiet"]) == 1
+    assert "cannot write" in capsys.readouterr().err

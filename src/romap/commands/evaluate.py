@@ -22,9 +22,9 @@ from romap.evaluation.methods import (
     learner_settings,
     romap_factory,
 )
+from romap.evaluation.output import check_output_path, write_result_text
 from romap.evaluation.report import evaluation_json, format_table1, format_table2
 from romap.evaluation.summary import summarize
-from romap.io.atomic import atomic_write_text
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -63,6 +63,10 @@ def run(args: argparse.Namespace) -> int:
     if not args.features and not args.baselines:
         msg = "nothing to evaluate: give at least one feature set or baseline"
         raise RomapError(msg)
+    if args.json:
+        check_output_path(args.json)
+    if args.plot:
+        check_output_path(args.plot, (".png", ".svg", ".pdf"))
     environments = load_environments(args.directory, args.scale)
     baselines, skipped = available_baselines(tuple(args.baselines))
     for name in skipped:
@@ -99,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
                     "scale": args.scale, "wall_seconds": round(wall, 3),
                     "skipped_baselines": skipped, "romap": learner_settings(args.method)}
         doc = evaluation_json(romap_rows, summaries[len(args.features):], settings)
-        atomic_write_text(args.json, json.dumps(doc, indent=2) + "\n")
+        write_result_text(args.json, json.dumps(doc, indent=2) + "\n")
     if args.plot:
         from romap.evaluation.plot import plot_evaluation  # noqa: PLC0415 - matplotlib is slow
 

@@ -15,6 +15,7 @@ import sys
 from romap.commands._common import add_out, add_scale, add_seed, add_verb
 from romap.errors import RomapError
 from romap.evaluation.methods import FEATURE_SETS
+from romap.evaluation.output import check_output_path
 from romap.learning.data import load_training_maps
 from romap.learning.model_file import save_trained
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA
@@ -52,6 +53,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.sigma > 0:
         msg = f"--sigma must be positive, got {args.sigma}"
         raise RomapError(msg)
+    check_output_path(args.out)
     maps, files = load_training_maps(args.inputs, args.scale)
     learner = make_labeler(args.features, method=args.method, seed=args.seed, sigma=args.sigma)
     from tqdm import tqdm  # noqa: PLC0415 - only the CLI shows progress

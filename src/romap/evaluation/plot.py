@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from romap.errors import InputError
+from romap.evaluation.output import write_result_bytes
 from romap.evaluation.summary import MethodSummary
-from romap.io.atomic import atomic_write_bytes
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -38,7 +38,7 @@ def plot_evaluation(summaries: Sequence[MethodSummary], path: str | Path,
     buffer = io.BytesIO()
     fig.savefig(buffer, format=suffix, dpi=110)
     plt.close(fig)
-    atomic_write_bytes(path, buffer.getvalue())
+    write_result_bytes(path, buffer.getvalue())
 
 
 def _bars(ax: Axes, summaries: Sequence[MethodSummary]) -> None:

@@ -21,7 +21,8 @@ from typing import Any
 
 from romap import __version__
 from romap.errors import InputError
-from romap.io.atomic import atomic_write_text, read_text
+from romap.evaluation.output import write_result_text
+from romap.io.atomic import read_text
 from romap.learning.training import DEFAULT_MCMC, RomapLearner
 
 
@@ -54,7 +55,7 @@ def save_trained(learner: RomapLearner, path: str | Path, *, files: Sequence[str
     doc = learner.to_dict()
     doc["romap_version"] = __version__
     doc["training"] = training_record(learner, files, command)
-    atomic_write_text(path, json.dumps(doc, indent=1) + "\n")
+    write_result_text(path, json.dumps(doc, indent=1) + "\n")
 
 
 def read_training_record(path: str | Path) -> dict[str, Any]:

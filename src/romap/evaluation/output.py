@@ -1,0 +1,37 @@
+"""Writing result files with one-line errors instead of tracebacks (a folder, a read-only place).
+
+Wraps :mod:`romap.io.atomic`, turning ``OSError`` into :class:`~romap.errors.InputError` naming
+the file.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from romap.errors import InputError
+from romap.io.atomic import atomic_write_bytes
+
+
+def check_output_path(path: str | Path, suffixes: tuple[str, ...] | None = None) -> None:
+    """Fail early (before a long run) when ``path`` is a folder or has the wrong suffix."""
+    if Path(path).is_dir():
+        raise InputError(path, "is a directory, expected a file name to write")
+    suffix = Path(path).suffix.lower()
+    if suffixes is not None and suffix not in suffixes:
+        expected = ", ".join(suffixes)
+        raise InputError(path, f"unknown file type {suffix or '(none)'!r}, expected {expected}")
+
+
+def write_result_bytes(path: str | Path, data: bytes) -> None:
+    """Atomically write ``data``; ``InputError`` when the file cannot be written."""
+    if Path(path).is_dir():
+        raise InputError(path, "is a directory, expected a file name to write")
+    try:
+        atomic_write_bytes(path, data)
+    except OSError as err:
+        raise InputError(path, f"cannot write: {err.strerror or err}") from None
+
+
+def write_result_text(path: str | Path, text: str) -> None:
+    """UTF-8 text version of :func:`write_result_bytes`."""
+    write_result_bytes(path, text.encode("utf-8"))
