@@ -1,0 +1,237 @@
+"""The romap JSON map document (``"format": "romap-map"``, version 1): writer and strict reader.
+
+The writer puts one hallway and one segment on each line, floats in ``repr`` form so that reading
+gives back exactly the same numbers. The reader checks everything and raises a one-line
+:class:`~romap.errors.InputError` naming the file and the line of the bad value. See
+``docs/formats.md`` for the schema.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from romap.errors import InputError, RomapError
+from romap.hallways.frames import estimate_frame
+from romap.io.atomic import atomic_write_text, read_text
+from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
+from romap.io.records import MapBuilder, check_frame, label_code, side_name
+from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
+
+FORMAT_NAME = "romap-map"
+FORMAT_VERSION = 1
+_TOP_KEYS = ("format", "version", "frame", "units", "source", "hallways", "segments")
+_TOP_REQUIRED = ("format", "version", "segments")
+_HALLWAY_KEYS = ("id", "origin", "axis", "width")
+_SEGMENT_KEYS = ("id", "start", "end", "hallway", "side", "label", "true_label", "marginals",
+                 "support", "scan_support")
+_SEGMENT_REQUIRED = ("id", "start", "end")
+
+
+# ----- writing ---------------------------------------------------------------------------------
+def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
+    """The JSON-ready dictionary of a map (plain Python types only)."""
+    hallways = [
+        {"id": int(h), "origin": [float(f.origin[0]), float(f.origin[1])],
+         "axis": [float(f.axis[0]), float(f.axis[1])], "width": float(f.width)}
+        for h, f in sorted(seg_map.frames.items())
+    ]
+    segments = []
+    for i, seg_id in enumerate(seg_map.ids):
+        hall = int(seg_map.hallways[i])
+        segments.append({
+            "id": seg_id,
+            "start": [float(seg_map.starts[i, 0]), float(seg_map.starts[i, 1])],
+            "end": [float(seg_map.ends[i, 0]), float(seg_map.ends[i, 1])],
+            "hallway": None if hall == NO_HALLWAY else hall,
+            "side": side_name(seg_map.sides[i]),
+            "label": label_code(seg_map.labels[i]),
+            "true_label": label_code(seg_map.true_labels[i]),
+            "marginals": (None if seg_map.marginals is None
+                          else [float(p) for p in seg_map.marginals[i]]),
+            "support": None if seg_map.support is None else int(seg_map.support[i]),
+            "scan_support": (None if seg_map.scan_support is None
+                             else int(seg_map.scan_support[i])),
+        })
+    return {"format": FORMAT_NAME, "version": FORMAT_VERSION, "frame": seg_map.frame,
+            "units": seg_map.units, "source": seg_map.source, "hallways": hallways,
+            "segments": segments}
+
+
+def format_json_map(seg_map: SegmentMap) -> str:
+    """The JSON text of a map: header keys, then one hallway / one segment per line."""
+    doc = map_to_document(seg_map)
+
+    def dump(value: object) -> str:
+        return json.dumps(value, allow_nan=False)
+
+    lines = ["{"]
+    lines += [f"  {dump(k)}: {dump(doc[k])}," for k in _TOP_KEYS[:5]]
+    for key in ("hallways", "segments"):
+        items = [f"    {dump(item)}" for item in doc[key]]
+        end = "," if key == "hallways" else ""
+        if items:
+            lines += [f"  {dump(key)}: [", ",\n".join(items), f"  ]{end}"]
+        else:
+            lines.append(f"  {dump(key)}: []{end}")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def write_json_map(seg_map: SegmentMap, path: str | Path) -> None:
+    """Write a map as a romap JSON document, atomically (temporary file, then rename)."""
+    try:
+        text = format_json_map(seg_map)
+    except ValueError as err:
+        msg = f"{path}: cannot write map with non-finite numbers as JSON ({err})"
+        raise RomapError(msg) from err
+    atomic_write_text(path, text)
+
+
+# ----- reading ---------------------------------------------------------------------------------
+def read_json_map(path: str | Path) -> SegmentMap:
+    """Read and validate a romap JSON map file."""
+    return parse_json_map(read_text(path), path)
+
+
+def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
+    """Parse and validate the text of a romap JSON map (see :func:`read_json_map`)."""
+    try:
+        doc = loads_located(text)
+    except JsonSyntaxError as err:
+        raise InputError(path, err.reason, err.line) from None
+    except DuplicateKeyError as err:
+        raise InputError(path, f"duplicate key {err.key!r} in object", err.line) from None
+    if not isinstance(doc, LocatedDict):
+        raise InputError(path, f"expected a JSON object with \"format\": \"{FORMAT_NAME}\", "
+                         f"got {_kind(doc)}", 1)
+    _check_keys(path, doc, "the map object", _TOP_KEYS, _TOP_REQUIRED)
+    if doc["format"] != FORMAT_NAME:
+        raise InputError(path, f"not a romap map: \"format\" is {_show(doc['format'])}, "
+                         f"expected \"{FORMAT_NAME}\"", doc.line)
+    version = doc["version"]
+    if not _is_int(version) or version != FORMAT_VERSION:
+        raise InputError(path, f"unsupported romap map version {_show(version)}, this romap "
+                         f"reads version {FORMAT_VERSION}", doc.line)
+    meta = {}
+    for key, default in (("frame", "map"), ("units", "m"), ("source", "")):
+        value = doc.get(key, default)
+        if not isinstance(value, str):
+            raise InputError(path, f"\"{key}\" must be a string, got {_kind(value)}", doc.line)
+        meta[key] = value
+    if meta["units"] != "m":
+        raise InputError(path, f"unsupported units {meta['units']!r}, expected 'm' (metres)",
+                         doc.line)
+    frames = _read_hallways(path, doc)
+    seg_map = _read_segments(path, doc).build(frames=frames, **meta)
+    for h in seg_map.hallway_ids:  # hallways the file gives no frame for: estimate one
+        if h not in seg_map.frames:
+            idx = seg_map.hallways == h
+            seg_map.frames[h] = estimate_frame(seg_map.starts[idx], seg_map.ends[idx])
+    return seg_map
+
+
+def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, HallwayFrame]:
+    items = doc.get("hallways", [])
+    if not isinstance(items, list):
+        raise InputError(path, f"\"hallways\" must be a list, got {_kind(items)}", doc.line)
+    frames: dict[int, HallwayFrame] = {}
+    for k, item in enumerate(items):
+        where = f"hallways[{k}]"
+        line = item.line if isinstance(item, LocatedDict) else doc.line
+        if not isinstance(item, LocatedDict):
+            raise InputError(path, f"{where} must be an object, got {_kind(item)}", line)
+        _check_keys(path, item, where, _HALLWAY_KEYS, _HALLWAY_KEYS)
+        hid = item["id"]
+        if not _is_int(hid) or hid < 0:
+            raise InputError(path, f"{where}.id must be an integer >= 0, got {_show(hid)}", line)
+        if hid in frames:
+            raise InputError(path, f"duplicate hallway id {hid}", line)
+        origin = _pair(path, item["origin"], f"{where}.origin", line)
+        axis = _pair(path, item["axis"], f"{where}.axis", line)
+        width = item["width"]
+        if not _is_number(width):
+            raise InputError(path, f"{where}.width must be a number, got {_show(width)}", line)
+        frames[hid] = check_frame(path, hid, origin, axis, width, line)
+    return frames
+
+
+def _read_segments(path: str | Path | None, doc: LocatedDict) -> MapBuilder:
+    items = doc["segments"]
+    if not isinstance(items, list):
+        raise InputError(path, f"\"segments\" must be a list, got {_kind(items)}", doc.line)
+    builder = MapBuilder(path)
+    for k, item in enumerate(items):
+        where = f"segments[{k}]"
+        line = item.line if isinstance(item, LocatedDict) else doc.line
+        if not isinstance(item, LocatedDict):
+            raise InputError(path, f"{where} must be an object, got {_kind(item)}", line)
+        _check_keys(path, item, where, _SEGMENT_KEYS, _SEGMENT_REQUIRED)
+        seg_id = item["id"]
+        if not isinstance(seg_id, str):
+            raise InputError(path, f"{where}.id must be a string, got {_show(seg_id)}", line)
+        fields: dict[str, Any] = {}
+        for key in ("hallway", "support", "scan_support"):
+            value = item.get(key)
+            if value is not None and not _is_int(value):
+                msg = f"segment {seg_id!r} {key} must be an integer or null, got {_show(value)}"
+                raise InputError(path, msg, line)
+            fields[key] = value
+        for key in ("side", "label", "true_label"):
+            value = item.get(key)
+            if value is not None and not isinstance(value, str):
+                msg = f"segment {seg_id!r} {key} must be a string or null, got {_show(value)}"
+                raise InputError(path, msg, line)
+            fields[key] = value
+        marginals = item.get("marginals")
+        if marginals is not None and not (isinstance(marginals, list)
+                                          and all(_is_number(p) for p in marginals)):
+            msg = (f"segment {seg_id!r} marginals must be a list [pW, pD, pO] of numbers or "
+                   f"null, got {_show(marginals)}")
+            raise InputError(path, msg, line)
+        start = _pair(path, item["start"], f"segment {seg_id!r} start", line)
+        end = _pair(path, item["end"], f"segment {seg_id!r} end", line)
+        builder.add(line, seg_id, start, end, marginals=marginals, **fields)
+    if not builder.ids:
+        raise InputError(path, "no segments in file (\"segments\" is empty)", doc.line)
+    return builder
+
+
+def _check_keys(path: str | Path | None, obj: LocatedDict, where: str, known: tuple[str, ...],
+                required: tuple[str, ...]) -> None:
+    for key in obj:
+        if key not in known:
+            msg = f"unknown key {key!r} in {where}, expected some of {', '.join(known)}"
+            raise InputError(path, msg, obj.line)
+    for key in required:
+        if key not in obj:
+            raise InputError(path, f"missing key {key!r} in {where}", obj.line)
+
+
+def _pair(path: str | Path | None, value: object, where: str, line: int) -> list[float]:
+    if not (isinstance(value, list) and len(value) == 2 and all(_is_number(v) for v in value)):
+        raise InputError(path, f"{where} must be [x, y] (two numbers), got {_show(value)}", line)
+    return value  # type: ignore[return-value]
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _kind(value: object) -> str:
+    names = {dict: "an object", LocatedDict: "an object", list: "a list", str: "a string",
+             bool: "a boolean", int: "a number", float: "a number", type(None): "null"}
+    return names.get(type(value), type(value).__name__)
+
+
+def _show(value: object, limit: int = 40) -> str:
+    try:
+        text = json.dumps(value)
+    except (TypeError, ValueError):
+        text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
