@@ -111,6 +111,11 @@ BAD = [
     (_doc([_seg(start=[0, float("nan")])]), "m.json:1: segment 's1' has a non-finite coordinate"),
     (_doc([_seg(end=[float("inf"), 0])]), "m.json:1: segment 's1' has a non-finite coordinate"),
     (_doc([_seg(end=[1e400, 0])]), "m.json:1: segment 's1' has a non-finite coordinate"),
+    (_doc([_seg(end=[1e300, 0])]), "m.json:1: segment 's1' has a coordinate beyond 1e9 m"),
+    (_doc([_seg(hallway=2**70)]), "m.json:1: segment 's1' has hallway 1180591620717411303424, "
+     "expected an integer >= 0 or none"),
+    (_doc(hallways=[{**FRAME, "width": 1e10}]),
+     "m.json:1: hallway 0 has an origin or width beyond 1e9 m"),
     (_doc([_seg(end=[0.0, 1.0])]), "m.json:1: segment 's1' has zero length"),
     (_doc([_seg(start=[0, 1, 2])]),
      "m.json:1: segment 's1' start must be [x, y] (two numbers), got [0, 1, 2]"),

@@ -153,7 +153,7 @@ def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, Hallw
         width = item["width"]
         if not _is_number(width):
             raise InputError(path, f"{where}.width must be a number, got {_show(width)}", line)
-        frames[hid] = check_frame(path, hid, origin, axis, width, line)
+        frames[hid] = check_frame(path, hid, origin, axis=axis, width=width, line=line)
     return frames
 
 

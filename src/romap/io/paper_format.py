@@ -17,6 +17,7 @@ import numpy as np
 from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
+from romap.io.records import MAX_COORDINATE, MAX_COUNT
 from romap.labels import UNLABELLED, Label
 from romap.segment_map import NO_SIDE, SegmentMap
 
@@ -64,8 +65,13 @@ def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PA
         xy = tuple(float(match[k]) for k in ("x1", "y1", "x2", "y2"))
         if not all(math.isfinite(v) for v in xy):
             raise InputError(path, f"segment {seg_id!r} has a non-finite coordinate", number)
+        if not all(abs(v * scale) <= MAX_COORDINATE for v in xy):
+            raise InputError(path, f"segment {seg_id!r} has a coordinate beyond 1e9 m", number)
         if xy[0] == xy[2] and xy[1] == xy[3]:
             raise InputError(path, f"segment {seg_id!r} has zero length", number)
+        if int(match["hall"]) >= MAX_COUNT:
+            raise InputError(path, f"segment {seg_id!r} has hallway number out of range",
+                             number)
         code = match["label"]
         if code is None:
             label = UNLABELLED
@@ -82,8 +88,6 @@ def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PA
     if not ids:
         raise InputError(path, "no segments in file (empty or only comments)")
     arr = np.asarray(coords, dtype=float) * scale
-    if not np.all(np.isfinite(arr)):
-        raise InputError(path, "coordinates overflow after scaling")
     seg_map = SegmentMap(
         starts=arr[:, :2], ends=arr[:, 2:], ids=ids, hallways=np.asarray(halls),
         sides=np.full(len(ids), NO_SIDE), true_labels=np.asarray(labels),

@@ -26,6 +26,8 @@ AXIS_NORM_TOLERANCE = 1e-6
 #: Side names used in JSON and CSV files, and the codes they stand for.
 SIDE_NAMES = {"left": LEFT, "right": RIGHT}
 SIDE_OF_CODE = {LEFT: "left", RIGHT: "right"}
+#: Largest coordinate magnitude accepted (metres); beyond it lengths and frames overflow.
+MAX_COORDINATE = 1e9
 #: Largest hallway id or support count accepted (keeps values inside int64 arrays).
 MAX_COUNT = 2**62
 _LABEL_LIST = ", ".join(LABEL_CODES)
@@ -95,6 +97,8 @@ class MapBuilder:
         xy = tuple(to_float(v) for v in (*start, *end))
         if not all(math.isfinite(v) for v in xy):
             raise self.fail(f"segment {seg_id!r} has a non-finite coordinate", line)
+        if not all(abs(v) <= MAX_COORDINATE for v in xy):
+            raise self.fail(f"segment {seg_id!r} has a coordinate beyond 1e9 m", line)
         if xy[0] == xy[2] and xy[1] == xy[3]:
             raise self.fail(f"segment {seg_id!r} has zero length", line)
         if hallway is not None and not 0 <= hallway < MAX_COUNT:
@@ -179,7 +183,7 @@ class MapBuilder:
         )
 
 
-def check_frame(path: str | Path | None, hallway: int, origin: Sequence[float],
+def check_frame(path: str | Path | None, hallway: int, origin: Sequence[float], *,
                 axis: Sequence[float], width: float, line: int | None) -> HallwayFrame:
     """A validated :class:`HallwayFrame`: finite origin, unit axis, positive finite width."""
     if not 0 <= hallway < MAX_COUNT:
@@ -189,6 +193,8 @@ def check_frame(path: str | Path | None, hallway: int, origin: Sequence[float],
     if not all(math.isfinite(v) for v in values):
         raise InputError(path, f"hallway {hallway} has a non-finite origin, axis or width", line)
     ox, oy, ax, ay, w = values
+    if not all(abs(v) <= MAX_COORDINATE for v in values):
+        raise InputError(path, f"hallway {hallway} has an origin or width beyond 1e9 m", line)
     if abs(math.hypot(ax, ay) - 1.0) > AXIS_NORM_TOLERANCE:
         raise InputError(path, f"hallway {hallway} axis ({ax!r}, {ay!r}) is not a unit vector",
                          line)
