@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+from collections.abc import Iterator
 from pathlib import Path
 
 from romap.errors import InputError
@@ -88,14 +89,14 @@ def parse_csv_map(text: str, path: str | Path | None = None) -> SegmentMap:
     return seg_map
 
 
-def _header(reader: csv.reader, path: str | Path | None) -> list[str]:  # type: ignore[valid-type]
+def _header(reader: Iterator[list[str]], path: str | Path | None) -> list[str]:
     for row in reader:
         if any(cell.strip() for cell in row):
             header = [cell.strip() for cell in row]
             break
     else:
         raise InputError(path, "no segments in file (empty)")
-    line = reader.line_num  # type: ignore[attr-defined]
+    line = reader.line_num  # type: ignore[attr-defined]  # a csv.reader
     for name in header:
         if name not in COLUMNS:
             msg = f"unknown column {name!r}, expected some of {', '.join(COLUMNS)}"

@@ -1,0 +1,44 @@
+"""How each label is drawn, after the paper's Figure 1: walls dashed, doors solid, others thin."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from romap.labels import UNLABELLED, Label
+
+
+@dataclass(frozen=True)
+class LineStyle:
+    """Matplotlib line properties for one label."""
+
+    name: str
+    color: str
+    linestyle: Literal["solid"] | tuple[float, tuple[float, float]]
+    linewidth: float
+
+
+#: Style per label value (``UNLABELLED`` included). Doors are thick red so they stand out.
+LABEL_STYLES: dict[int, LineStyle] = {
+    int(Label.WALL): LineStyle("Wall", "black", (0.0, (5.0, 2.5)), 1.6),
+    int(Label.DOOR): LineStyle("Door", "#d62728", "solid", 3.0),
+    int(Label.OTHER): LineStyle("Other", "#2ca02c", "solid", 1.0),
+    UNLABELLED: LineStyle("unlabelled", "#7f7f7f", "solid", 1.0),
+}
+
+#: Marker drawn around a segment whose predicted label differs from its true label.
+MISTAKE_COLOR = "#ff7f0e"
+MISTAKE_STYLE = {"marker": "o", "s": 140.0, "facecolors": "none", "edgecolors": MISTAKE_COLOR,
+                 "linewidths": 1.6, "zorder": 5}
+
+#: Figure geometry in inches: largest scale (per metre), width limits, margins, panel overhead.
+#: The scale shrinks below INCHES_PER_METRE so that the longest hallway fits MAX_FIGURE_WIDTH.
+INCHES_PER_METRE = 0.4
+MAX_FIGURE_WIDTH = 15.0
+MIN_FIGURE_WIDTH = 6.0
+LEFT_MARGIN, RIGHT_MARGIN = 0.75, 0.25
+PANEL_OVERHEAD = 0.62  # title above and tick labels below each panel
+HEADER_HEIGHT = 0.35  # figure title and legend
+MIN_PANEL_HEIGHT = 0.6
+#: Padding around the segments of a panel (metres).
+PANEL_PADDING = 0.6
