@@ -14,7 +14,7 @@ from romap.segment_map import SegmentMap
 #: Supported map file extensions and what they hold.
 MAP_FORMATS = {
     ".map": "the paper's labelled segment text format",
-    ".json": "romap JSON map document (version 1)",
+    ".json": "romap JSON map document, version 1",
     ".csv": "CSV table, one row per segment",
 }
 

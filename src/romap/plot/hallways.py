@@ -106,7 +106,8 @@ def _panels(seg_map: SegmentMap, name: str, *, show_truth: bool, show_prediction
             mistakes = None
             if has_true:
                 mistakes = (pred >= 0) & (truth >= 0) & (pred != truth)
-                title += f", {int(mistakes.sum())} mistakes of {len(idx)}"
+                wrong = int(mistakes.sum())
+                title += f", {wrong} mistake{'s' * (wrong != 1)} of {len(idx)}"
             panels.append(_Panel(title, uv_s, uv_e, pred, alpha, mistakes, limits))
         if not (has_true or has_pred):
             unl = np.full(len(idx), UNLABELLED)

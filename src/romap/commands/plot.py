@@ -1,0 +1,39 @@
+"""``romap plot MAP --out FILE``: draw a labelled map like the paper's Figure 1 (PNG or SVG)."""
+
+from __future__ import annotations
+
+import argparse
+
+from romap.commands._common import add_out, add_scale, add_verb
+from romap.io.formats import read_map
+from romap.plot import picture_format, plot_map
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``plot`` verb."""
+    parser = add_verb(subparsers, "plot", "draw a segment map, one panel per hallway",
+                      description="Draw a segment map like the paper's Figure 1: walls dashed, "
+                      "doors thick red, others thin green, one panel per hallway in its own "
+                      "frame (metres). With true and predicted labels, each hallway gets a truth "
+                      "row and a prediction row with mistakes circled.")
+    parser.add_argument("map", metavar="MAP", help="segment map file (.map, .json or .csv)")
+    add_out(parser, "picture to write, .png or .svg by extension (replaced atomically)")
+    add_scale(parser)
+    parser.add_argument("--title", default=None,
+                        help="figure title; None means the map's file name")
+    parser.add_argument("--no-truth", action="store_true",
+                        help="leave out the rows of true labels")
+    parser.add_argument("--confidence", action="store_true",
+                        help="draw each predicted segment as opaque as the marginal "
+                        "probability of its label (needs marginals)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Read MAP and write the picture."""
+    picture_format(args.out)  # reject a bad extension before reading anything
+    seg_map = read_map(args.map, scale=args.scale)
+    plot_map(seg_map, args.out, title=args.title, show_truth=not args.no_truth,
+             confidence_alpha=args.confidence)
+    print(f"wrote {args.out}")
+    return 0
