@@ -59,3 +59,25 @@ def test_axis_ignores_short_perpendicular_clutter() -> None:
 def test_single_wall_gets_a_frame() -> None:
     frame = estimate_frame(np.array([[0.0, 0.0], [3.0, 0.0]]), np.array([[2.0, 0.0], [5.0, 0.0]]))
     assert np.isfinite(frame.width) and frame.width > 0
+
+
+@pytest.mark.parametrize("env", ["a", "n"])
+def test_frames_move_with_the_map(segments_dir: Path, env: str) -> None:
+    # Rotating and translating a hallway rotates and translates its frame; sides are unchanged.
+    seg_map = read_paper_map(segments_dir / f"{env}.map")
+    angle, shift = 1.1, np.array([3.0, -7.0])
+    rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+    for h in seg_map.hallway_ids:
+        hall = seg_map.hallway(h)
+        frame = seg_map.frames[h]
+        moved = estimate_frame(hall.starts @ rot.T + shift, hall.ends @ rot.T + shift)
+        axis = rot @ np.array(frame.axis)
+        assert abs(np.dot(moved.axis, axis)) == pytest.approx(1.0, abs=1e-9)
+        assert moved.width == pytest.approx(frame.width, abs=1e-9)
+        # the centre line is the same line: the moved origin lies on it
+        offset = (np.array(moved.origin) - (rot @ np.array(frame.origin) + shift)) @ np.array(
+            [-axis[1], axis[0]])
+        assert offset == pytest.approx(0.0, abs=1e-9)
+        sides = sides_in_frame(moved, hall.starts @ rot.T + shift, hall.ends @ rot.T + shift)
+        same = np.dot(moved.axis, axis) > 0
+        np.testing.assert_array_equal(sides, hall.sides if same else -hall.sides)

@@ -37,7 +37,7 @@ def test_truth_only_one_panel_per_hallway_in_its_frame() -> None:
     seg_map = parse_paper_map(TEXT, "t.map")
     fig = map_figure(seg_map)
     titles = [ax.get_title(loc="left") for ax in fig.axes]
-    assert titles == ["t.map L0: true labels", "t.map L1: true labels"]
+    assert titles == ["hallway L0: true labels", "hallway L1: true labels"]
     # L1 runs along y in the map; in its own frame it is horizontal: u spans ~1 m, v ~0.2 m
     lines = np.concatenate([c.get_segments() for c in fig.axes[1].collections])
     du = np.ptp(lines[:, :, 0])
@@ -62,8 +62,8 @@ def test_prediction_rows_mark_and_count_mistakes() -> None:
     seg_map = _predicted(parse_paper_map(TEXT, "t.map"), wrong=[1, 3])
     fig = map_figure(seg_map, confidence_alpha=True)
     titles = [ax.get_title(loc="left") for ax in fig.axes]
-    assert titles == ["t.map L0: true labels", "t.map L0: predicted labels, 2 mistakes of 4",
-                      "t.map L1: true labels", "t.map L1: predicted labels, 0 mistakes of 2"]
+    assert titles == ["hallway L0: true labels", "hallway L0: predicted labels, 2 mistakes of 4",
+                      "hallway L1: true labels", "hallway L1: predicted labels, 0 mistakes of 2"]
     marks = [c for c in fig.axes[1].collections if isinstance(c, PathCollection)]
     assert len(marks) == 1 and len(marks[0].get_offsets()) == 2
     assert not [c for c in fig.axes[3].collections if isinstance(c, PathCollection)]
@@ -71,7 +71,7 @@ def test_prediction_rows_mark_and_count_mistakes() -> None:
                              if isinstance(c, LineCollection)])
     assert np.allclose(alphas, 0.25 + 0.75 * (0.8 - 1 / 3) / (2 / 3))
     assert [ax.get_title(loc="left") for ax in map_figure(seg_map, show_truth=False).axes] == [
-        "t.map L0: predicted labels", "t.map L1: predicted labels"]
+        "hallway L0: predicted labels", "hallway L1: predicted labels"]
 
 
 def test_long_hallways_give_wide_short_figures(segments_dir: Path) -> None:
@@ -107,4 +107,4 @@ def test_segments_without_hallway_get_a_map_frame_panel() -> None:
     seg_map = parse_paper_map(TEXT, "t.map")
     seg_map.hallways[4:] = -1
     titles = [ax.get_title(loc="left") for ax in map_figure(seg_map).axes]
-    assert titles[-1] == "t.map no hallway (map frame): true labels"
+    assert titles[-1] == "no hallway (map frame): true labels"

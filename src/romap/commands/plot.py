@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from romap.commands._common import add_out, add_scale, add_verb
 from romap.io.formats import read_map
@@ -20,7 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_out(parser, "picture to write, .png or .svg by extension (replaced atomically)")
     add_scale(parser)
     parser.add_argument("--title", default=None,
-                        help="figure title; None means the map's file name")
+                        help="figure title; None means the name of the MAP file")
     parser.add_argument("--no-truth", action="store_true",
                         help="leave out the rows of true labels")
     parser.add_argument("--confidence", action="store_true",
@@ -33,7 +34,8 @@ def run(args: argparse.Namespace) -> int:
     """Read MAP and write the picture."""
     picture_format(args.out)  # reject a bad extension before reading anything
     seg_map = read_map(args.map, scale=args.scale)
-    plot_map(seg_map, args.out, title=args.title, show_truth=not args.no_truth,
+    title = args.title if args.title is not None else Path(args.map).name
+    plot_map(seg_map, args.out, title=title, show_truth=not args.no_truth,
              confidence_alpha=args.confidence)
     print(f"wrote {args.out}")
     return 0

@@ -30,8 +30,10 @@ def _lengths(lengths: np.ndarray) -> dict[str, float | int | None]:
             "min": float(lengths.min()), "max": float(lengths.max())}
 
 
-def map_stats(seg_map: SegmentMap) -> dict[str, Any]:
+def map_stats(seg_map: SegmentMap, name: str | None = None) -> dict[str, Any]:
     """Counts and length statistics of a map as a JSON-ready dictionary (lengths in metres).
+
+    ``name`` is reported as the map's file (default ``seg_map.source``).
 
     ``std`` is the population standard deviation. Label kinds without any label are left out.
     """
@@ -42,16 +44,16 @@ def map_stats(seg_map: SegmentMap) -> dict[str, Any]:
     groups = [(f"L{h}", h) for h in seg_map.hallway_ids]
     if np.any(seg_map.hallways == NO_HALLWAY):
         groups.append(("none", NO_HALLWAY))
-    for name, h in groups:
+    for hall_name, h in groups:
         mask = seg_map.hallways == h
         frame = seg_map.frames.get(h)
-        entry: dict[str, Any] = {"hallway": name, "segments": int(mask.sum()),
+        entry: dict[str, Any] = {"hallway": hall_name, "segments": int(mask.sum()),
                                  "width_m": None if frame is None else float(frame.width)}
         for kind, labels in kinds:
             entry[kind] = _counts(labels[mask])
         hallways.append(entry)
-    stats: dict[str, Any] = {"file": seg_map.source, "segments": len(seg_map),
-                             "hallways": hallways}
+    stats: dict[str, Any] = {"file": seg_map.source if name is None else name,
+                             "segments": len(seg_map), "hallways": hallways}
     for kind, labels in kinds:
         stats[f"{kind}_labels"] = _counts(labels)
         stats[f"{kind}_lengths_m"] = {code: _lengths(lengths[labels == k])
@@ -122,7 +124,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Print the statistics of one map."""
-    stats = map_stats(read_map(args.map, scale=args.scale))
+    stats = map_stats(read_map(args.map, scale=args.scale), name=str(args.map))
     if args.json:
         print(json.dumps(stats, indent=2))
     else:

@@ -74,7 +74,7 @@ class _Panel:
     limits: tuple[float, float, float, float]  # umin, umax, vmin, vmax
 
 
-def _panels(seg_map: SegmentMap, name: str, *, show_truth: bool, show_prediction: bool,
+def _panels(seg_map: SegmentMap, *, show_truth: bool, show_prediction: bool,
             confidence_alpha: bool) -> list[_Panel]:
     has_pred = show_prediction and bool(np.any(seg_map.labels >= 0))
     has_true = show_truth and bool(np.any(seg_map.true_labels >= 0))
@@ -91,7 +91,7 @@ def _panels(seg_map: SegmentMap, name: str, *, show_truth: bool, show_prediction
         pad = S.PANEL_PADDING
         limits = (both[:, 0].min() - pad, both[:, 0].max() + pad,
                   both[:, 1].min() - pad, both[:, 1].max() + pad)
-        head = f"{name} {hall_name}" if name else hall_name
+        head = f"hallway {hall_name}" if h != NO_HALLWAY else hall_name
         truth = seg_map.true_labels[idx]
         if has_true:
             panels.append(_Panel(f"{head}: true labels", uv_s, uv_e, truth, None, None, limits))
@@ -130,7 +130,7 @@ def map_figure(seg_map: SegmentMap, *, title: str | None = None, show_truth: boo
     if len(seg_map) == 0:
         raise ValueError("cannot plot an empty map")
     name = Path(seg_map.source).name if seg_map.source else ""
-    panels = _panels(seg_map, name, show_truth=show_truth, show_prediction=show_prediction,
+    panels = _panels(seg_map, show_truth=show_truth, show_prediction=show_prediction,
                      confidence_alpha=confidence_alpha)
     spans_u = [p.limits[1] - p.limits[0] for p in panels]
     scale = min(S.INCHES_PER_METRE,

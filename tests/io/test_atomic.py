@@ -1,0 +1,45 @@
+"""Atomic writes: whole file or old file, no temporary left behind, normal permissions."""
+
+from __future__ import annotations
+
+import os
+import stat
+from pathlib import Path
+
+import pytest
+
+from romap.io import atomic
+from romap.io.atomic import atomic_write_bytes, atomic_write_text
+
+
+def test_new_file_gets_umask_permissions(tmp_path: Path) -> None:
+    old = os.umask(0o027)
+    try:
+        atomic_write_text(tmp_path / "new.txt", "x")
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE((tmp_path / "new.txt").stat().st_mode) == 0o640
+
+
+def test_replaced_file_keeps_permissions_and_creates_folders(tmp_path: Path) -> None:
+    target = tmp_path / "a" / "b" / "f.bin"
+    atomic_write_bytes(target, b"one")
+    target.chmod(0o600)
+    atomic_write_bytes(target, b"two")
+    assert target.read_bytes() == b"two"
+    assert stat.S_IMODE(target.stat().st_mode) == 0o600
+
+
+def test_failure_keeps_old_file_and_removes_temporary(tmp_path: Path,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    target = tmp_path / "f.txt"
+    atomic_write_text(target, "old")
+
+    def boom(fd: int) -> None:
+        raise OSError("disk full")
+
+    monkeypatch.setattr(atomic.os, "fsync", boom)
+    with pytest.raises(OSError, match="disk full"):
+        atomic_write_text(target, "new")
+    assert target.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["f.txt"]
