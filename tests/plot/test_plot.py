@@ -108,3 +108,14 @@ def test_segments_without_hallway_get_a_map_frame_panel() -> None:
     seg_map.hallways[4:] = -1
     titles = [ax.get_title(loc="left") for ax in map_figure(seg_map).axes]
     assert titles[-1] == "no hallway (map frame): true labels"
+
+
+def test_tall_panels_shrink_the_scale() -> None:
+    # L0 is 10 m long; L1, drawn in L0's frame, is 1000 m deep: without a cap on panel height
+    # the common scale of 0.4 in/m would make a 400-inch figure.
+    seg_map = parse_paper_map("L0_0:  (0,0) -- (1,0) W\nL0_1:  (0,0.2) -- (1,0.2) W\n"
+                              "L1_0:  (0,0) -- (0,100) O\n", "t.map")
+    seg_map.frames[1] = seg_map.frames[0]
+    fig = map_figure(seg_map)
+    width, height = fig.get_size_inches()
+    assert 8 < height < 12 and width >= 6

@@ -133,10 +133,12 @@ def map_figure(seg_map: SegmentMap, *, title: str | None = None, show_truth: boo
     panels = _panels(seg_map, show_truth=show_truth, show_prediction=show_prediction,
                      confidence_alpha=confidence_alpha)
     spans_u = [p.limits[1] - p.limits[0] for p in panels]
+    spans_v = [p.limits[3] - p.limits[2] for p in panels]
     scale = min(S.INCHES_PER_METRE,
-                (S.MAX_FIGURE_WIDTH - S.LEFT_MARGIN - S.RIGHT_MARGIN) / max(spans_u))
+                (S.MAX_FIGURE_WIDTH - S.LEFT_MARGIN - S.RIGHT_MARGIN) / max(spans_u),
+                S.MAX_PANEL_HEIGHT / max(spans_v))
     width = max(S.MIN_FIGURE_WIDTH, scale * max(spans_u) + S.LEFT_MARGIN + S.RIGHT_MARGIN)
-    heights = [max(S.MIN_PANEL_HEIGHT, scale * (p.limits[3] - p.limits[2])) for p in panels]
+    heights = [max(S.MIN_PANEL_HEIGHT, scale * span) for span in spans_v]
     total = S.HEADER_HEIGHT + sum(h + S.PANEL_OVERHEAD for h in heights) + 0.25
     fig = Figure(figsize=(width, total), layout=None)
     top = total - S.HEADER_HEIGHT

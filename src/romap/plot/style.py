@@ -40,5 +40,6 @@ LEFT_MARGIN, RIGHT_MARGIN = 0.75, 0.25
 PANEL_OVERHEAD = 0.62  # title above and tick labels below each panel
 HEADER_HEIGHT = 0.35  # figure title and legend
 MIN_PANEL_HEIGHT = 0.6
+MAX_PANEL_HEIGHT = 8.0  # a hallway (or room) deeper than this shrinks the common scale
 #: Padding around the segments of a panel (metres).
 PANEL_PADDING = 0.6
