@@ -1,0 +1,200 @@
+"""Parsers of single CARMEN log lines: tokens -> numbers, with errors that name the field.
+
+Layouts follow CARMEN's own reader (``readlog.c``):
+
+* ``FLASER|RLASER n r1..rn x y theta odom_x odom_y odom_theta ipc_time [host logger_time]``
+  (old format; no beam geometry, see :func:`old_laser_geometry`).
+* ``ROBOTLASER1|2 type start fov res max_range accuracy remission_mode n r1..rn
+  n_rem rem1..rem_n_rem laser_x laser_y laser_theta robot_x robot_y robot_theta
+  tv rv forward_safety side_safety turn_axis ipc_time [host logger_time]``
+* ``RAWLASER1..4 type start fov res max_range accuracy remission_mode n r1..rn
+  n_rem rem1..rem_n_rem ipc_time [host logger_time]`` (no pose).
+* ``ODOM x y theta tv rv accel ipc_time [host logger_time]``.
+
+Field counts in messages include the message name (like ``awk``'s ``NF``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Message name -> (family, laser number). FLASER/RLASER are the front/rear laser (1/2).
+LASER_MESSAGES: dict[str, tuple[str, int]] = {
+    "FLASER": ("OLD", 1),
+    "RLASER": ("OLD", 2),
+    "ROBOTLASER1": ("ROBOT", 1),
+    "ROBOTLASER2": ("ROBOT", 2),
+    **{f"RAWLASER{k}": ("RAW", k) for k in range(1, 5)},
+}
+#: Largest beam or remission count accepted in a message (guards against absurd allocations).
+MAX_BEAMS = 100_000
+_HEADER = ("laser_type", "start_angle", "field_of_view", "angular_resolution",
+           "maximum_range", "accuracy", "remission_mode", "num_readings")
+_POSES = ("laser_x", "laser_y", "laser_theta", "robot_x", "robot_y", "robot_theta")
+_OLD_POSES = ("x", "y", "theta", "odom_x", "odom_y", "odom_theta")
+_ROBOT_TAIL = ("tv", "rv", "forward_safety_dist", "side_safety_dist", "turn_axis",
+               "ipc_timestamp")
+_ODOM = ("x", "y", "theta", "tv", "rv", "accel", "ipc_timestamp")
+_TRAILER = 2  # optional ``host logger_timestamp`` after the ipc timestamp
+
+
+class MalformedLineError(Exception):
+    """A line of a known message type that does not follow its layout (the text names why)."""
+
+
+@dataclass(frozen=True, slots=True)
+class LaserRecord:
+    """One laser message. Angles in radians, ranges in metres; poses ``(x, y, theta)``."""
+
+    name: str
+    time: float
+    ranges: np.ndarray
+    start_angle: float
+    resolution: float
+    max_range: float  # NaN: the message has none (old format)
+    laser_pose: tuple[float, float, float] | None
+    robot_pose: tuple[float, float, float] | None
+
+
+def old_laser_geometry(n: int) -> tuple[float, float]:
+    """``(start_angle, resolution)`` in radians of an old-format scan of ``n`` beams.
+
+    CARMEN's rule (``carmen_laser_guess_angle_increment``, also GMapping's): the first beam is
+    at -90 degrees; 180/181 beams are 1 degree apart, 360/361 beams 0.5 degree, 400/401 beams
+    0.25 degree (so 180 and 360 beams end one step short of +90 degrees, the last beam of a
+    181/361 scan dropped); any other count spreads the beams over 180 degrees, both ends included.
+    """
+    if n in (180, 181):
+        step = math.pi / 180.0
+    elif n in (360, 361):
+        step = math.pi / 360.0
+    elif n in (400, 401):
+        step = math.pi / 720.0
+    else:
+        step = math.pi / (n - 1) if n > 1 else 0.0
+    return -math.pi / 2.0, step
+
+
+def _show(token: str) -> str:
+    return repr(token if len(token) <= 24 else token[:21] + "...")
+
+
+def _int(tokens: list[str], i: int, name: str, lo: int, hi: int) -> int:
+    if i >= len(tokens):
+        raise MalformedLineError(f"line ends before field '{name}' (field {i + 1})")
+    try:
+        value = int(tokens[i])
+    except ValueError:
+        raise MalformedLineError(f"field '{name}' is not an integer {_show(tokens[i])}") from None
+    if not lo <= value <= hi:
+        raise MalformedLineError(f"field '{name}' must be in {lo}..{hi}, got {value}")
+    return value
+
+
+def _floats(tokens: list[str], lo: int, hi: int, names: Callable[[int], str]) -> np.ndarray:
+    """Numbers of ``tokens[lo:hi]``; ``names(k)`` names field ``lo + k`` in errors."""
+    part = tokens[lo:hi]
+    try:
+        return np.array(part, dtype=float)
+    except ValueError:
+        for k, token in enumerate(part):
+            try:
+                float(token)
+            except ValueError:
+                msg = f"field '{names(k)}' is not a number {_show(token)}"
+                raise MalformedLineError(msg) from None
+        raise MalformedLineError(f"fields {lo + 1}..{hi} are not numbers") from None
+
+
+def _finite(values: np.ndarray, names: Callable[[int], str]) -> None:
+    bad = np.flatnonzero(~np.isfinite(values))
+    if bad.size:
+        raise MalformedLineError(f"field '{names(int(bad[0]))}' is not finite: {values[bad[0]]}")
+
+
+def _named(fields: tuple[str, ...]) -> Callable[[int], str]:
+    return lambda k: fields[k]
+
+
+def _count(tokens: list[str], need: int, what: str) -> None:
+    """Require ``need`` fields up to the ipc timestamp plus at most the 2 optional trailers."""
+    if not need <= len(tokens) <= need + _TRAILER:
+        raise MalformedLineError(f"expected {need + _TRAILER} fields for {what} "
+                            f"(at least {need}), got {len(tokens)}")
+
+
+def parse_old_laser(tokens: list[str]) -> LaserRecord:
+    """FLASER / RLASER line (old format)."""
+    name = tokens[0]
+    n = _int(tokens, 1, "num_readings", 1, MAX_BEAMS)
+    _count(tokens, n + 9, f"{name} with {n} beams")
+    ranges = _floats(tokens, 2, 2 + n, lambda k: f"range[{k}]")
+    tail = _floats(tokens, 2 + n, 9 + n, _named((*_OLD_POSES, "ipc_timestamp")))
+    _finite(tail, _named((*_OLD_POSES, "ipc_timestamp")))
+    start, step = old_laser_geometry(n)
+    return LaserRecord(name, float(tail[6]), ranges, start, step, math.nan,
+                       (tail[0], tail[1], tail[2]), (tail[3], tail[4], tail[5]))
+
+
+def _parse_header(tokens: list[str]) -> tuple[np.ndarray, int, np.ndarray, int]:
+    """Geometry header, ranges and the index just after the remissions of a new-format line."""
+    if len(tokens) < 9:
+        raise MalformedLineError(f"expected at least 9 fields for {tokens[0]}, got {len(tokens)}")
+    _int(tokens, 1, "laser_type", -(2**31), 2**31)
+    header = _floats(tokens, 2, 7, lambda k: _HEADER[k + 1])
+    _finite(header, lambda k: _HEADER[k + 1])
+    if header[3] <= 0:
+        raise MalformedLineError(f"field 'maximum_range' must be positive, got {header[3]}")
+    _int(tokens, 7, "remission_mode", -(2**31), 2**31)
+    n = _int(tokens, 8, "num_readings", 1, MAX_BEAMS)
+    if len(tokens) < 10 + n:
+        raise MalformedLineError(f"expected at least {10 + n} fields for {tokens[0]} with {n} "
+                            f"beams, got {len(tokens)}")
+    ranges = _floats(tokens, 9, 9 + n, lambda k: f"range[{k}]")
+    n_rem = _int(tokens, 9 + n, "num_remissions", 0, MAX_BEAMS)
+    return header, n, ranges, 10 + n + n_rem
+
+
+def parse_robot_laser(tokens: list[str]) -> LaserRecord:
+    """ROBOTLASER1/2 line: geometry, ranges, laser and robot pose."""
+    header, n, ranges, at = _parse_header(tokens)
+    _count(tokens, at + 12, f"{tokens[0]} with {n} beams and {at - 10 - n} remissions")
+    _floats(tokens, 10 + n, at, lambda k: f"remission[{k}]")
+    fields = (*_POSES, *_ROBOT_TAIL)
+    tail = _floats(tokens, at, at + 12, _named(fields))
+    _finite(tail, _named(fields))
+    return LaserRecord(tokens[0], float(tail[11]), ranges, float(header[0]), float(header[2]),
+                       float(header[3]), (tail[0], tail[1], tail[2]), (tail[3], tail[4], tail[5]))
+
+
+def parse_raw_laser(tokens: list[str]) -> LaserRecord:
+    """RAWLASER1..4 line: geometry and ranges, no pose."""
+    header, n, ranges, at = _parse_header(tokens)
+    _count(tokens, at + 1, f"{tokens[0]} with {n} beams and {at - 10 - n} remissions")
+    _floats(tokens, 10 + n, at, lambda k: f"remission[{k}]")
+    time = _floats(tokens, at, at + 1, lambda k: "ipc_timestamp")
+    _finite(time, lambda k: "ipc_timestamp")
+    return LaserRecord(tokens[0], float(time[0]), ranges, float(header[0]), float(header[2]),
+                       float(header[3]), None, None)
+
+
+def parse_odom(tokens: list[str]) -> tuple[float, float, float, float]:
+    """ODOM line -> ``(time, x, y, theta)``."""
+    _count(tokens, 8, "ODOM")
+    values = _floats(tokens, 1, 8, _named(_ODOM))
+    _finite(values, _named(_ODOM))
+    return float(values[6]), float(values[0]), float(values[1]), float(values[2])
+
+
+def parse_laser(tokens: list[str]) -> LaserRecord:
+    """Any laser message named in :data:`LASER_MESSAGES`."""
+    family = LASER_MESSAGES[tokens[0]][0]
+    if family == "OLD":
+        return parse_old_laser(tokens)
+    if family == "ROBOT":
+        return parse_robot_laser(tokens)
+    return parse_raw_laser(tokens)

@@ -1,0 +1,254 @@
+"""Reader of CARMEN robot logs (plain, gzip, bzip2 or xz; streamed line by line) into a ScanLog.
+
+Laser messages: old ``FLASER``/``RLASER``, ``ROBOTLASER1/2``, ``RAWLASER1..4``; odometry:
+``ODOM``. Layouts and the old-format beam rule are in :mod:`romap.io._carmen_messages`.
+
+One laser per log: ``laser=None`` takes the lowest-numbered laser present (1 = front). A laser
+logged in several message families (CARMEN's logger writes the same scan as RAWLASER1,
+ROBOTLASER1 and FLASER) is read from one family only, in the order ROBOTLASER (geometry and
+poses), FLASER/RLASER (poses), RAWLASER (poses interpolated from ODOM); the other copies are
+counted in ``skipped`` as ``NAME:duplicate``. See ``docs/logs.md`` for the no-return rule.
+"""
+
+from __future__ import annotations
+
+import bz2
+import gzip
+import lzma
+import math
+import sys
+import zlib
+from collections import Counter
+from collections.abc import Iterator
+from contextlib import contextmanager, suppress
+from dataclasses import dataclass
+from pathlib import Path
+from typing import BinaryIO
+
+import numpy as np
+from tqdm import tqdm
+
+from romap.errors import InputError
+from romap.io._carmen_messages import (
+    LASER_MESSAGES,
+    LaserRecord,
+    MalformedLineError,
+    parse_laser,
+    parse_odom,
+)
+from romap.io._carmen_ranges import no_return_thresholds
+from romap.scan_log import ScanLog
+
+#: Preference among message families that carry the same laser.
+FAMILY_ORDER = ("ROBOT", "OLD", "RAW")
+#: PARAMs giving the mounting of laser 1/2 on the robot (metres, metres, radians).
+_OFFSET_PARAMS = {1: "robot_frontlaser", 2: "robot_rearlaser"}
+_PROGRESS_EVERY = 4096  # lines between progress-bar updates
+_COMPRESSED = ((b"\x1f\x8b", gzip.open), (b"BZh", bz2.open), (b"\xfd7zXZ", lzma.open))
+_STREAM_ERRORS = (OSError, EOFError, zlib.error, lzma.LZMAError, ValueError)
+
+
+@contextmanager
+def _open_stream(path: Path) -> Iterator[tuple[BinaryIO, BinaryIO]]:
+    """``(raw file, decompressed stream)``; compression detected from the magic bytes."""
+    try:
+        raw = path.open("rb")
+    except FileNotFoundError:
+        raise InputError(path, "no such file") from None
+    except IsADirectoryError:
+        raise InputError(path, "is a directory, expected a CARMEN log file") from None
+    except OSError as err:
+        raise InputError(path, f"cannot read: {err.strerror}") from err
+    with raw:
+        magic = raw.read(6)
+        raw.seek(0)
+        for prefix, opener in _COMPRESSED:
+            if magic.startswith(prefix):
+                with opener(raw, "rb") as stream:
+                    yield raw, stream
+                return
+        yield raw, raw
+
+
+def _lines(path: Path, progress: bool, lenient: bool, skipped: Counter[str]) -> Iterator[bytes]:
+    """The lines of the log, with an optional progress bar over the bytes of the file."""
+    with _open_stream(path) as (raw, stream):
+        bar = None
+        if progress:
+            bar = tqdm(total=path.stat().st_size, unit="B", unit_scale=True, file=sys.stderr,
+                       desc=path.name, leave=False)
+        try:
+            count = 0
+            iterator = iter(stream)
+            while True:
+                try:
+                    line = next(iterator)
+                except StopIteration:
+                    break
+                except _STREAM_ERRORS as err:
+                    if not lenient:
+                        msg = f"corrupt or truncated compressed data after line {count}: {err}"
+                        raise InputError(path, msg) from err
+                    skipped["<corrupt end of file>"] += 1
+                    break
+                count += 1
+                if bar is not None and count % _PROGRESS_EVERY == 0:
+                    bar.update(raw.tell() - bar.n)
+                yield line
+        finally:
+            if bar is not None:
+                bar.close()
+
+
+def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = False,
+                laser: int | None = None, max_range: float | None = None) -> ScanLog:
+    """Read a CARMEN log into a :class:`ScanLog` (times in seconds, poses metres/radians).
+
+    Args:
+        path: the log, plain text or compressed (gzip, bzip2, xz; detected by magic bytes).
+        lenient: skip malformed lines of known message types (counted in ``skipped`` as
+            ``NAME:malformed``) and a corrupt compressed tail, instead of raising.
+        progress: show a tqdm progress bar on stderr.
+        laser: laser number to read (1 front, 2 rear, 3, 4); None = lowest present.
+        max_range: readings at or beyond this many metres are no return; None = the rule of
+            :func:`romap.io._carmen_ranges.no_return_thresholds`.
+
+    Raises:
+        InputError: unreadable file, malformed line (``FILE:LINE: NAME: field ...``), no laser
+            message, or a RAWLASER-only log without ODOM.
+    """
+    path = Path(path)
+    if max_range is not None and not (math.isfinite(max_range) and max_range > 0):
+        raise InputError(path, f"max_range must be a positive number of metres, got {max_range}")
+    records: dict[str, list[LaserRecord]] = {}
+    odometry: list[tuple[float, float, float, float]] = []
+    params: dict[str, float] = {}
+    skipped: Counter[str] = Counter()
+    n_lines = 0
+    for number, raw_line in enumerate(_lines(path, progress, lenient, skipped), start=1):
+        tokens = raw_line.decode("ascii", "replace").split()
+        if not tokens:
+            continue
+        n_lines += 1
+        if tokens[0].startswith("#"):
+            continue
+        name = tokens[0]
+        try:
+            if name in LASER_MESSAGES:
+                record = parse_laser(tokens)
+                records.setdefault(name, []).append(record)
+                continue
+            if name == "ODOM":
+                odometry.append(parse_odom(tokens))
+                continue
+        except MalformedLineError as err:
+            if not lenient:
+                raise InputError(path, f"{name}: {err}", number) from None
+            skipped[f"{name}:malformed"] += 1
+            continue
+        if name == "PARAM" and len(tokens) >= 3:
+            _remember_param(params, tokens[1], tokens[2])
+        skipped[name if len(name) <= 40 else name[:37] + "..."] += 1
+    if n_lines == 0:
+        raise InputError(path, "empty file (no non-blank line), expected a CARMEN log")
+    parsed = _Parsed(records, np.array(odometry, dtype=float).reshape(-1, 4), params, skipped)
+    return _assemble(path, parsed, laser=laser, max_range=max_range)
+
+
+def _remember_param(params: dict[str, float], key: str, value: str) -> None:
+    if any(key.startswith(prefix) for prefix in _OFFSET_PARAMS.values()):
+        with suppress(ValueError):
+            params[key] = float(value)
+
+
+def _choose(path: Path, records: dict[str, list[LaserRecord]], laser: int | None,
+            skipped: Counter[str]) -> tuple[str, int]:
+    """The family and laser to read; other lasers' and duplicate messages are counted."""
+    present = sorted({LASER_MESSAGES[name][1] for name in records})
+    if not present:
+        names = ", ".join(LASER_MESSAGES)
+        raise InputError(path, f"no laser message found (expected one of {names})")
+    if laser is None:
+        laser = present[0]
+    elif laser not in present:
+        raise InputError(path, f"no scans of laser {laser}; the log has laser(s) {present}")
+    families = {LASER_MESSAGES[name][0] for name in records if LASER_MESSAGES[name][1] == laser}
+    family = next(f for f in FAMILY_ORDER if f in families)
+    for name, recs in records.items():
+        fam, las = LASER_MESSAGES[name]
+        if las != laser:
+            skipped[f"{name}:other-laser"] += len(recs)
+        elif fam != family:
+            skipped[f"{name}:duplicate"] += len(recs)
+    return family, laser
+
+
+@dataclass
+class _Parsed:
+    """What the line loop collected: laser records by message name, (T, 4) odometry, mounting
+    PARAMs, skipped-line counts."""
+
+    records: dict[str, list[LaserRecord]]
+    odometry: np.ndarray
+    params: dict[str, float]
+    skipped: Counter[str]
+
+
+def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
+              max_range: float | None) -> ScanLog:
+    """The ScanLog of the chosen laser: poses, NaN-padded ranges/angles, no-return applied."""
+    records, odom, params, skipped = (parsed.records, parsed.odometry, parsed.params,
+                                      parsed.skipped)
+    family, laser = _choose(path, records, laser, skipped)
+    scans = [r for name, recs in records.items() if LASER_MESSAGES[name] == (family, laser)
+             for r in recs]
+    times = np.array([r.time for r in scans])
+    if family == "RAW":
+        if len(odom) == 0:
+            raise InputError(path, f"RAWLASER{laser} scans have no pose and the log has no ODOM")
+        robot = interpolate_poses(odom, times)
+        laser_poses = mount(robot, params, laser)
+    else:
+        laser_poses = np.array([r.laser_pose for r in scans], dtype=float)
+        robot = np.array([r.robot_pose for r in scans], dtype=float)
+    width = max(len(r.ranges) for r in scans)
+    ranges = np.full((len(scans), width), np.nan)
+    angles = np.full((len(scans), width), np.nan)
+    cache: dict[tuple[int, float, float], np.ndarray] = {}
+    for i, r in enumerate(scans):
+        n = len(r.ranges)
+        ranges[i, :n] = r.ranges
+        key = (n, r.start_angle, r.resolution)
+        if key not in cache:
+            cache[key] = r.start_angle + r.resolution * np.arange(n)
+        angles[i, :n] = cache[key]
+    thresholds = no_return_thresholds(ranges, np.array([r.max_range for r in scans]), max_range)
+    with np.errstate(invalid="ignore"):
+        ranges[~(np.isfinite(ranges) & (ranges > 0) & (ranges < thresholds[:, None]))] = np.nan
+    return ScanLog(times=times, laser_poses=laser_poses, robot_poses=robot, ranges=ranges,
+                   angles=angles, max_ranges=thresholds, odometry=odom, source=str(path),
+                   skipped=dict(skipped))
+
+
+def interpolate_poses(odometry: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """(S, 3) poses at ``times`` interpolated linearly in ``odometry`` (T, 4) rows ``t, x, y,
+    theta`` (heading unwrapped first; times outside the odometry take its first/last pose)."""
+    order = np.argsort(odometry[:, 0], kind="stable")
+    t, x, y, th = odometry[order].T
+    th = np.unwrap(th)
+    heading = np.interp(times, t, th)
+    heading = (heading + np.pi) % (2 * np.pi) - np.pi
+    return np.stack([np.interp(times, t, x), np.interp(times, t, y), heading], axis=1)
+
+
+def mount(robot: np.ndarray, params: dict[str, float], laser: int) -> np.ndarray:
+    """Laser poses from robot poses and the CARMEN mounting PARAMs of laser 1/2 (``..._offset``
+    forward, ``..._side_offset`` left, metres; ``..._angular_offset`` radians; default 0)."""
+    prefix = _OFFSET_PARAMS.get(laser, "")
+    fwd = params.get(f"{prefix}_offset", 0.0)
+    side = params.get(f"{prefix}_side_offset", 0.0)
+    turn = params.get(f"{prefix}_angular_offset", 0.0)
+    x, y, th = robot.T
+    c, s = np.cos(th), np.sin(th)
+    heading = (th + turn + np.pi) % (2 * np.pi) - np.pi
+    return np.stack([x + fwd * c - side * s, y + fwd * s + side * c, heading], axis=1)

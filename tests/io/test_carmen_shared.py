@@ -1,0 +1,49 @@
+"""CARMEN reader on the eight shared Radish logs (skipped when ../shared is absent)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from romap.io.carmen import read_carmen
+
+#: file -> (scans, beams, max range of the no-return rule), scans and beams from SOURCE.md.
+LOGS = {
+    "corrected/seattle-corrected.log.gz": (241, 361, 80.0),
+    "corrected/aces-corrected.log.gz": (440, 180, 50.0),
+    "corrected/intel-corrected.log.gz": (910, 180, 80.0),
+    "corrected/csail-corrected.log.gz": (406, 361, 80.0),
+    "corrected/freiburg-079-corrected.log.gz": (4791, 360, 80.0),
+    "corrected/freiburg-101-corrected.log.gz": (292, 360, 80.0),
+    "raw/csail-oldcarmen.log.gz": (1988, 361, 80.0),
+    "raw/fr101.carmen.log.gz": (4758, 360, 80.0),
+}
+
+
+@pytest.mark.parametrize("name", sorted(LOGS))
+def test_shared_log(logs_dir, name):
+    scans, beams, max_range = LOGS[name]
+    log = read_carmen(logs_dir / name)
+    assert len(log) == scans
+    assert log.ranges.shape == (scans, beams)
+    assert np.all(log.max_ranges == max_range)
+    valid = log.ranges[np.isfinite(log.ranges)]
+    assert valid.min() > 0 and valid.max() < max_range
+    assert 0.3 < valid.size / log.ranges.size <= 1.0  # most beams see something indoors
+    assert np.isfinite(log.laser_poses).all() and np.isfinite(log.robot_poses).all()
+    assert np.isfinite(log.angles).all()
+    assert log.angles[0, 0] == pytest.approx(-np.pi / 2)
+    assert len(log.odometry) > 0
+    if name.startswith("corrected/"):  # GMapping-corrected: laser pose == odometry pose
+        assert np.array_equal(log.laser_poses, log.robot_poses)
+        assert log.skipped.get("NEFF") == scans
+
+
+def test_csail_raw_triplicates_are_read_once(logs_dir):
+    """The old CARMEN logger wrote every csail scan as RAWLASER1, ROBOTLASER1 and FLASER."""
+    log = read_carmen(logs_dir / "raw/csail-oldcarmen.log.gz")
+    assert log.skipped["FLASER:duplicate"] == 1988
+    assert log.skipped["RAWLASER1:duplicate"] == 1988
+    assert len(np.unique(log.times)) == 1988
+    assert np.all(np.diff(log.times) > 0)
+    assert log.angles[0, 1] - log.angles[0, 0] == pytest.approx(0.008727)  # from the message
