@@ -129,7 +129,7 @@ def _tls(px: np.ndarray, py: np.ndarray, idx: np.ndarray, a: int, b: int) -> tup
 
 
 @numba.njit(cache=True)
-def _max_residual(px, py, idx, a, b, cx, cy, dx, dy) -> float:
+def _max_residual(px, py, idx, a, b, cx, cy, dx, dy) -> float:  # noqa: PLR0917
     worst = 0.0
     for k in range(a, b + 1):
         d = abs(-(px[idx[k]] - cx) * dy + (py[idx[k]] - cy) * dx)
@@ -138,7 +138,7 @@ def _max_residual(px, py, idx, a, b, cx, cy, dx, dy) -> float:
 
 
 @numba.njit(cache=True)
-def _split(px, py, idx, a, b, split_distance, out_a, out_b, n_out) -> int:
+def _split(px, py, idx, a, b, split_distance, out_a, out_b, n_out) -> int:  # noqa: PLR0917
     """Iterative end-point fit of run idx[a..b]; appends pieces (a, b) in order."""
     stack_a = np.empty(b - a + 2, np.int64)
     stack_b = np.empty(b - a + 2, np.int64)
@@ -178,7 +178,7 @@ def _split(px, py, idx, a, b, split_distance, out_a, out_b, n_out) -> int:
 
 
 @numba.njit(cache=True)
-def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, gap_distance,
+def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, gap_distance,  # noqa: PLR0917
                  gap_range_factor, merge_angle, merge_offset, min_range, max_range):
     n_scans, n_beams = ranges.shape
     cap = n_scans * (n_beams // 2 + 1)

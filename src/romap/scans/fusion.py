@@ -67,7 +67,7 @@ def _find(parent: np.ndarray, i: int) -> int:
 
 
 @numba.njit(cache=True)
-def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bool:
+def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bool:  # noqa: PLR0917
     if lengths[i] < lengths[j]:
         i, j = j, i
     li = lengths[i]
@@ -96,7 +96,7 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bo
 
 
 @numba.njit(cache=True)
-def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap_tol, n):
+def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap_tol, n):  # noqa: PLR0917
     """Union-find over lines sharing a grid key (entries sorted by key)."""
     parent = np.arange(n)
     m = len(keys)
@@ -198,7 +198,8 @@ def _group(lines: ScanLines, groups: np.ndarray) -> ScanLines:
     return ScanLines(starts, ends, scans, counts, moments, first, last)
 
 
-def fuse_groups(lines: ScanLines, params: FusionParams | None = None) -> tuple[ScanLines, np.ndarray]:
+def fuse_groups(lines: ScanLines,
+                params: FusionParams | None = None) -> tuple[ScanLines, np.ndarray]:
     """Fused lines and, for every input line, the index of the fused line it went into."""
     p = params or FusionParams()
     current = lines
