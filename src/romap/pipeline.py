@@ -1,0 +1,196 @@
+"""From a robot log to hallway segment maps, and on to labelled maps with pictures.
+
+``extract_map`` runs: read the log (CARMEN) -> per-scan line extraction
+(:mod:`romap.scans.extract`) -> fusion across scans (:mod:`romap.scans.fusion`) -> hallways from the
+trajectory's straight runs and the walls (:mod:`romap.hallways.detect`). ``map_log`` adds labelling
+of every hallway with a :class:`romap.labeler.Labeler` (imported lazily, so extraction works
+without the model) and writes the map JSON, one picture per hallway and an overview.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from romap.errors import InputError, RomapError
+from romap.hallways.detect import HallwayParams, assign_hallways, detect_hallways
+from romap.hallways.trajectory import TrajectoryParams
+from romap.io.atomic import atomic_write_text
+from romap.labels import Label
+from romap.scan_log import ScanLog
+from romap.scans.extract import ExtractParams, extract_lines
+from romap.scans.fusion import FusionParams, fuse_lines
+from romap.segment_map import LEFT, NO_HALLWAY, RIGHT, SegmentMap
+
+
+class SupportsPredict(Protocol):
+    """What ``map_log`` needs of a labeller: ``predict(map) -> map with labels (and marginals)``."""
+
+    def predict(self, seg_map: SegmentMap) -> SegmentMap: ...
+
+
+@dataclass(frozen=True)
+class PipelineParams:
+    """The parameters of every stage (see each class for units and defaults)."""
+
+    extract: ExtractParams = field(default_factory=ExtractParams)
+    fusion: FusionParams = field(default_factory=FusionParams)
+    trajectory: TrajectoryParams = field(default_factory=TrajectoryParams)
+    hallways: HallwayParams = field(default_factory=HallwayParams)
+
+
+def load_log(log: str | Path | ScanLog, *, progress: bool = False) -> ScanLog:
+    """A :class:`ScanLog` from a CARMEN log file (plain or compressed), or ``log`` itself."""
+    if isinstance(log, ScanLog):
+        return log
+    path = Path(log)
+    if path.is_dir():
+        raise InputError(path, "is a directory, expected a CARMEN log file")
+    from romap.io.carmen import read_carmen  # noqa: PLC0415  (reader loaded on demand)
+
+    return read_carmen(path, progress=progress)
+
+
+def trajectory_of(log: ScanLog) -> np.ndarray:
+    """(S, 2) positions of the robot at its scans, the path hallways are found from."""
+    return log.robot_poses[:, :2].copy()
+
+
+def extract_map(log: str | Path | ScanLog, params: PipelineParams | None = None, *,
+                progress: bool = False, **stage_params: Any) -> SegmentMap:
+    """The building's fused segment map with hallways, sides and frames.
+
+    Stage parameters may be given whole (``params``) or per stage as keywords ``extract=``,
+    ``fusion=``, ``trajectory=``, ``hallways=`` (overriding ``params``).
+    """
+    p = replace(params or PipelineParams(), **stage_params)
+    scan_log = load_log(log, progress=progress)
+    if len(scan_log) == 0:
+        raise InputError(scan_log.source or None, "the log holds no laser scans")
+    lines = extract_lines(scan_log, p.extract)
+    seg_map = fuse_lines(lines, p.fusion, source=scan_log.source)
+    hallways = detect_hallways(seg_map, trajectory_of(scan_log), p.hallways, p.trajectory)
+    return assign_hallways(seg_map, hallways, p.hallways)
+
+
+def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredict | None:
+    """The labeller to use: a given object, a model file, or the default model (None if absent)."""
+    if model is not None and not isinstance(model, str | Path):
+        return model
+    if model is not None:
+        try:
+            from romap.labeler import Labeler  # noqa: PLC0415
+        except ImportError as err:
+            msg = "labelling needs romap.labeler, which this installation lacks"
+            raise RomapError(msg) from err
+        return Labeler.load(model)
+    try:
+        from romap.learning import default_model  # type: ignore[attr-defined]  # noqa: PLC0415
+    except ImportError:
+        return None
+    return default_model()
+
+
+def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
+                   progress: bool = False) -> SegmentMap:
+    """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled."""
+    from tqdm import tqdm  # noqa: PLC0415
+
+    out = seg_map.copy()
+    marginals = np.full((len(out), 3), np.nan)
+    for h in tqdm(out.hallway_ids, desc="labelling hallways", unit="hallway",
+                  disable=not progress, file=sys.stderr):
+        idx = np.flatnonzero(out.hallways == h)
+        labelled = labeler.predict(out.subset(idx))
+        out.labels[idx] = labelled.labels
+        if labelled.marginals is not None:
+            marginals[idx] = labelled.marginals
+    in_hallway = out.hallways != NO_HALLWAY
+    if np.all(np.isfinite(marginals[in_hallway])) and in_hallway.any():
+        out.marginals = np.where(np.isfinite(marginals), marginals, 0.0)
+    return out
+
+
+def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
+    """Write the map as romap JSON (``romap.io.formats.write_map`` when available)."""
+    try:
+        from romap.io.formats import write_map  # noqa: PLC0415
+    except ImportError:
+        _write_map_json_fallback(seg_map, path)
+    else:
+        write_map(seg_map, path)
+
+
+def _write_map_json_fallback(seg_map: SegmentMap, path: str | Path) -> None:
+    """The romap JSON map document (format "romap-map", version 1), until the I/O module lands."""
+    codes = {int(lab): lab.code for lab in Label}
+    sides = {LEFT: "left", RIGHT: "right"}
+    doc = {
+        "format": "romap-map", "version": 1, "frame": seg_map.frame, "units": seg_map.units,
+        "source": seg_map.source,
+        "hallways": [{"id": int(h), "origin": list(f.origin), "axis": list(f.axis),
+                      "width": f.width} for h, f in sorted(seg_map.frames.items())],
+        "segments": [{
+            "id": seg_map.ids[i],
+            "start": [float(v) for v in seg_map.starts[i]],
+            "end": [float(v) for v in seg_map.ends[i]],
+            "hallway": None if seg_map.hallways[i] == NO_HALLWAY else int(seg_map.hallways[i]),
+            "side": sides.get(int(seg_map.sides[i])),
+            "label": codes.get(int(seg_map.labels[i])),
+            "true_label": codes.get(int(seg_map.true_labels[i])),
+            "marginals": (None if seg_map.marginals is None
+                          else [float(v) for v in seg_map.marginals[i]]),
+            "support": None if seg_map.support is None else int(seg_map.support[i]),
+            "scan_support": (None if seg_map.scan_support is None
+                             else int(seg_map.scan_support[i])),
+        } for i in range(len(seg_map))],
+    }
+    atomic_write_text(path, json.dumps(doc, indent=1, allow_nan=False) + "\n")
+
+
+@dataclass
+class MapResult:
+    """What ``map_log`` produced: the map and the files written."""
+
+    seg_map: SegmentMap
+    map_path: Path
+    overview_path: Path
+    hallway_paths: list[Path]
+    labelled: bool
+
+
+def map_log(log: str | Path | ScanLog, out_dir: str | Path,
+            model: str | Path | SupportsPredict | None = None, *,
+            params: PipelineParams | None = None, progress: bool = False,
+            image_format: str = "png") -> MapResult:
+    """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
+
+    ``model`` is a model file, a labeller object with ``predict``, or None for the default model;
+    when no model is available the map is written unlabelled (``MapResult.labelled`` False).
+    """
+    from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
+
+    scan_log = load_log(log, progress=progress)
+    seg_map = extract_map(scan_log, params)
+    labeler = resolve_labeler(model)
+    if labeler is not None:
+        seg_map = label_hallways(seg_map, labeler, progress=progress)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    map_path = out / "map.json"
+    write_map_json(seg_map, map_path)
+    overview = out / f"overview.{image_format}"
+    plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
+                  title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
+                  f"{len(seg_map.hallway_ids)} hallways")
+    hallway_paths = []
+    for h in seg_map.hallway_ids:
+        picture = out / f"hallway_{h}.{image_format}"
+        plot_hallway(seg_map, h, picture)
+        hallway_paths.append(picture)
+    return MapResult(seg_map, map_path, overview, hallway_paths, labeler is not None)
