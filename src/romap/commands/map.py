@@ -1,0 +1,46 @@
+"""``romap map LOG [--model MODEL] --out DIR``: a log to labelled hallway maps with pictures."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from romap.commands._common import add_out, add_verb
+from romap.labels import Label
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = add_verb(
+        subparsers, "map", "laser log to a labelled map: extract, find hallways, label, draw",
+        "Extract the segment map of a CARMEN log, label every hallway's segments Wall / Door / "
+        "Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
+    parser.add_argument("log", metavar="LOG", help="CARMEN log file (.log, .log.gz, ...)")
+    parser.add_argument("--model", "-m", default=None, metavar="MODEL",
+                        help="trained model file (romap train); default: the built-in model "
+                        "when installed, else the map is written unlabelled")
+    add_out(parser, "folder to write the map and pictures to")
+    parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
+                        help="picture format")
+    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from romap.pipeline import map_log  # noqa: PLC0415  (keep `romap --help` fast)
+
+    result = map_log(args.log, args.out, args.model, progress=not args.quiet,
+                     image_format=args.format)
+    if not args.quiet:
+        seg_map = result.seg_map
+        summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways"
+        if result.labelled:
+            counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}"
+                               for lab in Label)
+            summary += f", labels: {counts}"
+        else:
+            print("romap map: no model available, the map is unlabelled (give --model)",
+                  file=sys.stderr)
+        print(f"{summary} -> {result.map_path.parent}/")
+    return 0
