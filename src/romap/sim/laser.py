@@ -125,7 +125,7 @@ def cast_rays(origins: np.ndarray, directions: np.ndarray, surfaces: Surfaces,
         best = t[np.arange(len(k)), k]
         dist[lo:lo + chunk] = best
         index[lo:lo + chunk] = np.where(np.isfinite(best), k, NO_HIT)
-    miss = ~(dist <= max_range)
+    miss = ~np.isfinite(dist) | (dist > max_range)
     index[miss] = NO_HIT
     dist[miss] = np.nan
     lengths = surfaces.lengths
