@@ -11,8 +11,9 @@ Layouts (fields separated by one space, as in the shared Radish logs):
 * ``ODOM x y theta tv rv accel ipc_time host logger_time`` before each scan.
 
 A beam with no return (NaN) is written as the scan's maximum range, the convention of SICK
-scanners in CARMEN logs. Ranges are written in millimetres' precision, poses to micrometres.
-A path ending in ``.gz`` is gzipped (reproducibly: no time stamp in the gzip header).
+scanners in CARMEN logs. Ranges have millimetre precision, poses micrometres, beam angles
+nanoradians (so that 500 beams do not accumulate a rounding error). A path
+ending in ``.gz`` is gzipped (reproducibly: no time stamp in the gzip header).
 """
 
 from __future__ import annotations
@@ -75,7 +76,7 @@ def format_carmen(log: ScanLog, *, header: str = "", message: str = "auto") -> s
             a = log.angles[k]
             res = (a[-1] - a[0]) / (n - 1) if n > 1 else 0.0
             fov = res * n if n > 1 and abs(res * n - 2 * np.pi) < 1e-6 else a[-1] - a[0]
-            lines.append(f"ROBOTLASER1 0 {a[0]:.6f} {fov:.6f} {res:.6f} {log.max_ranges[k]:.3f} "
+            lines.append(f"ROBOTLASER1 0 {a[0]:.9f} {fov:.9f} {res:.9f} {log.max_ranges[k]:.3f} "
                          f"0.010000 0 {n} {text} 0 {x} {y} {th} {rx} {ry} {rth} {tv[k]:.6f} "
                          f"{rv[k]:.6f} 0.000000 0.000000 1000000.000000 {t} {HOST} {t}")
     return "\n".join(lines) + "\n"
