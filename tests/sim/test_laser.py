@@ -67,14 +67,15 @@ def test_a_hit_lies_on_the_surface_and_a_miss_is_a_true_miss(ints: list[int], a:
         hit = o + dist[0] * d
         gap, _ = point_segment_distance(hit[None], p[None], q[None])
         assert gap[0] < 1e-7 * (1 + dist[0])
-    elif abs(d[0] * (q - p)[1] - d[1] * (q - p)[0]) > 1e-6 * np.hypot(*(q - p)):
-        # not parallel: no point of the segment lies on the ray ahead (fine sampling)
-        pts = p + np.linspace(0, 1, 2001)[:, None] * (q - p)
-        rel = pts - o
-        ahead = rel @ d > 1e-6
-        across = np.abs(rel[:, 0] * d[1] - rel[:, 1] * d[0])
-        step = np.hypot(*(q - p)) / 2000
-        assert not np.any(ahead & (across < 0.1 * step))
+    else:
+        side_p = d[0] * (p - o)[1] - d[1] * (p - o)[0]
+        side_q = d[0] * (q - o)[1] - d[1] * (q - o)[0]
+        if min(abs(side_p), abs(side_q)) < 1e-9:
+            return  # an endpoint on the ray's line: touching, either answer is right
+        # the segment's line crosses the ray's line behind the origin, or not within the segment
+        if side_p * side_q < 0:
+            crossing = p + side_p / (side_p - side_q) * (q - p)
+            assert (crossing - o) @ d <= 1e-9
 
 
 def test_scanner_layout() -> None:
