@@ -37,7 +37,10 @@ from romap.io._carmen_messages import (
     parse_odom,
 )
 from romap.io._carmen_ranges import no_return_thresholds
+from romap.io._planar_tf import interpolate_poses, wrap
 from romap.scan_log import ScanLog
+
+__all__ = ["interpolate_poses", "mount", "read_carmen"]
 
 #: Preference among message families that carry the same laser.
 FAMILY_ORDER = ("ROBOT", "OLD", "RAW")
@@ -230,17 +233,6 @@ def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
                    skipped=dict(skipped))
 
 
-def interpolate_poses(odometry: np.ndarray, times: np.ndarray) -> np.ndarray:
-    """(S, 3) poses at ``times`` interpolated linearly in ``odometry`` (T, 4) rows ``t, x, y,
-    theta`` (heading unwrapped first; times outside the odometry take its first/last pose)."""
-    order = np.argsort(odometry[:, 0], kind="stable")
-    t, x, y, th = odometry[order].T
-    th = np.unwrap(th)
-    heading = np.interp(times, t, th)
-    heading = (heading + np.pi) % (2 * np.pi) - np.pi
-    return np.stack([np.interp(times, t, x), np.interp(times, t, y), heading], axis=1)
-
-
 def mount(robot: np.ndarray, params: dict[str, float], laser: int) -> np.ndarray:
     """Laser poses from robot poses and the CARMEN mounting PARAMs of laser 1/2 (``..._offset``
     forward, ``..._side_offset`` left, metres; ``..._angular_offset`` radians; default 0)."""
@@ -250,5 +242,5 @@ def mount(robot: np.ndarray, params: dict[str, float], laser: int) -> np.ndarray
     turn = params.get(f"{prefix}_angular_offset", 0.0)
     x, y, th = robot.T
     c, s = np.cos(th), np.sin(th)
-    heading = (th + turn + np.pi) % (2 * np.pi) - np.pi
+    heading = wrap(th + turn)
     return np.stack([x + fwd * c - side * s, y + fwd * s + side * c, heading], axis=1)

@@ -1,0 +1,140 @@
+"""Access to ROS bags through the optional ``rosbags`` library: opening, topic choice, and the
+conversion of LaserScan, Odometry and tf messages to numbers. ``rosbags`` is imported lazily."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from romap.errors import InputError, RomapError
+from romap.io._planar_tf import wrap
+from romap.io.trajectory import quaternion_yaw
+
+LASERSCAN = "sensor_msgs/msg/LaserScan"
+ODOMETRY = "nav_msgs/msg/Odometry"
+TF_TYPES = frozenset({"tf2_msgs/msg/TFMessage", "tf/msg/tfMessage"})
+_MISSING = "reading ROS bags needs the optional package 'rosbags': pip install 'romap[ros]'"
+
+
+def _rosbags() -> Any:
+    """The ``rosbags`` modules used here, or a RomapError telling how to install them."""
+    try:
+        from rosbags import highlevel, rosbag1, rosbag2, serde, typesys  # noqa: PLC0415 (extra)
+    except ImportError:
+        raise RomapError(_MISSING) from None
+    return highlevel, (highlevel.AnyReaderError, rosbag1.ReaderError, rosbag2.ReaderError,
+                       serde.SerdeError, typesys.TypesysError, OSError, KeyError, ValueError,
+                       AssertionError), typesys
+
+
+def _bag_path(path: Path) -> Path:
+    """ROS 2: a storage file inside a bag folder stands for the folder."""
+    if path.is_file() and path.suffix in (".db3", ".mcap") and (
+            path.parent / "metadata.yaml").is_file():
+        return path.parent
+    return path
+
+
+@contextmanager
+def open_bag(path: Path) -> Iterator[Any]:
+    """An open ``rosbags`` AnyReader; library errors become InputError."""
+    highlevel, errors, typesys = _rosbags()
+    if not path.exists():
+        raise InputError(path, "no such file or folder")
+    bag = _bag_path(path)
+    if bag.is_dir() and not (bag / "metadata.yaml").is_file():
+        raise InputError(path, "folder without metadata.yaml, expected a ROS 2 bag")
+    try:
+        store = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
+        reader = highlevel.AnyReader([bag], default_typestore=store)
+        reader.open()
+    except errors as err:
+        raise InputError(path, f"cannot read ROS bag: {err}") from None
+    try:
+        yield reader
+    finally:
+        reader.close()
+
+
+def choose_scan_topic(path: Path, topics: dict[str, str], wanted: str | None) -> str:
+    """The LaserScan topic to read (``wanted`` or the only one), else an error listing them."""
+    scans = sorted(t for t, typ in topics.items() if typ == LASERSCAN)
+    if wanted is not None:
+        if topics.get(wanted) == LASERSCAN:
+            return wanted
+        what = "is not a LaserScan topic" if wanted in topics else "is not in the bag"
+        raise InputError(path, f"topic {wanted!r} {what}; LaserScan topics: "
+                               f"{', '.join(scans) or 'none'}")
+    if len(scans) == 1:
+        return scans[0]
+    if not scans:
+        listed = ", ".join(f"{t} ({typ})" for t, typ in sorted(topics.items())) or "none"
+        raise InputError(path, f"no sensor_msgs/LaserScan topic; topics: {listed}")
+    raise InputError(path, f"{len(scans)} LaserScan topics ({', '.join(scans)}): "
+                           "choose one with scan_topic (--scan-topic)")
+
+
+def messages(path: Path, reader: Any, topics: list[str],
+             progress: bool) -> Iterator[tuple[str, float, Any]]:
+    """``(topic, bag time in seconds, deserialized message)`` of ``topics``, in time order."""
+    _, errors, _ = _rosbags()
+    conns = [c for c in reader.connections if c.topic in topics]
+    total = sum(c.msgcount for c in conns)
+    with tqdm(total=total, unit="msg", file=sys.stderr, desc=path.name, leave=False,
+              disable=not progress) as bar:
+        try:
+            for conn, stamp, raw in reader.messages(connections=conns):
+                bar.update(1)
+                yield conn.topic, stamp * 1e-9, reader.deserialize(raw, conn.msgtype)
+        except errors as err:
+            raise InputError(path, f"cannot read ROS bag: {err}") from None
+
+
+def _time(header: Any, fallback: float) -> float:
+    t = float(header.stamp.sec) + 1e-9 * float(header.stamp.nanosec)
+    return t if t > 0 else fallback
+
+
+def _frame(name: str) -> str:
+    return name.lstrip("/")
+
+
+def scan_arrays(msg: Any, stamp: float) -> tuple[float, str, np.ndarray, np.ndarray, float]:
+    """``(time, frame, ranges, angles, range_max)`` of a LaserScan; no return -> NaN.
+
+    No return: not finite, below ``range_min`` or at/above ``range_max`` (REP 117).
+    """
+    ranges = np.array(msg.ranges, dtype=float)
+    angles = float(msg.angle_min) + float(msg.angle_increment) * np.arange(len(ranges))
+    lo, hi = float(msg.range_min), float(msg.range_max)
+    with np.errstate(invalid="ignore"):
+        bad = ~np.isfinite(ranges) | (ranges < max(lo, 0.0)) | (ranges <= 0)
+        if np.isfinite(hi) and hi > 0:
+            bad |= ranges >= hi
+    ranges[bad] = np.nan
+    return _time(msg.header, stamp), _frame(msg.header.frame_id), ranges, angles, hi
+
+
+def _planar(position: Any, rotation: Any) -> tuple[float, float, float]:
+    yaw = quaternion_yaw(rotation.x, rotation.y, rotation.z, rotation.w)
+    return float(position.x), float(position.y), float(wrap(yaw))
+
+
+def odometry_pose(msg: Any, stamp: float) -> tuple[float, str, str, tuple[float, float, float]]:
+    """``(time, frame, child frame, (x, y, yaw))`` of a nav_msgs/Odometry message."""
+    pose = _planar(msg.pose.pose.position, msg.pose.pose.orientation)
+    return _time(msg.header, stamp), _frame(msg.header.frame_id), _frame(msg.child_frame_id), pose
+
+
+def transforms(msg: Any, stamp: float) -> Iterator[tuple[str, str, float,
+                                                         tuple[float, float, float]]]:
+    """``(parent, child, time, (x, y, yaw))`` of each transform of a tf message."""
+    for tf in msg.transforms:
+        pose = _planar(tf.transform.translation, tf.transform.rotation)
+        yield _frame(tf.header.frame_id), _frame(tf.child_frame_id), _time(tf.header, stamp), pose
