@@ -47,16 +47,17 @@ def write(tmp_path: Path, lines, name="log.txt", compress=False) -> Path:
     return path
 
 
-@pytest.mark.parametrize(("n", "step_deg", "last_deg"),
-                         [(180, 1.0, 89.0), (181, 1.0, 90.0), (360, 0.5, 89.5), (361, 0.5, 90.0),
-                          (91, 2.0, 90.0)])
-def test_flaser_beam_rule(tmp_path, n, step_deg, last_deg):
+@pytest.mark.parametrize(("n", "first_deg", "step_deg", "last_deg"),
+                         [(180, -90, 1.0, 89.0), (181, -90, 1.0, 90.0), (360, -90, 0.5, 89.5),
+                          (361, -90, 0.5, 90.0), (91, -90, 2.0, 90.0), (400, -50, 0.25, 49.75),
+                          (401, -50, 0.25, 50.0), (1, -90, 0.0, -90.0)])
+def test_flaser_beam_rule(tmp_path, n, first_deg, step_deg, last_deg):
     log = read_carmen(write(tmp_path, [flaser([1.0] * n)]))
     angles = np.degrees(log.angles[0])
-    assert angles[0] == pytest.approx(-90.0)
+    assert angles[0] == pytest.approx(first_deg)
     assert np.diff(angles) == pytest.approx(np.full(n - 1, step_deg))
     assert angles[-1] == pytest.approx(last_deg)
-    assert old_laser_geometry(n)[0] == -math.pi / 2
+    assert math.degrees(old_laser_geometry(n)[0]) == pytest.approx(first_deg)
 
 
 def test_flaser_fields(tmp_path):

@@ -64,19 +64,19 @@ def old_laser_geometry(n: int) -> tuple[float, float]:
     """``(start_angle, resolution)`` in radians of an old-format scan of ``n`` beams.
 
     CARMEN's rule (``carmen_laser_guess_angle_increment``, also GMapping's): the first beam is
-    at -90 degrees; 180/181 beams are 1 degree apart, 360/361 beams 0.5 degree, 400/401 beams
-    0.25 degree (so 180 and 360 beams end one step short of +90 degrees, the last beam of a
-    181/361 scan dropped); any other count spreads the beams over 180 degrees, both ends included.
+    at -90 degrees; 180/181 beams are 1 degree apart, 360/361 beams 0.5 degree (so 180 and 360
+    beams end one step short of +90 degrees: a 181/361 scan with its last beam dropped); any
+    other count spreads the beams over 180 degrees, both ends included. 400/401 beams are
+    SICK's 100-degree, 0.25-degree mode: CARMEN starts them at -90 degrees too, which puts the
+    scan off to the right; romap centres them instead (first beam at -50 degrees).
     """
     if n in (180, 181):
-        step = math.pi / 180.0
-    elif n in (360, 361):
-        step = math.pi / 360.0
-    elif n in (400, 401):
-        step = math.pi / 720.0
-    else:
-        step = math.pi / (n - 1) if n > 1 else 0.0
-    return -math.pi / 2.0, step
+        return -math.pi / 2.0, math.pi / 180.0
+    if n in (360, 361):
+        return -math.pi / 2.0, math.pi / 360.0
+    if n in (400, 401):
+        return -math.radians(50.0), math.pi / 720.0
+    return -math.pi / 2.0, (math.pi / (n - 1) if n > 1 else 0.0)
 
 
 def _show(token: str) -> str:
