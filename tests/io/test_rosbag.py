@@ -15,6 +15,7 @@ from romap.io.trajectory import write_tum
 
 rosbags = pytest.importorskip("rosbags")
 from rosbags.rosbag1 import Writer as Writer1  # noqa: E402
+from rosbags.rosbag2 import StoragePlugin  # noqa: E402
 from rosbags.rosbag2 import Writer as Writer2  # noqa: E402
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore  # noqa: E402
 
@@ -34,7 +35,7 @@ def base(t):
 class Bag:
     """Writes messages of a few types to a ROS 1 or ROS 2 bag."""
 
-    def __init__(self, path: Path, ros: int):
+    def __init__(self, path: Path, ros: int, mcap: bool = False):
         self.ros = ros
         if ros == 1:
             self.store = get_typestore(Stores.ROS1_NOETIC)
@@ -43,7 +44,8 @@ class Bag:
             self.writer = Writer1(path)
         else:
             self.store = get_typestore(Stores.ROS2_HUMBLE)
-            self.writer = Writer2(path, version=9)
+            plugin = StoragePlugin.MCAP if mcap else StoragePlugin.SQLITE3
+            self.writer = Writer2(path, version=9, storage_plugin=plugin)
         self.writer.open()
         self.conns = {}
         self.T = self.store.types
@@ -65,10 +67,11 @@ class Bag:
                 else self.store.serialize_cdr(msg, msgtype))
         self.writer.write(self.conns[topic], round(t * 1e9), data)
 
-    def scan(self, topic, t, frame="laser", ranges=RANGES):
+    def scan(self, topic, t, frame="laser", ranges=RANGES, stamp=None):
         msg = self.T["sensor_msgs/msg/LaserScan"](
-            header=self.header(t, frame), angle_min=-1.0, angle_max=1.5, angle_increment=0.5,
-            time_increment=0.0, scan_time=0.1, range_min=0.05, range_max=30.0,
+            header=self.header(t if stamp is None else stamp, frame), angle_min=-1.0,
+            angle_max=1.5, angle_increment=0.5, time_increment=0.0, scan_time=0.1,
+            range_min=0.05, range_max=30.0,
             ranges=np.array(ranges, dtype=np.float32), intensities=np.array([], np.float32))
         self.write(topic, "sensor_msgs/msg/LaserScan", t, msg)
 
@@ -100,9 +103,10 @@ class Bag:
         self.writer.close()
 
 
-def make_bag(tmp_path: Path, ros: int, *, second_scan_topic=False, tf=True, odom=True) -> Path:
+def make_bag(tmp_path: Path, ros: int, *, second_scan_topic=False, tf=True, odom=True,
+             mcap=False) -> Path:
     path = tmp_path / ("robot.bag" if ros == 1 else "robot_bag")
-    bag = Bag(path, ros)
+    bag = Bag(path, ros, mcap)
     if tf:
         bag.tf("/tf_static", 0.0, [("/base_link", "laser", MOUNT)])
     for k in range(21):  # odometry and tf at 10 Hz over 2 s, scans between two samples
@@ -209,6 +213,26 @@ def test_bad_bags(tmp_path):
         read_rosbag(tmp_path / "empty")
     with pytest.raises(InputError, match="no such file"):
         read_rosbag(tmp_path / "none.bag")
+
+
+def test_mcap_storage_and_progress(tmp_path, capsys):
+    log = read_rosbag(make_bag(tmp_path, 2, mcap=True), use_tf=True, progress=True)
+    assert log.robot_poses == pytest.approx(expected_robot(MAP_ODOM), abs=1e-9)
+    assert "robot_bag" in capsys.readouterr().err
+
+
+def test_header_stamp_is_the_time_unless_zero(tmp_path):
+    bag = Bag(tmp_path / "z.bag", 1)
+    bag.odom("/odom", 0.0, base(0.0))
+    bag.odom("/odom", 2.0, base(2.0))
+    bag.scan("/scan", 0.5, stamp=0.0)
+    bag.scan("/scan", 0.6, stamp=1.5, ranges=[1.0, 2.0])
+    bag.close()
+    log = read_rosbag(tmp_path / "z.bag")
+    assert log.times == pytest.approx([0.5, 1.5])
+    assert log.robot_poses[1] == pytest.approx(base(1.5))
+    assert log.ranges.shape == (2, 6) and np.isnan(log.ranges[1, 2:]).all()  # NaN padding
+    assert np.isnan(log.angles[1, 2:]).all()
 
 
 def test_storage_file_stands_for_its_folder(tmp_path):

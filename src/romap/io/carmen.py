@@ -19,7 +19,7 @@ import math
 import sys
 import zlib
 from collections import Counter
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass
 from pathlib import Path
@@ -52,7 +52,7 @@ _STREAM_ERRORS = (OSError, EOFError, zlib.error, lzma.LZMAError, ValueError)
 
 
 @contextmanager
-def _open_stream(path: Path) -> Iterator[tuple[BinaryIO, BinaryIO]]:
+def _open_stream(path: Path) -> Iterator[tuple[BinaryIO, Iterable[bytes]]]:
     """``(raw file, decompressed stream)``; compression detected from the magic bytes."""
     try:
         raw = path.open("rb")
