@@ -19,6 +19,7 @@ from rosbags.rosbag2 import StoragePlugin  # noqa: E402
 from rosbags.rosbag2 import Writer as Writer2  # noqa: E402
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore  # noqa: E402
 
+from romap.io.logs import is_rosbag, read_log  # noqa: E402
 from romap.io.rosbag import read_rosbag  # noqa: E402
 
 MOUNT = np.array([0.2, 0.1, 0.3])  # laser on base_link
@@ -195,6 +196,23 @@ def test_scan_topic_choice(tmp_path):
         read_rosbag(path, odom_topic="/odom", use_tf=True)
 
 
+def test_no_or_ambiguous_pose_source(tmp_path):
+    bag = Bag(tmp_path / "s.bag", 1)
+    bag.scan("/scan", 1.0)
+    bag.close()
+    with pytest.raises(InputError, match="no pose source"):
+        read_rosbag(tmp_path / "s.bag")
+    bag = Bag(tmp_path / "o.bag", 1)
+    bag.scan("/scan", 1.0)
+    bag.odom("/odom", 1.0, base(1.0))
+    bag.odom("/odom_filtered", 1.0, base(1.0))
+    bag.close()
+    with pytest.raises(InputError, match=r"2 Odometry topics \(/odom, /odom_filtered\) and no tf"):
+        read_rosbag(tmp_path / "o.bag")
+    log = read_rosbag(tmp_path / "o.bag", odom_topic="/odom_filtered")
+    assert log.skipped == {"/odom": 1}
+
+
 def test_bag_without_laser(tmp_path):
     bag = Bag(tmp_path / "b.bag", 1)
     bag.odom("/odom", 1.0, base(1.0))
@@ -245,3 +263,24 @@ def test_missing_rosbags_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "rosbags", None)
     with pytest.raises(RomapError, match=r"pip install 'romap\[ros\]'"):
         read_rosbag(tmp_path / "x.bag")
+
+
+def test_read_log_dispatches(tmp_path):
+    bag = make_bag(tmp_path, 1)
+    assert is_rosbag(bag)
+    assert len(read_log(bag, odom_topic="/odom", lenient=False)) == 3
+    carmen = tmp_path / "log.txt"
+    carmen.write_text("FLASER 2 1.0 2.0 0 0 0 0 0 0 1.0 host 1.0\n")
+    assert not is_rosbag(carmen)
+    assert len(read_log(carmen, lenient=True, scan_topic=None)) == 1
+    renamed = tmp_path / "bagfile"
+    renamed.write_bytes(bag.read_bytes())
+    assert is_rosbag(renamed)
+    with pytest.raises(InputError, match=r"ROS 1 bag must be named \*\.bag"):
+        read_log(renamed)
+    with pytest.raises(InputError, match="option 'scan_topic' applies to ROS bag files"):
+        read_log(carmen, scan_topic="/scan")
+    with pytest.raises(InputError, match="option 'lenient' applies to CARMEN files"):
+        read_log(bag, lenient=True)
+    with pytest.raises(TypeError, match="unexpected option"):
+        read_log(carmen, colour="red")

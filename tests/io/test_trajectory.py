@@ -63,3 +63,17 @@ def test_errors(tmp_path, text, message):
 def test_missing_file(tmp_path):
     with pytest.raises(InputError, match="no such file"):
         read_tum(tmp_path / "nope.tum")
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.one_of(
+    st.text(alphabet="0123456789.-+eE naif,#\t", max_size=60),
+    st.lists(st.sampled_from(["1", "-2.5", "nan", "inf", "x", "0", "1e999", ""]),
+             min_size=6, max_size=10).map(" ".join)), max_size=6))
+def test_fuzz_only_input_errors(lines):
+    try:
+        poses = parse_tum("\n".join(lines), "f.tum")
+    except InputError as err:
+        assert str(err).startswith("f.tum")
+    else:
+        assert poses.shape[1] == 4 and np.isfinite(poses).all()

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from pathlib import Path
 from typing import Any
 
@@ -50,6 +50,11 @@ def open_bag(path: Path) -> Iterator[Any]:
     bag = _bag_path(path)
     if bag.is_dir() and not (bag / "metadata.yaml").is_file():
         raise InputError(path, "folder without metadata.yaml, expected a ROS 2 bag")
+    if bag.is_file() and bag.suffix != ".bag":
+        with suppress(OSError), bag.open("rb") as handle:
+            if handle.read(7) == b"#ROSBAG":
+                raise InputError(path, "a ROS 1 bag must be named *.bag (rosbags tells ROS 1 "
+                                       "from ROS 2 by the suffix)")
     try:
         store = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
         reader = highlevel.AnyReader([bag], default_typestore=store)

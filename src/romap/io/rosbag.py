@@ -71,13 +71,11 @@ def read_rosbag(path: str | Path, *, scan_topic: str | None = None,
         topics = {name: info.msgtype or "" for name, info in reader.topics.items()}
         scan_topic = src.choose_scan_topic(path, topics, scan_topic)
         if odom_topic is None and not use_tf and trajectory is None:
-            odoms = [t for t, typ in topics.items() if typ == src.ODOMETRY]
-            use_tf = len(odoms) != 1
-            odom_topic = None if use_tf else odoms[0]
+            odom_topic, use_tf = _default_pose_source(path, topics)
         if odom_topic is not None and topics.get(odom_topic) != src.ODOMETRY:
-            found = [t for t, typ in topics.items() if typ == src.ODOMETRY]
+            found = sorted(t for t, typ in topics.items() if typ == src.ODOMETRY)
             raise InputError(path, f"no nav_msgs/Odometry topic {odom_topic!r}; "
-                                   f"Odometry topics: {found or 'none'}")
+                                   f"Odometry topics: {', '.join(found) or 'none'}")
         read = [scan_topic, *([odom_topic] if odom_topic else []),
                 *(t for t, typ in topics.items() if typ in src.TF_TYPES)]
         collected = _Collected(scan_topic=scan_topic)
@@ -88,6 +86,20 @@ def read_rosbag(path: str | Path, *, scan_topic: str | None = None,
         raise InputError(path, f"topic {scan_topic!r} has no messages")
     poses = _Poses(odom_topic, use_tf, trajectory, base_frame)
     return _assemble(path, collected, poses, skipped)
+
+
+def _default_pose_source(path: Path, topics: dict[str, str]) -> tuple[str | None, bool]:
+    """``(odom_topic, use_tf)`` when no source was given: the only Odometry topic, else tf."""
+    odoms = sorted(t for t, typ in topics.items() if typ == src.ODOMETRY)
+    if len(odoms) == 1:
+        return odoms[0], False
+    if any(typ in src.TF_TYPES for typ in topics.values()):
+        return None, True
+    if odoms:
+        raise InputError(path, f"{len(odoms)} Odometry topics ({', '.join(odoms)}) and no tf: "
+                               "choose one with odom_topic (--odom-topic)")
+    raise InputError(path, "no pose source: the bag has no nav_msgs/Odometry and no tf topic; "
+                           "give a trajectory file (TUM)")
 
 
 @dataclass(frozen=True)
