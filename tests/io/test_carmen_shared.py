@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 from romap.io.carmen import read_carmen
 
@@ -47,3 +48,30 @@ def test_csail_raw_triplicates_are_read_once(logs_dir):
     assert len(np.unique(log.times)) == 1988
     assert np.all(np.diff(log.times) > 0)
     assert log.angles[0, 1] - log.angles[0, 0] == pytest.approx(0.008727)  # from the message
+
+
+def _misalignment(log) -> float:
+    """Mean over ~150 pairs of consecutive scans of the median distance (m) from the points of
+    one scan to the nearest point of the next (pairs farther than 0.5 m ignored)."""
+    medians = []
+    for i in range(0, len(log) - 1, max(1, len(log) // 150)):
+        a, b = log.points(i), log.points(i + 1)
+        if min(len(a), len(b)) >= 10:
+            d, _ = cKDTree(a).query(b, distance_upper_bound=0.5)
+            medians.append(np.median(d[np.isfinite(d)]))
+    return float(np.mean(medians))
+
+
+@pytest.mark.parametrize("name", ["intel-corrected.log.gz", "freiburg-101-corrected.log.gz"])
+def test_beam_rule_aligns_scans_best(logs_dir, name):
+    """The GMapping-corrected poses fit CARMEN's beam rule better than the alternatives: a
+    half-step shift either way, or 180/360 beams spread over 180 degrees with both ends."""
+    log = read_carmen(logs_dir / "corrected" / name)
+    n = log.ranges.shape[1]
+    step = log.angles[0, 1] - log.angles[0, 0]
+    carmen = _misalignment(log)
+    rule = log.angles.copy()
+    for angles in (rule + step / 2, rule - step / 2,
+                   np.tile(np.radians(-90 + np.arange(n) * 180 / (n - 1)), (len(log), 1))):
+        log.angles = angles
+        assert carmen < _misalignment(log)
