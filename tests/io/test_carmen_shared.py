@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import gzip
+
 import numpy as np
 import pytest
 from scipy.spatial import cKDTree
@@ -75,3 +77,22 @@ def test_beam_rule_aligns_scans_best(logs_dir, name):
                    np.tile(np.radians(-90 + np.arange(n) * 180 / (n - 1)), (len(log), 1))):
         log.angles = angles
         assert carmen < _misalignment(log)
+
+
+def test_rawlaser_poses_match_carmens_robotlaser(logs_dir, tmp_path):
+    """csail raw without its ROBOTLASER1/FLASER copies: poses interpolated from ODOM agree
+    with the poses CARMEN's robot module wrote into ROBOTLASER1 (RAWLASER1[i] = scan i+1)."""
+    source = logs_dir / "raw/csail-oldcarmen.log.gz"
+    with gzip.open(source, "rt") as handle:
+        kept = [line for line in handle if not line.startswith(("ROBOTLASER1", "FLASER"))]
+    (tmp_path / "raw.log").write_text("".join(kept))
+    raw = read_carmen(tmp_path / "raw.log")
+    ref = read_carmen(source)
+    assert raw.times[:-1] == pytest.approx(ref.times[1:], abs=1e-6)
+    np.testing.assert_array_equal(raw.ranges[:-1], ref.ranges[1:])
+    diff = raw.laser_poses[:-1] - ref.laser_poses[1:]
+    assert np.hypot(diff[:, 0], diff[:, 1]).max() < 1e-3
+    heading = np.abs((diff[:, 2] + np.pi) % (2 * np.pi) - np.pi)
+    # CARMEN's robot module interpolates the heading with the fraction reversed (it calls
+    # carmen_robot_interpolate_heading(high, low, f)), romap linearly: they differ in turns.
+    assert np.median(heading) < 0.01
