@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import bz2
 import gzip
+import lzma
 import math
 from pathlib import Path
 
@@ -173,6 +175,13 @@ def test_gzip_detected_by_magic_bytes(tmp_path):
     zipped = write(tmp_path, [flaser([1.0, 2.0])], name="log.txt", compress=True)
     plain = write(tmp_path, [flaser([1.0, 2.0])], name="plain.gz")
     assert read_carmen(zipped).ranges.tolist() == read_carmen(plain).ranges.tolist()
+
+
+@pytest.mark.parametrize("compress", [bz2.compress, lzma.compress])
+def test_bzip2_and_xz(tmp_path, compress):
+    text = ("\n".join([flaser([1.0, 2.0]), flaser([3.0, 4.0], t=11.0)]) + "\n").encode()
+    (tmp_path / "log").write_bytes(compress(text))
+    assert read_carmen(tmp_path / "log").ranges.tolist() == [[1.0, 2.0], [3.0, 4.0]]
 
 
 def test_progress_bar_on_stderr(tmp_path, capsys):
