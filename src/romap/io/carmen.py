@@ -12,21 +12,13 @@ counted in ``skipped`` as ``NAME:duplicate``. See ``docs/logs.md`` for the no-re
 
 from __future__ import annotations
 
-import bz2
-import gzip
-import lzma
 import math
-import sys
-import zlib
 from collections import Counter
-from collections.abc import Iterable, Iterator
-from contextlib import contextmanager, suppress
+from contextlib import suppress
 from dataclasses import dataclass
 from pathlib import Path
-from typing import BinaryIO
 
 import numpy as np
-from tqdm import tqdm
 
 from romap.errors import InputError
 from romap.io._carmen_messages import (
@@ -37,6 +29,7 @@ from romap.io._carmen_messages import (
     parse_odom,
 )
 from romap.io._carmen_ranges import no_return_thresholds
+from romap.io._compressed import log_lines
 from romap.io._planar_tf import interpolate_poses, wrap
 from romap.scan_log import ScanLog
 
@@ -46,61 +39,6 @@ __all__ = ["interpolate_poses", "mount", "read_carmen"]
 FAMILY_ORDER = ("ROBOT", "OLD", "RAW")
 #: PARAMs giving the mounting of laser 1/2 on the robot (metres, metres, radians).
 _OFFSET_PARAMS = {1: "robot_frontlaser", 2: "robot_rearlaser"}
-_PROGRESS_EVERY = 4096  # lines between progress-bar updates
-_COMPRESSED = ((b"\x1f\x8b", gzip.open), (b"BZh", bz2.open), (b"\xfd7zXZ", lzma.open))
-_STREAM_ERRORS = (OSError, EOFError, zlib.error, lzma.LZMAError, ValueError)
-
-
-@contextmanager
-def _open_stream(path: Path) -> Iterator[tuple[BinaryIO, Iterable[bytes]]]:
-    """``(raw file, decompressed stream)``; compression detected from the magic bytes."""
-    try:
-        raw = path.open("rb")
-    except FileNotFoundError:
-        raise InputError(path, "no such file") from None
-    except IsADirectoryError:
-        raise InputError(path, "is a directory, expected a CARMEN log file") from None
-    except OSError as err:
-        raise InputError(path, f"cannot read: {err.strerror}") from err
-    with raw:
-        magic = raw.read(6)
-        raw.seek(0)
-        for prefix, opener in _COMPRESSED:
-            if magic.startswith(prefix):
-                with opener(raw, "rb") as stream:
-                    yield raw, stream
-                return
-        yield raw, raw
-
-
-def _lines(path: Path, progress: bool, lenient: bool, skipped: Counter[str]) -> Iterator[bytes]:
-    """The lines of the log, with an optional progress bar over the bytes of the file."""
-    with _open_stream(path) as (raw, stream):
-        bar = None
-        if progress:
-            bar = tqdm(total=path.stat().st_size, unit="B", unit_scale=True, file=sys.stderr,
-                       desc=path.name, leave=False)
-        try:
-            count = 0
-            iterator = iter(stream)
-            while True:
-                try:
-                    line = next(iterator)
-                except StopIteration:
-                    break
-                except _STREAM_ERRORS as err:
-                    if not lenient:
-                        msg = f"corrupt or truncated compressed data after line {count}: {err}"
-                        raise InputError(path, msg) from err
-                    skipped["<corrupt end of file>"] += 1
-                    break
-                count += 1
-                if bar is not None and count % _PROGRESS_EVERY == 0:
-                    bar.update(raw.tell() - bar.n)
-                yield line
-        finally:
-            if bar is not None:
-                bar.close()
 
 
 def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = False,
@@ -128,7 +66,8 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
     params: dict[str, float] = {}
     skipped: Counter[str] = Counter()
     n_lines = 0
-    for number, raw_line in enumerate(_lines(path, progress, lenient, skipped), start=1):
+    for number, raw_line in enumerate(log_lines(path, progress=progress, lenient=lenient,
+                                                   skipped=skipped), start=1):
         tokens = raw_line.decode("ascii", "replace").split()
         if not tokens:
             continue
