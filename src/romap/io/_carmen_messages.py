@@ -110,21 +110,25 @@ def _floats(tokens: list[str], lo: int, hi: int, names: Callable[[int], str]) ->
         raise MalformedLineError(f"fields {lo + 1}..{hi} are not numbers") from None
 
 
-def _finite(values: np.ndarray, names: Callable[[int], str]) -> None:
-    bad = np.flatnonzero(~np.isfinite(values))
-    if bad.size:
-        raise MalformedLineError(f"field '{names(int(bad[0]))}' is not finite: {values[bad[0]]}")
-
-
-def _named(fields: tuple[str, ...]) -> Callable[[int], str]:
-    return lambda k: fields[k]
+def _numbers(tokens: list[str], lo: int, fields: tuple[str, ...]) -> list[float]:
+    """Finite numbers of the few fields ``tokens[lo:lo + len(fields)]`` named ``fields``."""
+    out = []
+    for name, token in zip(fields, tokens[lo:lo + len(fields)], strict=True):
+        try:
+            value = float(token)
+        except ValueError:
+            raise MalformedLineError(f"field '{name}' is not a number {_show(token)}") from None
+        if not math.isfinite(value):
+            raise MalformedLineError(f"field '{name}' is not finite: {token}")
+        out.append(value)
+    return out
 
 
 def _count(tokens: list[str], need: int, what: str) -> None:
     """Require ``need`` fields up to the ipc timestamp plus at most the 2 optional trailers."""
     if not need <= len(tokens) <= need + _TRAILER:
         raise MalformedLineError(f"expected {need + _TRAILER} fields for {what} "
-                            f"(at least {need}), got {len(tokens)}")
+                                 f"(at least {need}), got {len(tokens)}")
 
 
 def parse_old_laser(tokens: list[str]) -> LaserRecord:
@@ -133,27 +137,26 @@ def parse_old_laser(tokens: list[str]) -> LaserRecord:
     n = _int(tokens, 1, "num_readings", 1, MAX_BEAMS)
     _count(tokens, n + 9, f"{name} with {n} beams")
     ranges = _floats(tokens, 2, 2 + n, lambda k: f"range[{k}]")
-    tail = _floats(tokens, 2 + n, 9 + n, _named((*_OLD_POSES, "ipc_timestamp")))
-    _finite(tail, _named((*_OLD_POSES, "ipc_timestamp")))
+    tail = _numbers(tokens, 2 + n, (*_OLD_POSES, "ipc_timestamp"))
     start, step = old_laser_geometry(n)
-    return LaserRecord(name, float(tail[6]), ranges, start, step, math.nan,
+    return LaserRecord(name, tail[6], ranges, start, step, math.nan,
                        (tail[0], tail[1], tail[2]), (tail[3], tail[4], tail[5]))
 
 
-def _parse_header(tokens: list[str]) -> tuple[np.ndarray, int, np.ndarray, int]:
+def _parse_header(tokens: list[str]) -> tuple[list[float], int, np.ndarray, int]:
     """Geometry header, ranges and the index just after the remissions of a new-format line."""
     if len(tokens) < 9:
-        raise MalformedLineError(f"expected at least 9 fields for {tokens[0]}, got {len(tokens)}")
+        msg = f"expected at least 9 fields for {tokens[0]}, got {len(tokens)}"
+        raise MalformedLineError(msg)
     _int(tokens, 1, "laser_type", -(2**31), 2**31)
-    header = _floats(tokens, 2, 7, lambda k: _HEADER[k + 1])
-    _finite(header, lambda k: _HEADER[k + 1])
+    header = _numbers(tokens, 2, _HEADER[1:6])
     if header[3] <= 0:
         raise MalformedLineError(f"field 'maximum_range' must be positive, got {header[3]}")
     _int(tokens, 7, "remission_mode", -(2**31), 2**31)
     n = _int(tokens, 8, "num_readings", 1, MAX_BEAMS)
     if len(tokens) < 10 + n:
-        raise MalformedLineError(f"expected at least {10 + n} fields for {tokens[0]} with {n} "
-                            f"beams, got {len(tokens)}")
+        raise MalformedLineError(f"expected at least {10 + n} fields for {tokens[0]} with "
+                                 f"{n} beams, got {len(tokens)}")
     ranges = _floats(tokens, 9, 9 + n, lambda k: f"range[{k}]")
     n_rem = _int(tokens, 9 + n, "num_remissions", 0, MAX_BEAMS)
     return header, n, ranges, 10 + n + n_rem
@@ -164,11 +167,9 @@ def parse_robot_laser(tokens: list[str]) -> LaserRecord:
     header, n, ranges, at = _parse_header(tokens)
     _count(tokens, at + 12, f"{tokens[0]} with {n} beams and {at - 10 - n} remissions")
     _floats(tokens, 10 + n, at, lambda k: f"remission[{k}]")
-    fields = (*_POSES, *_ROBOT_TAIL)
-    tail = _floats(tokens, at, at + 12, _named(fields))
-    _finite(tail, _named(fields))
-    return LaserRecord(tokens[0], float(tail[11]), ranges, float(header[0]), float(header[2]),
-                       float(header[3]), (tail[0], tail[1], tail[2]), (tail[3], tail[4], tail[5]))
+    tail = _numbers(tokens, at, (*_POSES, *_ROBOT_TAIL))
+    return LaserRecord(tokens[0], tail[11], ranges, header[0], header[2], header[3],
+                       (tail[0], tail[1], tail[2]), (tail[3], tail[4], tail[5]))
 
 
 def parse_raw_laser(tokens: list[str]) -> LaserRecord:
@@ -176,18 +177,15 @@ def parse_raw_laser(tokens: list[str]) -> LaserRecord:
     header, n, ranges, at = _parse_header(tokens)
     _count(tokens, at + 1, f"{tokens[0]} with {n} beams and {at - 10 - n} remissions")
     _floats(tokens, 10 + n, at, lambda k: f"remission[{k}]")
-    time = _floats(tokens, at, at + 1, lambda k: "ipc_timestamp")
-    _finite(time, lambda k: "ipc_timestamp")
-    return LaserRecord(tokens[0], float(time[0]), ranges, float(header[0]), float(header[2]),
-                       float(header[3]), None, None)
+    (time,) = _numbers(tokens, at, ("ipc_timestamp",))
+    return LaserRecord(tokens[0], time, ranges, header[0], header[2], header[3], None, None)
 
 
 def parse_odom(tokens: list[str]) -> tuple[float, float, float, float]:
     """ODOM line -> ``(time, x, y, theta)``."""
     _count(tokens, 8, "ODOM")
-    values = _floats(tokens, 1, 8, _named(_ODOM))
-    _finite(values, _named(_ODOM))
-    return float(values[6]), float(values[0]), float(values[1]), float(values[2])
+    values = _numbers(tokens, 1, _ODOM)
+    return values[6], values[0], values[1], values[2]
 
 
 def parse_laser(tokens: list[str]) -> LaserRecord:
