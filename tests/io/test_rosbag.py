@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 from pathlib import Path
@@ -19,6 +20,7 @@ from rosbags.rosbag2 import StoragePlugin  # noqa: E402
 from rosbags.rosbag2 import Writer as Writer2  # noqa: E402
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore  # noqa: E402
 
+from romap.commands._log_options import add_log_options, read_args_log  # noqa: E402
 from romap.io.logs import is_rosbag, read_log  # noqa: E402
 from romap.io.rosbag import read_rosbag  # noqa: E402
 
@@ -284,3 +286,20 @@ def test_read_log_dispatches(tmp_path):
         read_log(bag, lenient=True)
     with pytest.raises(TypeError, match="unexpected option"):
         read_log(carmen, colour="red")
+
+
+def test_cli_log_options(tmp_path):
+    parser = argparse.ArgumentParser()
+    parser.add_argument("log")
+    add_log_options(parser)
+    bag = make_bag(tmp_path, 1)
+    args = parser.parse_args([str(bag), "--tf"])
+    assert read_args_log(args, progress=False).robot_poses == pytest.approx(
+        expected_robot(MAP_ODOM), abs=1e-9)
+    carmen = tmp_path / "log.txt"
+    carmen.write_text("FLASER 2 1.0 2.0 0 0 0 0 0 0 1.0 host 1.0\nFLASER 1 x\n")
+    args = parser.parse_args([str(carmen), "--lenient", "--max-range", "1.5"])
+    log = read_args_log(args, progress=False)
+    assert log.skipped == {"FLASER:malformed": 1} and np.isnan(log.ranges[0, 1])
+    with pytest.raises(InputError, match="option 'use_tf' applies to ROS bag files"):
+        read_args_log(parser.parse_args([str(carmen), "--tf"]), progress=False)
