@@ -96,3 +96,14 @@ def test_rawlaser_poses_match_carmens_robotlaser(logs_dir, tmp_path):
     # CARMEN's robot module interpolates the heading with the fraction reversed (it calls
     # carmen_robot_interpolate_heading(high, low, f)), romap linearly: they differ in turns.
     assert np.median(heading) < 0.01
+
+
+def test_flaser_first_pose_is_the_laser(logs_dir):
+    """fr101 raw logs ``PARAM robot_frontlaser_offset -0.04``: FLASER's first pose is 4 cm
+    behind its second (odometry) pose along the heading, so the first is the laser's."""
+    log = read_carmen(logs_dir / "raw/fr101.carmen.log.gz")
+    th = log.robot_poses[:, 2]
+    forward = np.cos(th) * (log.laser_poses[:, 0] - log.robot_poses[:, 0]) + np.sin(th) * (
+        log.laser_poses[:, 1] - log.robot_poses[:, 1])
+    assert forward == pytest.approx(np.full(len(log), -0.04), abs=1e-5)
+    assert np.array_equal(log.laser_poses[:, 2], th)
