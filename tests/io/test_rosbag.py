@@ -303,3 +303,25 @@ def test_cli_log_options(tmp_path):
     assert log.skipped == {"FLASER:malformed": 1} and np.isnan(log.ranges[0, 1])
     with pytest.raises(InputError, match="option 'use_tf' applies to ROS bag files"):
         read_args_log(parser.parse_args([str(carmen), "--tf"]), progress=False)
+
+
+def test_non_finite_odometry_dropped_and_tf_cycle(tmp_path):
+    bag = Bag(tmp_path / "n.bag", 1)
+    bag.odom("/odom", 0.0, base(0.0))
+    bag.odom("/odom", 1.0, (math.nan, 0.0, 0.0))
+    bag.odom("/odom", 2.0, base(2.0))
+    bag.scan("/scan", 1.0)
+    bag.tf("/tf", 0.0, [("laser", "base_link", (0.0, 0.0, 0.0))])
+    bag.tf("/tf", 0.5, [("base_link", "laser", (0.0, 0.0, 0.0))])
+    bag.close()
+    with pytest.raises(InputError, match=r"tf: the frames above .laser. form a cycle"):
+        read_rosbag(tmp_path / "n.bag", odom_topic="/odom")
+    bag = Bag(tmp_path / "m.bag", 1)
+    bag.odom("/odom", 0.0, base(0.0))
+    bag.odom("/odom", 1.0, (math.nan, 0.0, 0.0))
+    bag.odom("/odom", 2.0, base(2.0))
+    bag.scan("/scan", 1.0)
+    bag.close()
+    log = read_rosbag(tmp_path / "m.bag")
+    assert log.skipped == {"/odom:non-finite": 1}
+    assert log.robot_poses[0] == pytest.approx(base(1.0))

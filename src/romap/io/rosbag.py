@@ -39,6 +39,7 @@ class _Collected:
     odometry: list[tuple[float, float, float, float]] = field(default_factory=list)
     odom_child: str = ""
     tree: FrameTree = field(default_factory=FrameTree)
+    bad: dict[str, int] = field(default_factory=dict)  # topic -> non-finite poses dropped
 
 
 def read_rosbag(path: str | Path, *, scan_topic: str | None = None,
@@ -124,10 +125,16 @@ def _collect(path: Path, out: _Collected, topic: str, stamp: float, msg: Any, *,
         out.max_ranges.append(max_range)
     elif msgtype == src.ODOMETRY:
         t, frame, child, pose = src.odometry_pose(msg, stamp)
+        if not np.isfinite([t, *pose]).all():
+            out.bad[f"{topic}:non-finite"] = out.bad.get(f"{topic}:non-finite", 0) + 1
+            return
         out.odometry.append((t, *pose))
         out.odom_child = out.odom_child or child
     else:
         for parent, child, t, pose in src.transforms(msg, stamp):
+            if not np.isfinite([t, *pose]).all():
+                out.bad[f"{topic}:non-finite"] = out.bad.get(f"{topic}:non-finite", 0) + 1
+                continue
             try:
                 out.tree.add(parent, child, t, pose, static=topic.endswith("tf_static"))
             except ValueError as err:
@@ -162,10 +169,13 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
         robot = interpolate_poses(odometry, times)
         for frame in laser_frames:
             sel = frames == frame
-            laser[sel] = _mount(c.tree, base, frame, robot[sel], times[sel])
+            try:
+                laser[sel] = _mount(c.tree, base, frame, robot[sel], times[sel])
+            except ValueError as err:
+                raise InputError(path, f"tf: {err}") from None
     return ScanLog(times=times, laser_poses=laser, robot_poses=robot, ranges=ranges,
                    angles=angles, max_ranges=np.array(c.max_ranges), odometry=odometry,
-                   source=f"{path}:{c.scan_topic}", skipped=skipped)
+                   source=f"{path}:{c.scan_topic}", skipped={**skipped, **c.bad})
 
 
 def _tf_poses(path: Path, c: _Collected, frame: str, base_frame: str | None,
@@ -175,7 +185,10 @@ def _tf_poses(path: Path, c: _Collected, frame: str, base_frame: str | None,
     if frame not in tree:
         raise InputError(path, f"frame {frame!r} of {c.scan_topic!r} is not in the bag's tf "
                                "(give odom_topic or trajectory instead)")
-    chain = tree.chain(frame)
+    try:
+        chain = tree.chain(frame)
+    except ValueError as err:
+        raise InputError(path, f"tf: {err}") from None
     if not tree.has_dynamic(chain):
         raise InputError(path, f"no moving transform above frame {frame!r} in tf "
                                f"({' -> '.join(chain)}): give odom_topic or trajectory")
