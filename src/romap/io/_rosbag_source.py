@@ -25,12 +25,20 @@ _MISSING = "reading ROS bags needs the optional package 'rosbags': pip install '
 def _rosbags() -> Any:
     """The ``rosbags`` modules used here, or a RomapError telling how to install them."""
     try:
-        from rosbags import highlevel, rosbag1, rosbag2, serde, typesys  # noqa: PLC0415 (extra)
+        from rosbags import highlevel, typesys  # noqa: PLC0415 (optional extra)
     except ImportError:
         raise RomapError(_MISSING) from None
-    return highlevel, (highlevel.AnyReaderError, rosbag1.ReaderError, rosbag2.ReaderError,
-                       serde.SerdeError, typesys.TypesysError, OSError, KeyError, ValueError,
-                       AssertionError), typesys
+    return highlevel, typesys
+
+
+#: What a damaged bag can make rosbags and its storage back ends (sqlite via apsw, mcap,
+#: struct unpacking, yaml) raise is open-ended, so any exception from inside the library
+#: becomes an InputError naming its type.
+_LIBRARY_ERRORS = (Exception,)
+
+
+def _describe(err: Exception) -> str:
+    return f"cannot read ROS bag: {type(err).__name__}: {err}"
 
 
 def _bag_path(path: Path) -> Path:
@@ -44,7 +52,7 @@ def _bag_path(path: Path) -> Path:
 @contextmanager
 def open_bag(path: Path) -> Iterator[Any]:
     """An open ``rosbags`` AnyReader; library errors become InputError."""
-    highlevel, errors, typesys = _rosbags()
+    highlevel, typesys = _rosbags()
     if not path.exists():
         raise InputError(path, "no such file or folder")
     bag = _bag_path(path)
@@ -59,8 +67,8 @@ def open_bag(path: Path) -> Iterator[Any]:
         store = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
         reader = highlevel.AnyReader([bag], default_typestore=store)
         reader.open()
-    except errors as err:
-        raise InputError(path, f"cannot read ROS bag: {err}") from None
+    except _LIBRARY_ERRORS as err:
+        raise InputError(path, _describe(err)) from None
     try:
         yield reader
     finally:
@@ -88,7 +96,6 @@ def choose_scan_topic(path: Path, topics: dict[str, str], wanted: str | None) ->
 def messages(path: Path, reader: Any, topics: list[str],
              progress: bool) -> Iterator[tuple[str, float, Any]]:
     """``(topic, bag time in seconds, deserialized message)`` of ``topics``, in time order."""
-    _, errors, _ = _rosbags()
     conns = [c for c in reader.connections if c.topic in topics]
     total = sum(c.msgcount for c in conns)
     with tqdm(total=total, unit="msg", file=sys.stderr, desc=path.name, leave=False,
@@ -97,8 +104,10 @@ def messages(path: Path, reader: Any, topics: list[str],
             for conn, stamp, raw in reader.messages(connections=conns):
                 bar.update(1)
                 yield conn.topic, stamp * 1e-9, reader.deserialize(raw, conn.msgtype)
-        except errors as err:
-            raise InputError(path, f"cannot read ROS bag: {err}") from None
+        except InputError:
+            raise
+        except _LIBRARY_ERRORS as err:
+            raise InputError(path, _describe(err)) from None
 
 
 def _time(header: Any, fallback: float) -> float:

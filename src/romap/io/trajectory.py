@@ -21,10 +21,12 @@ _SPLIT = re.compile(r"[\s,]+")
 
 def quaternion_yaw(qx: np.ndarray | float, qy: np.ndarray | float, qz: np.ndarray | float,
                    qw: np.ndarray | float) -> np.ndarray:
-    """Heading (rotation about z, radians in [-pi, pi]) of quaternions; need not be unit."""
-    return np.arctan2(2.0 * (np.multiply(qw, qz) + np.multiply(qx, qy)),
-                      np.multiply(qw, qw) + np.multiply(qx, qx)
-                      - np.multiply(qy, qy) - np.multiply(qz, qz))
+    """Heading (rotation about z, radians in [-pi, pi]) of quaternions; need not be unit
+    (NaN for absurd ones whose squares overflow)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.arctan2(2.0 * (np.multiply(qw, qz) + np.multiply(qx, qy)),
+                          np.multiply(qw, qw) + np.multiply(qx, qx)
+                          - np.multiply(qy, qy) - np.multiply(qz, qz))
 
 
 def parse_tum(text: str, path: str | Path | None = None) -> np.ndarray:
