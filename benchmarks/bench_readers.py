@@ -1,35 +1,81 @@
-"""Reading speed of the CARMEN reader on the shared logs: prints seconds and scans/s per log.
+"""Reading speed of the log readers: prints seconds and scans/s per log.
 
-Usage: ``PYTHONPATH=src python benchmarks/bench_readers.py [--repeat N] [LOG ...]``; without
-LOG, every ``*.log.gz`` under ``../shared/data/radish-logs`` beside the repository.
+Usage: ``PYTHONPATH=src python benchmarks/bench_readers.py [--repeat N] [--rosbag SCANS]
+[LOG ...]``; without LOG, every ``*.log.gz`` under ``../shared/data/radish-logs`` beside the
+repository. ``--rosbag SCANS`` also times synthetic ROS 1 and ROS 2 bags of SCANS 720-beam
+scans with odometry and tf at the scan rate (written with the test suite's bag writer).
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
+import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
-from romap.io.carmen import read_carmen
+import numpy as np
 
-LOGS_DIR = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "radish-logs"
+from romap.io.carmen import read_carmen
+from romap.scan_log import ScanLog
+
+REPO = Path(__file__).resolve().parents[1]
+LOGS_DIR = REPO.parent / "shared" / "data" / "radish-logs"
+
+
+def best_time(read: Callable[[], ScanLog], repeat: int) -> tuple[ScanLog, float]:
+    best, log = float("inf"), None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        log = read()
+        best = min(best, time.perf_counter() - start)
+    assert log is not None
+    return log, best
+
+
+def row(name: str, log: ScanLog, seconds: float) -> None:
+    print(f"{name:<34} {len(log):>6} {log.ranges.shape[1]:>5} {seconds:>7.3f} "
+          f"{len(log) / seconds:>9.0f}")
+
+
+def bench_rosbags(scans: int, repeat: int) -> None:
+    sys.path.insert(0, str(REPO))
+    from tests.io.test_rosbag import Bag, base  # noqa: PLC0415
+
+    from romap.io.rosbag import read_rosbag  # noqa: PLC0415 (optional extra)
+
+    ranges = list(np.linspace(1.0, 10.0, 720))
+    with tempfile.TemporaryDirectory() as tmp:
+        for ros in (1, 2):
+            path = Path(tmp) / ("bench.bag" if ros == 1 else "bench_bag")
+            bag = Bag(path, ros)
+            bag.tf("/tf_static", 0.0, [("base_link", "laser", (0.2, 0.0, 0.0))])
+            for k in range(scans):
+                t = k * 0.1
+                bag.odom("/odom", t, base(t))
+                bag.tf("/tf", t, [("odom", "base_link", base(t))])
+                bag.scan("/scan", t + 0.05, ranges=ranges)
+            bag.close()
+            for label, kwargs in (("odom", {"odom_topic": "/odom"}), ("tf", {"use_tf": True})):
+                log, seconds = best_time(lambda kw=kwargs, p=path: read_rosbag(p, **kw), repeat)
+                row(f"synthetic ROS {ros} bag, poses {label}", log, seconds)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("logs", nargs="*", type=Path)
     parser.add_argument("--repeat", type=int, default=3, help="runs per log, best is shown")
+    parser.add_argument("--rosbag", type=int, default=0, metavar="SCANS",
+                        help="also time synthetic bags of this many scans (0: no)")
     args = parser.parse_args()
     logs = args.logs or sorted(LOGS_DIR.glob("*/*.log.gz"))
     print(f"{'log':<34} {'scans':>6} {'beams':>5} {'best s':>7} {'scans/s':>9}")
     for path in logs:
-        best = float("inf")
-        for _ in range(args.repeat):
-            start = time.perf_counter()
-            log = read_carmen(path)
-            best = min(best, time.perf_counter() - start)
-        print(f"{path.name:<34} {len(log):>6} {log.ranges.shape[1]:>5} {best:>7.3f} "
-              f"{len(log) / best:>9.0f}")
+        log, seconds = best_time(lambda p=path: read_carmen(p), args.repeat)
+        row(path.name, log, seconds)
+    if args.rosbag:
+        bench_rosbags(args.rosbag, args.repeat)
 
 
 if __name__ == "__main__":
