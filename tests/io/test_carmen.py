@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import bz2
 import gzip
+import lzma
 import math
 from pathlib import Path
 
@@ -47,16 +49,17 @@ def write(tmp_path: Path, lines, name="log.txt", compress=False) -> Path:
     return path
 
 
-@pytest.mark.parametrize(("n", "step_deg", "last_deg"),
-                         [(180, 1.0, 89.0), (181, 1.0, 90.0), (360, 0.5, 89.5), (361, 0.5, 90.0),
-                          (91, 2.0, 90.0)])
-def test_flaser_beam_rule(tmp_path, n, step_deg, last_deg):
+@pytest.mark.parametrize(("n", "first_deg", "step_deg", "last_deg"),
+                         [(180, -90, 1.0, 89.0), (181, -90, 1.0, 90.0), (360, -90, 0.5, 89.5),
+                          (361, -90, 0.5, 90.0), (91, -90, 2.0, 90.0), (400, -50, 0.25, 49.75),
+                          (401, -50, 0.25, 50.0), (1, -90, 0.0, -90.0)])
+def test_flaser_beam_rule(tmp_path, n, first_deg, step_deg, last_deg):
     log = read_carmen(write(tmp_path, [flaser([1.0] * n)]))
     angles = np.degrees(log.angles[0])
-    assert angles[0] == pytest.approx(-90.0)
+    assert angles[0] == pytest.approx(first_deg)
     assert np.diff(angles) == pytest.approx(np.full(n - 1, step_deg))
     assert angles[-1] == pytest.approx(last_deg)
-    assert old_laser_geometry(n)[0] == -math.pi / 2
+    assert math.degrees(old_laser_geometry(n)[0]) == pytest.approx(first_deg)
 
 
 def test_flaser_fields(tmp_path):
@@ -172,6 +175,13 @@ def test_gzip_detected_by_magic_bytes(tmp_path):
     zipped = write(tmp_path, [flaser([1.0, 2.0])], name="log.txt", compress=True)
     plain = write(tmp_path, [flaser([1.0, 2.0])], name="plain.gz")
     assert read_carmen(zipped).ranges.tolist() == read_carmen(plain).ranges.tolist()
+
+
+@pytest.mark.parametrize("compress", [bz2.compress, lzma.compress])
+def test_bzip2_and_xz(tmp_path, compress):
+    text = ("\n".join([flaser([1.0, 2.0]), flaser([3.0, 4.0], t=11.0)]) + "\n").encode()
+    (tmp_path / "log").write_bytes(compress(text))
+    assert read_carmen(tmp_path / "log").ranges.tolist() == [[1.0, 2.0], [3.0, 4.0]]
 
 
 def test_progress_bar_on_stderr(tmp_path, capsys):
