@@ -2,21 +2,34 @@
 
 :func:`read_map` and :func:`write_map` pick the format from the extension: ``.map`` (the paper's
 text format), ``.json`` (romap map document) or ``.csv`` (one row per segment).
+
+
+Robot logs: :func:`read_log` picks the CARMEN or ROS bag reader from what the path is.
 """
 
+from romap.io.carmen import read_carmen
 from romap.io.csv_format import read_csv_map, write_csv_map
 from romap.io.formats import MAP_FORMATS, read_map, write_map
 from romap.io.json_format import read_json_map, write_json_map
+from romap.io.logs import is_rosbag, read_log
 from romap.io.paper_format import read_paper_map, write_paper_map
+from romap.io.rosbag import read_rosbag
+from romap.io.trajectory import read_tum, write_tum
 
 __all__ = [
     "MAP_FORMATS",
+    "is_rosbag",
+    "read_carmen",
     "read_csv_map",
     "read_json_map",
+    "read_log",
     "read_map",
     "read_paper_map",
+    "read_rosbag",
+    "read_tum",
     "write_csv_map",
     "write_json_map",
     "write_map",
     "write_paper_map",
+    "write_tum",
 ]
