@@ -3,7 +3,6 @@
 :func:`read_map` and :func:`write_map` pick the format from the extension: ``.map`` (the paper's
 text format), ``.json`` (romap map document) or ``.csv`` (one row per segment).
 
-
 Robot logs: :func:`read_log` picks the CARMEN or ROS bag reader from what the path is.
 """
 
