@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from romap.hallways.trajectory import StraightRun, TrajectoryParams, straight_runs
+from romap.hallways.trajectory import StraightRun, TrajectoryParams, make_run, straight_runs
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, HallwayFrame, SegmentMap
 
 
@@ -31,7 +31,7 @@ class HallwayParams:
         max_width: walls farther apart than this are not a hallway; also the farthest a wall may
             be from the robot's path (m). Default 3.5.
         wall_band: width of the offset band taken as one wall (m). Default 0.3.
-        min_wall_coverage: fraction of the run's length each wall must cover. Default 0.3.
+        min_wall_coverage: fraction of the run's length each wall must cover. Default 0.25.
         side_margin: how far behind a wall segments still belong to the hallway (door recesses)
             (m). Default 0.6.
         end_margin: how far beyond the run's ends along the axis segments belong (m). Default 1.0.
@@ -41,36 +41,48 @@ class HallwayParams:
     min_width: float = 1.0
     max_width: float = 3.5
     wall_band: float = 0.3
-    min_wall_coverage: float = 0.3
+    min_wall_coverage: float = 0.25
     side_margin: float = 0.6
     end_margin: float = 1.0
 
 
 @dataclass
 class Hallway:
-    """A detected hallway: its frame and its extent along the axis from the frame origin (m)."""
+    """A detected hallway: its frame, its extent along the axis from the frame origin (m), and
+    the straight run of the trajectory it was found from."""
 
     frame: HallwayFrame
     extent: tuple[float, float]
+    run: StraightRun
 
 
-def _wall_offset(v: np.ndarray, weight: np.ndarray, band: float) -> float | None:
-    """Centre of the ``band``-wide offset window with the most weight (None when empty)."""
+def _nearest_wall(v: np.ndarray, weight: np.ndarray, band: float, need: float) -> float | None:
+    """Centre of the ``band``-wide offset window nearest to 0 holding at least ``need`` weight."""
     if len(v) == 0:
         return None
-    order = np.argsort(v)
+    order = np.argsort(np.abs(v))
     v, weight = v[order], weight[order]
+    # Windows [v_k, v_k + band] outward from the path: sorted by distance, so the first window
+    # with enough weight is the nearest wall.
+    dist = np.abs(v)
     cum = np.concatenate([[0.0], np.cumsum(weight)])
-    hi = np.searchsorted(v, v + band, side="right")
+    hi = np.searchsorted(dist, dist + band, side="right")
     mass = cum[hi] - cum[np.arange(len(v))]
-    k = int(np.argmax(mass))
+    ok = np.flatnonzero(mass >= need)
+    if len(ok) == 0:
+        return None
+    k = int(ok[0])
     inside = slice(k, hi[k])
     return float(np.average(v[inside], weights=weight[inside]))
 
 
 def _walls(seg_map: SegmentMap, centre: np.ndarray, axis: np.ndarray, extent: tuple[float, float],
            p: HallwayParams) -> tuple[np.ndarray, np.ndarray] | None:
-    """Masks of the left and right wall segments of a run, or None when it is no hallway."""
+    """Masks of the left and right wall segments of a run, or None when it is no hallway.
+
+    On each side the wall is the nearest offset band holding parallel segments over at least
+    ``min_wall_coverage`` of the run's length: the walls that bound the robot's path.
+    """
     normal = np.array([-axis[1], axis[0]])
     cos_angle = np.abs(seg_map.directions @ axis)
     parallel = cos_angle >= np.cos(p.wall_angle)
@@ -80,17 +92,14 @@ def _walls(seg_map: SegmentMap, centre: np.ndarray, axis: np.ndarray, extent: tu
     overlap = np.clip(np.minimum(hi, extent[1]) - np.maximum(lo, extent[0]), 0.0, None)
     v = (seg_map.midpoints - centre) @ normal
     near = parallel & (overlap > 0) & (np.abs(v) <= p.max_width)
-    run_length = extent[1] - extent[0]
+    need = p.min_wall_coverage * (extent[1] - extent[0])
     masks = []
     for sign in (1.0, -1.0):
         side = near & (sign * v > 0.2)
-        offset = _wall_offset(v[side], overlap[side], p.wall_band)
+        offset = _nearest_wall(v[side], overlap[side], p.wall_band, need)
         if offset is None:
             return None
-        wall = side & (np.abs(v - offset) <= 0.5 * p.wall_band + 0.05)
-        if overlap[wall].sum() < p.min_wall_coverage * run_length:
-            return None
-        masks.append(wall)
+        masks.append(side & (np.abs(v - offset) <= 0.5 * p.wall_band + 0.05))
     return masks[0], masks[1]
 
 
@@ -119,7 +128,7 @@ def _hallway_of_run(seg_map: SegmentMap, run: StraightRun, p: HallwayParams) -> 
     u = (run.points - origin) @ axis
     frame = HallwayFrame(origin=(float(origin[0]), float(origin[1])),
                          axis=(float(axis[0]), float(axis[1])), width=float(width))
-    return Hallway(frame, (float(u.min()), float(u.max())))
+    return Hallway(frame, (float(u.min()), float(u.max())), run)
 
 
 def _membership(seg_map: SegmentMap, hallway: Hallway, p: HallwayParams) -> np.ndarray:
@@ -143,17 +152,74 @@ def _membership(seg_map: SegmentMap, hallway: Hallway, p: HallwayParams) -> np.n
     return inside_u & (np.abs(v_in) <= half) & (np.abs(v_out) <= half)
 
 
+def _same_corridor(a: Hallway, b: Hallway, p: TrajectoryParams) -> bool:
+    """Whether two hallways are parallel, share a centre line and touch along it."""
+    axis_a, axis_b = np.asarray(a.frame.axis), np.asarray(b.frame.axis)
+    if abs(float(axis_a @ axis_b)) < np.cos(p.join_angle):
+        return False
+    offset = np.asarray(b.frame.origin) - np.asarray(a.frame.origin)
+    if abs(float(offset @ np.asarray(a.frame.normal))) > 0.5 * max(a.frame.width, b.frame.width):
+        return False
+    shift = float(offset @ axis_a)
+    sign = 1.0 if axis_a @ axis_b > 0 else -1.0
+    lo_b, hi_b = sorted((shift + sign * b.extent[0], shift + sign * b.extent[1]))
+    gap = max(lo_b - a.extent[1], a.extent[0] - hi_b)
+    return gap <= p.join_gap
+
+
+def _overlap_fraction(a: Hallway, b: Hallway) -> float:
+    """Fraction of ``b``'s extent lying within ``a``'s, along ``a``'s axis."""
+    axis = np.asarray(a.frame.axis)
+    u = (b.run.points - np.asarray(a.frame.origin)) @ axis
+    return float(np.mean((u >= a.extent[0]) & (u <= a.extent[1])))
+
+
+def _merge_duplicates(seg_map: SegmentMap, hallways: list[Hallway], p: HallwayParams,
+                      tp: TrajectoryParams) -> list[Hallway]:
+    """Join hallways found twice (runs the path's sideways wandering kept apart).
+
+    Two hallways of one corridor are refitted as one when the joint fit keeps the longer one's
+    width (within ``wall_band``); otherwise a shorter one lying mostly inside the longer one is
+    dropped (a wider or narrower stretch of the same corridor), and partial overlaps stay apart.
+    """
+    hallways = sorted(hallways, key=lambda h: h.run.length, reverse=True)
+    kept_apart: set[tuple[int, int]] = set()
+    changed = True
+    while changed:
+        changed = False
+        for i in range(len(hallways)):
+            for j in range(i + 1, len(hallways)):
+                a, b = hallways[i], hallways[j]
+                if (id(a), id(b)) in kept_apart or not _same_corridor(a, b, tp):
+                    continue
+                points = np.concatenate([a.run.points, b.run.points])
+                merged = _hallway_of_run(seg_map, make_run(points), p)
+                if merged is not None and abs(merged.frame.width - a.frame.width) <= p.wall_band:
+                    hallways[i] = merged
+                elif _overlap_fraction(a, b) < 0.5:
+                    kept_apart.add((id(a), id(b)))
+                    continue
+                del hallways[j]
+                changed = True
+                break
+            if changed:
+                break
+    return sorted(hallways, key=lambda h: h.extent[1] - h.extent[0], reverse=True)
+
+
 def detect_hallways(seg_map: SegmentMap, trajectory: np.ndarray,
                     params: HallwayParams | None = None,
                     trajectory_params: TrajectoryParams | None = None) -> list[Hallway]:
-    """Hallways along the straight runs of ``trajectory`` (K, 2) whose walls are in the map."""
+    """Hallways along the straight runs of ``trajectory`` (K, 2) whose walls are in the map,
+    longest first."""
     p = params or HallwayParams()
+    tp = trajectory_params or TrajectoryParams()
     found = []
-    for run in straight_runs(trajectory, trajectory_params):
+    for run in straight_runs(trajectory, tp):
         hallway = _hallway_of_run(seg_map, run, p)
         if hallway is not None:
             found.append(hallway)
-    return found
+    return _merge_duplicates(seg_map, found, p, tp)
 
 
 def assign_hallways(seg_map: SegmentMap, hallways: list[Hallway],

@@ -115,7 +115,8 @@ def tls_line(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return centre, axis
 
 
-def _make_run(points: np.ndarray) -> StraightRun:
+def make_run(points: np.ndarray) -> StraightRun:
+    """The run of path points (K, 2): their TLS line and extent."""
     centre, axis = tls_line(points)
     u = (points - centre) @ axis
     return StraightRun(points, centre, axis, (float(u.min()), float(u.max())))
@@ -162,17 +163,17 @@ def straight_runs(xy: np.ndarray, params: TrajectoryParams | None = None) -> lis
     for piece in pieces:
         for k, run in enumerate(runs):
             if _continues(run, piece, p):
-                runs[k] = _make_run(np.concatenate([run.points, piece]))
+                runs[k] = make_run(np.concatenate([run.points, piece]))
                 break
         else:
-            runs.append(_make_run(piece))
+            runs.append(make_run(piece))
     merged = True
     while merged:
         merged = False
         for i in range(len(runs)):
             for j in range(i + 1, len(runs)):
                 if _continues(runs[i], runs[j].points, p):
-                    runs[i] = _make_run(np.concatenate([runs[i].points, runs[j].points]))
+                    runs[i] = make_run(np.concatenate([runs[i].points, runs[j].points]))
                     del runs[j]
                     merged = True
                     break
