@@ -56,3 +56,22 @@ def corridor_walls(length: float = 20.0, width: float = 2.0, door_at: float = 8.
         [0.0, -h, 0.0, h],                # end walls
         [length, -h, length, h],
     ])
+
+
+def write_flaser(log: ScanLog, path, *, no_return: float = 81.91) -> None:
+    """Write a 180-degree ScanLog as an old-format CARMEN log (FLASER lines, gzip if .gz)."""
+    import gzip  # noqa: PLC0415
+    from pathlib import Path  # noqa: PLC0415
+
+    lines = ["# synthetic CARMEN log written by the romap tests"]
+    for i in range(len(log)):
+        r = np.where(np.isfinite(log.ranges[i]), log.ranges[i], no_return)
+        x, y, th = log.laser_poses[i]
+        values = " ".join(f"{v:.4f}" for v in r)
+        t = log.times[i]
+        lines.append(f"FLASER {len(r)} {values} {x:.6f} {y:.6f} {th:.6f} {x:.6f} {y:.6f} "
+                     f"{th:.6f} {t:.3f} test {t:.3f}")
+        lines.append(f"ODOM {x:.6f} {y:.6f} {th:.6f} 0 0 0 {t:.3f} test {t:.3f}")
+    text = ("\n".join(lines) + "\n").encode()
+    path = Path(path)
+    path.write_bytes(gzip.compress(text) if path.suffix == ".gz" else text)

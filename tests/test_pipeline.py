@@ -1,0 +1,123 @@
+"""The log -> hallway maps pipeline on ray-cast logs and the shared Seattle log."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+import numpy as np
+import pytest
+
+from romap.errors import InputError
+from romap.labels import UNLABELLED, Label
+from romap.pipeline import extract_map, load_log, map_log, resolve_labeler
+from romap.scans.fusion import FusionParams
+from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, SegmentMap
+from tests.scans.raycast import corridor_walls, scan_log
+
+
+def corridor_log(n_beams: int = 361):
+    """Out along y = 0.2 and back along y = -0.2 in a 20 m corridor with one recessed door."""
+    xs = np.arange(1.0, 19.01, 0.25)
+    out = np.stack([xs, np.full(len(xs), 0.2), np.zeros(len(xs))], axis=1)
+    back = np.stack([xs[::-1], np.full(len(xs), -0.2), np.full(len(xs), np.pi)], axis=1)
+    return scan_log(corridor_walls(), np.vstack([out, back]), n_beams=n_beams, noise=0.005,
+                    seed=11)
+
+
+@pytest.fixture(scope="module")
+def log():
+    return corridor_log()
+
+
+class LengthLabeler:
+    """A stand-in model: short segments are doors, the rest walls; records what it was given."""
+
+    def __init__(self) -> None:
+        self.calls: list[SegmentMap] = []
+
+    def predict(self, seg_map: SegmentMap) -> SegmentMap:
+        self.calls.append(seg_map)
+        out = seg_map.copy()
+        out.labels = np.where(seg_map.lengths < 1.5, Label.DOOR, Label.WALL).astype(np.int8)
+        out.marginals = np.eye(3)[out.labels]
+        return out
+
+
+def test_extract_map_finds_the_corridor(log) -> None:
+    seg_map = extract_map(log)
+    assert seg_map.hallway_ids == [0]
+    frame = seg_map.frames[0]
+    assert abs(frame.width - 2.0) < 0.05
+    assert abs(abs(frame.axis[0]) - 1.0) < 1e-3
+    assert abs(frame.origin[1]) < 0.03
+    hall = seg_map.hallway(0)
+    assert set(np.unique(hall.sides)) <= {LEFT, RIGHT}
+    assert np.all(seg_map.sides[seg_map.hallways == NO_HALLWAY] == NO_SIDE)
+    # The recessed door: 0.9 m long, 1.1 m from the centre line.
+    door = (np.abs(hall.lengths - 0.9) < 0.1) & (np.abs(np.abs(hall.midpoints[:, 1]) - 1.1) < 0.03)
+    assert door.sum() == 1
+    left_is_positive = frame.axis[0] > 0
+    assert hall.sides[door][0] == (LEFT if left_is_positive else RIGHT)
+    assert seg_map.support is not None
+    assert seg_map.scan_support is not None
+    assert np.all(seg_map.scan_support >= 2)
+
+
+def test_stage_parameters_reach_the_stages(log) -> None:
+    seg_map = extract_map(log, fusion=FusionParams(min_scans=10**6))
+    assert len(seg_map) == 0
+    assert seg_map.hallway_ids == []
+
+
+def test_map_log_labels_hallways_and_writes_files(log, tmp_path) -> None:
+    labeler = LengthLabeler()
+    result = map_log(log, tmp_path / "out", labeler)
+    assert result.labelled
+    assert result.map_path.is_file()
+    assert result.overview_path.is_file()
+    assert [p.name for p in result.hallway_paths] == ["hallway_0.png"]
+    assert all(p.stat().st_size > 1000 for p in [result.overview_path, *result.hallway_paths])
+    assert len(labeler.calls) == 1
+    assert labeler.calls[0].hallway_ids == [0]
+    seg_map = result.seg_map
+    inside = seg_map.hallways != NO_HALLWAY
+    assert np.all(seg_map.labels[inside] >= 0)
+    assert np.all(seg_map.labels[~inside] == UNLABELLED)
+    doc = json.loads(result.map_path.read_text())
+    assert len(doc["segments"]) == len(seg_map)
+    assert [h["id"] for h in doc["hallways"]] == [0]
+    for seg in doc["segments"]:
+        assert (seg["label"] is None) == (seg["hallway"] is None)
+
+
+def test_map_log_without_any_model_writes_unlabelled(log, tmp_path, monkeypatch) -> None:
+    monkeypatch.setitem(sys.modules, "romap.learning", None)  # no default model installed
+    assert resolve_labeler(None) is None
+    result = map_log(log, tmp_path, None, image_format="svg")
+    assert not result.labelled
+    assert np.all(result.seg_map.labels == UNLABELLED)
+    assert result.overview_path.suffix == ".svg"
+
+
+def test_resolve_labeler_passes_objects_through() -> None:
+    labeler = LengthLabeler()
+    assert resolve_labeler(labeler) is labeler
+
+
+def test_load_log_errors(tmp_path) -> None:
+    with pytest.raises(InputError, match="directory"):
+        load_log(tmp_path)
+    with pytest.raises(InputError):
+        load_log(tmp_path / "missing.log")
+
+
+def test_shared_seattle_log(logs_dir) -> None:
+    seg_map = extract_map(logs_dir / "corrected" / "seattle-corrected.log.gz")
+    assert len(seg_map) > 100
+    assert len(seg_map.hallway_ids) >= 3
+    for h in seg_map.hallway_ids:
+        assert 1.0 <= seg_map.frames[h].width <= 3.5
+        assert set(np.unique(seg_map.hallway(h).sides)) <= {LEFT, RIGHT}
+    lengths = seg_map.hallway(0).lengths
+    assert 0.2 < np.median(lengths) < 3.0
