@@ -44,6 +44,9 @@ class ExtractParams:
         min_range: returns closer than this are ignored (m). Default 0.05.
         max_range: returns farther than this are ignored: far points at grazing incidence make
             poor lines (m). Default 15.
+        max_incidence: lines seen at a larger angle between the beam to their centre and their
+            normal are dropped: lines along the beams are range-jump (mixed pixel) or grazing
+            artefacts (rad). Default 80 degrees.
     """
 
     split_distance: float = 0.03
@@ -55,6 +58,7 @@ class ExtractParams:
     merge_offset: float = 0.03
     min_range: float = 0.05
     max_range: float = 15.0
+    max_incidence: float = float(np.deg2rad(80.0))
 
 
 @dataclass
@@ -179,7 +183,8 @@ def _split(px, py, idx, a, b, split_distance, out_a, out_b, n_out) -> int:  # no
 
 @numba.njit(cache=True)
 def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, gap_distance,  # noqa: PLR0917
-                 gap_range_factor, merge_angle, merge_offset, min_range, max_range):
+                 gap_range_factor, merge_angle, merge_offset, min_range, max_range,
+                 max_incidence):
     n_scans, n_beams = ranges.shape
     cap = n_scans * (n_beams // 2 + 1)
     starts = np.empty((cap, 2))
@@ -201,6 +206,7 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
     piece_a = np.empty(2 * n_beams + 2, np.int64)
     piece_b = np.empty(2 * n_beams + 2, np.int64)
     cos_merge = np.cos(merge_angle)
+    sin_incidence = np.sin(max_incidence)
     for s in range(n_scans):
         x, y, th = poses[s, 0], poses[s, 1], poses[s, 2]
         # Valid returns in beam order; note the beam index to detect no-return holes.
@@ -309,6 +315,12 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
                 t1 = (px[g] - cx) * dx + (py[g] - cy) * dy
                 if t1 - t0 < min_length:
                     continue
+                # Lines along the beams are range-jump or grazing artefacts, not surfaces.
+                rx = cx - x
+                ry = cy - y
+                rn = np.hypot(rx, ry)
+                if rn > 0 and abs(rx * dx + ry * dy) > sin_incidence * rn:
+                    continue
                 starts[m, 0] = cx + t0 * dx
                 starts[m, 1] = cy + t0 * dy
                 ends[m, 0] = cx + t1 * dx
@@ -358,7 +370,7 @@ def extract_lines(log: ScanLog, params: ExtractParams | None = None) -> ScanLine
     out = _extract_all(ranges, angles, poses, float(p.split_distance), int(max(p.min_points, 2)),
                        float(p.min_length), float(p.gap_distance), float(p.gap_range_factor),
                        float(p.merge_angle), float(p.merge_offset), float(p.min_range),
-                       float(p.max_range))
+                       float(p.max_range), float(p.max_incidence))
     return ScanLines(*out)
 
 

@@ -36,22 +36,30 @@ class FusionParams:
             line (m). Default 0.06.
         gap_tolerance: largest gap along the line between compatible lines (m); must stay below
             a door width so that walls either side of an open door stay apart. Default 0.15.
+        overlap_offset_tolerance: lines farther apart than ``offset_tolerance`` but within this
+            are still compatible when they overlap along the line by at least
+            ``overlap_fraction`` of the shorter one: copies of one surface from slightly
+            misaligned scans; a recessed door only touches its wall's ends and stays apart (m).
+            Default 0.12.
+        overlap_fraction: see ``overlap_offset_tolerance``. Default 0.5.
         cell_size: side of the hash-grid cells (m); only affects speed. Default 1.0.
         passes: grouping passes; the second joins refitted segments. Default 2.
         min_scans: fused segments seen in fewer scans are dropped (moving people, noise).
             Default 2.
         min_points: fused segments with fewer points are dropped. Default 10.
-        min_length: fused segments shorter than this are dropped (m). Default 0.15.
+        min_length: fused segments shorter than this are dropped (m). Default 0.2.
     """
 
     angle_tolerance: float = float(np.deg2rad(5.0))
     offset_tolerance: float = 0.06
     gap_tolerance: float = 0.15
+    overlap_offset_tolerance: float = 0.12
+    overlap_fraction: float = 0.5
     cell_size: float = 1.0
     passes: int = 2
     min_scans: int = 2
     min_points: int = 10
-    min_length: float = 0.15
+    min_length: float = 0.2
 
 
 @numba.njit(cache=True)
@@ -67,7 +75,8 @@ def _find(parent: np.ndarray, i: int) -> int:
 
 
 @numba.njit(cache=True)
-def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bool:  # noqa: PLR0917
+def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # noqa: PLR0917
+                overlap_offset_tol, overlap_fraction) -> bool:
     if lengths[i] < lengths[j]:
         i, j = j, i
     li = lengths[i]
@@ -85,18 +94,21 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bo
     ay = starts[j, 1] - starts[i, 1]
     bx = ends[j, 0] - starts[i, 0]
     by = ends[j, 1] - starts[i, 1]
-    if abs(-ax * dy + ay * dx) > offset_tol or abs(-bx * dy + by * dx) > offset_tol:
-        return False
+    offset = max(abs(-ax * dy + ay * dx), abs(-bx * dy + by * dx))
     ta = ax * dx + ay * dy
     tb = bx * dx + by * dy
     lo = min(ta, tb)
     hi = max(ta, tb)
-    gap = max(lo - li, -hi)
-    return gap <= gap_tol
+    if offset <= offset_tol:
+        return max(lo - li, -hi) <= gap_tol
+    # Side by side copies of one surface (scans slightly misaligned): overlapping, a bit apart.
+    overlap = min(hi, li) - max(lo, 0.0)
+    return offset <= overlap_offset_tol and overlap >= overlap_fraction * max(lj, 1e-12)
 
 
 @numba.njit(cache=True)
-def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap_tol, n):  # noqa: PLR0917
+def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap_tol,  # noqa: PLR0917
+                  overlap_offset_tol, overlap_fraction, n):
     """Union-find over lines sharing a grid key (entries sorted by key)."""
     parent = np.arange(n)
     m = len(keys)
@@ -113,7 +125,8 @@ def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap
                 rj = _find(parent, j)
                 if ri == rj:
                     continue
-                if _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol):
+                if _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,
+                               overlap_offset_tol, overlap_fraction):
                     parent[max(ri, rj)] = min(ri, rj)
         a = b
     for i in range(n):
@@ -124,7 +137,7 @@ def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap
 def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tuple:
     """(keys, line indices) of every grid cell / angle bin a line is entered in."""
     n = len(starts)
-    reach = max(p.offset_tolerance, p.gap_tolerance)
+    reach = max(p.offset_tolerance, p.gap_tolerance, p.overlap_offset_tolerance)
     lo = np.minimum(starts, ends) - reach
     hi = np.maximum(starts, ends) + reach
     origin = lo.min(axis=0) if n else np.zeros(2)
@@ -210,7 +223,8 @@ def fuse_groups(lines: ScanLines,
         keys, members = _grid_entries(current.starts, current.ends, p)
         roots = _union_groups(keys, members, current.starts, current.ends, current.lengths,
                               float(np.cos(p.angle_tolerance)), float(p.offset_tolerance),
-                              float(p.gap_tolerance), len(current))
+                              float(p.gap_tolerance), float(p.overlap_offset_tolerance),
+                              float(p.overlap_fraction), len(current))
         _, inverse = np.unique(roots, return_inverse=True)
         assignment = inverse[assignment]
         current = _group(current, inverse)
