@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import gzip
+
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 from romap.io.carmen import read_carmen
 
@@ -47,3 +50,49 @@ def test_csail_raw_triplicates_are_read_once(logs_dir):
     assert len(np.unique(log.times)) == 1988
     assert np.all(np.diff(log.times) > 0)
     assert log.angles[0, 1] - log.angles[0, 0] == pytest.approx(0.008727)  # from the message
+
+
+def _misalignment(log) -> float:
+    """Mean over ~150 pairs of consecutive scans of the median distance (m) from the points of
+    one scan to the nearest point of the next (pairs farther than 0.5 m ignored)."""
+    medians = []
+    for i in range(0, len(log) - 1, max(1, len(log) // 150)):
+        a, b = log.points(i), log.points(i + 1)
+        if min(len(a), len(b)) >= 10:
+            d, _ = cKDTree(a).query(b, distance_upper_bound=0.5)
+            medians.append(np.median(d[np.isfinite(d)]))
+    return float(np.mean(medians))
+
+
+@pytest.mark.parametrize("name", ["intel-corrected.log.gz", "freiburg-101-corrected.log.gz"])
+def test_beam_rule_aligns_scans_best(logs_dir, name):
+    """The GMapping-corrected poses fit CARMEN's beam rule better than the alternatives: a
+    half-step shift either way, or 180/360 beams spread over 180 degrees with both ends."""
+    log = read_carmen(logs_dir / "corrected" / name)
+    n = log.ranges.shape[1]
+    step = log.angles[0, 1] - log.angles[0, 0]
+    carmen = _misalignment(log)
+    rule = log.angles.copy()
+    for angles in (rule + step / 2, rule - step / 2,
+                   np.tile(np.radians(-90 + np.arange(n) * 180 / (n - 1)), (len(log), 1))):
+        log.angles = angles
+        assert carmen < _misalignment(log)
+
+
+def test_rawlaser_poses_match_carmens_robotlaser(logs_dir, tmp_path):
+    """csail raw without its ROBOTLASER1/FLASER copies: poses interpolated from ODOM agree
+    with the poses CARMEN's robot module wrote into ROBOTLASER1 (RAWLASER1[i] = scan i+1)."""
+    source = logs_dir / "raw/csail-oldcarmen.log.gz"
+    with gzip.open(source, "rt") as handle:
+        kept = [line for line in handle if not line.startswith(("ROBOTLASER1", "FLASER"))]
+    (tmp_path / "raw.log").write_text("".join(kept))
+    raw = read_carmen(tmp_path / "raw.log")
+    ref = read_carmen(source)
+    assert raw.times[:-1] == pytest.approx(ref.times[1:], abs=1e-6)
+    np.testing.assert_array_equal(raw.ranges[:-1], ref.ranges[1:])
+    diff = raw.laser_poses[:-1] - ref.laser_poses[1:]
+    assert np.hypot(diff[:, 0], diff[:, 1]).max() < 1e-3
+    heading = np.abs((diff[:, 2] + np.pi) % (2 * np.pi) - np.pi)
+    # CARMEN's robot module interpolates the heading with the fraction reversed (it calls
+    # carmen_robot_interpolate_heading(high, low, f)), romap linearly: they differ in turns.
+    assert np.median(heading) < 0.01
