@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from romap.errors import InputError
+from romap.errors import InputError, RomapError
 from romap.labels import UNLABELLED, Label
 from romap.pipeline import extract_map, load_log, map_log, resolve_labeler
 from romap.scans.fusion import FusionParams
@@ -106,8 +106,8 @@ def test_resolve_labeler_passes_objects_through() -> None:
 
 
 def test_load_log_errors(tmp_path) -> None:
-    with pytest.raises(InputError, match="directory"):
-        load_log(tmp_path)
+    with pytest.raises(RomapError):
+        load_log(tmp_path)  # a folder is read as a ROS 2 bag: this one is empty
     with pytest.raises(InputError):
         load_log(tmp_path / "missing.log")
 

@@ -1,6 +1,6 @@
 """From a robot log to hallway segment maps, and on to labelled maps with pictures.
 
-``extract_map`` runs: read the log (CARMEN) -> per-scan line extraction
+``extract_map`` runs: read the log (CARMEN or ROS bag) -> per-scan line extraction
 (:mod:`romap.scans.extract`) -> fusion across scans (:mod:`romap.scans.fusion`) -> hallways from the
 trajectory's straight runs and the walls (:mod:`romap.hallways.detect`). ``map_log`` adds labelling
 of every hallway with a :class:`romap.labeler.Labeler` (imported lazily, so extraction works
@@ -44,16 +44,19 @@ class PipelineParams:
     hallways: HallwayParams = field(default_factory=HallwayParams)
 
 
-def load_log(log: str | Path | ScanLog, *, progress: bool = False) -> ScanLog:
-    """A :class:`ScanLog` from a CARMEN log file (plain or compressed), or ``log`` itself."""
+def load_log(log: str | Path | ScanLog, *, progress: bool = False,
+             **options: Any) -> ScanLog:
+    """A :class:`ScanLog` from a robot log, or ``log`` itself if it is one.
+
+    A ROS bag (``.bag`` file, ROS 2 folder or ``.db3``/``.mcap`` file) is read with
+    :func:`romap.io.rosbag.read_rosbag`, anything else as a CARMEN log (plain or compressed);
+    ``options`` go to the reader (see :func:`romap.io.logs.read_log`).
+    """
     if isinstance(log, ScanLog):
         return log
-    path = Path(log)
-    if path.is_dir():
-        raise InputError(path, "is a directory, expected a CARMEN log file")
-    from romap.io.carmen import read_carmen  # noqa: PLC0415  (reader loaded on demand)
+    from romap.io.logs import read_log  # noqa: PLC0415  (readers loaded on demand)
 
-    return read_carmen(path, progress=progress)
+    return read_log(Path(log), progress=progress, **options)
 
 
 def trajectory_of(log: ScanLog) -> np.ndarray:
@@ -167,15 +170,16 @@ class MapResult:
 def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
-            image_format: str = "png") -> MapResult:
+            image_format: str = "png", log_options: dict[str, Any] | None = None) -> MapResult:
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model;
     when no model is available the map is written unlabelled (``MapResult.labelled`` False).
+    ``log_options`` go to the log reader (:func:`load_log`).
     """
     from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
 
-    scan_log = load_log(log, progress=progress)
+    scan_log = load_log(log, progress=progress, **(log_options or {}))
     seg_map = extract_map(scan_log, params)
     labeler = resolve_labeler(model)
     if labeler is not None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from romap.cli import main
@@ -55,3 +56,40 @@ def test_extract_malformed_log(tmp_path, capsys) -> None:
     assert main(["extract", str(bad), "--out", str(tmp_path / "m.json"), "-q"]) == 1
     err = capsys.readouterr().err
     assert f"{bad}:1:" in err
+
+
+def write_ros1_bag(log, path) -> None:
+    """The synthetic corridor log as a ROS 1 bag: /scan LaserScans and /odom at every scan."""
+    pytest.importorskip("rosbags")
+    from tests.io.test_rosbag import Bag  # noqa: PLC0415  (the readers' bag writer)
+
+    bag = Bag(path, 1)
+    angles = log.angles[0]
+    for i in range(len(log)):
+        t = 1.0 + 0.1 * i
+        bag.odom("/odom", t, log.laser_poses[i])
+        msg = bag.T["sensor_msgs/msg/LaserScan"](
+            header=bag.header(t, "laser"), angle_min=float(angles[0]),
+            angle_max=float(angles[-1]), angle_increment=float(angles[1] - angles[0]),
+            time_increment=0.0, scan_time=0.1, range_min=0.05, range_max=30.0,
+            ranges=np.nan_to_num(log.ranges[i], nan=np.inf).astype(np.float32),
+            intensities=np.array([], np.float32))
+        bag.write("/scan", "sensor_msgs/msg/LaserScan", t, msg)
+    bag.close()
+
+
+def test_extract_from_ros_bag(tmp_path) -> None:
+    bag = tmp_path / "corridor.bag"
+    write_ros1_bag(corridor_log(), bag)
+    out = tmp_path / "map.json"
+    assert main(["extract", str(bag), "--odom-topic", "/odom", "--out", str(out), "-q"]) == 0
+    doc = json.loads(out.read_text())
+    assert len(doc["hallways"]) == 1
+    assert abs(doc["hallways"][0]["width"] - 2.0) < 0.05
+
+
+def test_ros_option_on_carmen_log_is_an_error(carmen_log, tmp_path, capsys) -> None:
+    code = main(["extract", str(carmen_log), "--scan-topic", "/scan", "--out",
+                 str(tmp_path / "m.json"), "-q"])
+    assert code == 1
+    assert "scan_topic" in capsys.readouterr().err

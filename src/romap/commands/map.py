@@ -8,15 +8,16 @@ import sys
 import numpy as np
 
 from romap.commands._common import add_out, add_verb
+from romap.commands.extract import add_log_options, log_options
 from romap.labels import Label
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
         subparsers, "map", "laser log to a labelled map: extract, find hallways, label, draw",
-        "Extract the segment map of a CARMEN log, label every hallway's segments Wall / Door / "
-        "Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
-    parser.add_argument("log", metavar="LOG", help="CARMEN log file (.log, .log.gz, ...)")
+        "Extract the segment map of a CARMEN log or ROS bag, label every hallway's segments "
+        "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
+    add_log_options(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
                         help="trained model file (romap train); default: the built-in model "
                         "when installed, else the map is written unlabelled")
@@ -31,7 +32,7 @@ def run(args: argparse.Namespace) -> int:
     from romap.pipeline import map_log  # noqa: PLC0415  (keep `romap --help` fast)
 
     result = map_log(args.log, args.out, args.model, progress=not args.quiet,
-                     image_format=args.format)
+                     image_format=args.format, log_options=log_options(args))
     if not args.quiet:
         seg_map = result.seg_map
         summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways"
