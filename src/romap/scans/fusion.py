@@ -1,16 +1,24 @@
 """Fusion of per-scan lines into one segment map.
 
-Two lines are *compatible* when they are near-parallel (``angle_tolerance``), the end points of
-the shorter lie within ``offset_tolerance`` of the longer's line, and their extents along the
-longer line overlap or leave a gap of at most ``gap_tolerance``. Compatible lines are joined by
-union-find; every group becomes one segment refitted by total least squares to all the points of
-its members (from their summed sufficient statistics), its end points the extent of the members'
-support projected on the fitted line. The grouping is run twice (``passes``): the second pass joins
-fused segments that became compatible once refitted.
+Two lines are *compatible* when
+
+* they are near-parallel (``angle_tolerance``; a line past it still qualifies against one at
+  least three times longer and at least 1 m long when its turn across its own length is at
+  most twice ``offset_tolerance``, since a short line's angle is noisy), the
+  end points of the shorter lie within ``offset_tolerance`` of the longer's line, and their
+  extents along the longer line overlap or leave a gap of at most ``gap_tolerance``; or
+* they are near-parallel, within ``overlap_offset_tolerance`` of each other and overlap along the
+  line by at least ``overlap_fraction`` of the shorter: side-by-side copies of one surface from
+  slightly misaligned scans. A recessed door only touches its wall's ends, so it stays apart.
+
+Compatible lines are joined by union-find; every group becomes one segment refitted by total
+least squares to all the points of its members (from their summed sufficient statistics), its end
+points the extent of the members' support projected on the fitted line. The grouping is run twice
+(``passes``): the second pass joins fused segments that became compatible once refitted.
 
 Candidate pairs come from a hash grid: every line is entered in each square cell (``cell_size``)
-its tolerance-expanded bounding box touches, in its angle bin and the nearest neighbouring angle
-bin (bins two angle tolerances wide), so that any compatible pair shares at least one grid key.
+its tolerance-expanded bounding box touches, in its angle bin and both neighbouring angle bins
+(bins two angle tolerances wide), so that any pair within two angle tolerances shares a grid key.
 Only lines with the same key are compared, and pairs already in one group are skipped, which keeps
 the work near linear in the number of lines.
 """
@@ -85,10 +93,16 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # no
     dx = (ends[i, 0] - starts[i, 0]) / li
     dy = (ends[i, 1] - starts[i, 1]) / li
     lj = lengths[j]
+    parallel = True
     if lj > 0.0:
         ex = (ends[j, 0] - starts[j, 0]) / lj
         ey = (ends[j, 1] - starts[j, 1]) / lj
-        if abs(dx * ex + dy * ey) < cos_tol:
+        parallel = abs(dx * ex + dy * ey) >= cos_tol
+        # A short line's angle is noisy: past the angle tolerance it may still join a line at
+        # least three times and 1 m longer when its turn across its own length stays within
+        # twice the offset tolerance (short lines among themselves could chain wall to door).
+        if not parallel and (li < max(3.0 * lj, 1.0)
+                             or abs(dx * ey - dy * ex) * lj > 2.0 * offset_tol):
             return False
     ax = starts[j, 0] - starts[i, 0]
     ay = starts[j, 1] - starts[i, 1]
@@ -103,7 +117,8 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # no
         return max(lo - li, -hi) <= gap_tol
     # Side by side copies of one surface (scans slightly misaligned): overlapping, a bit apart.
     overlap = min(hi, li) - max(lo, 0.0)
-    return offset <= overlap_offset_tol and overlap >= overlap_fraction * max(lj, 1e-12)
+    return (parallel and offset <= overlap_offset_tol
+            and overlap >= overlap_fraction * max(lj, 1e-12))
 
 
 @numba.njit(cache=True)
@@ -151,7 +166,6 @@ def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tupl
     theta = np.mod(np.arctan2(vec[:, 1], vec[:, 0]), np.pi)
     pos = theta / bin_width
     own = np.minimum(np.floor(pos).astype(np.int64), n_bins - 1)
-    other = np.where(pos - own >= 0.5, own + 1, own - 1) % n_bins
     span_x = c1[:, 0] - c0[:, 0] + 1
     span_y = c1[:, 1] - c0[:, 1] + 1
     n_cells = span_x * span_y
@@ -160,8 +174,8 @@ def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tupl
     cx = c0[line, 0] + offset % span_x[line]
     cy = c0[line, 1] + offset // span_x[line]
     cell = cx * n_y + cy
-    keys = np.concatenate([cell * n_bins + own[line], cell * n_bins + other[line]])
-    members = np.concatenate([line, line])
+    keys = np.concatenate([cell * n_bins + (own[line] + k) % n_bins for k in (-1, 0, 1)])
+    members = np.concatenate([line, line, line])
     order = np.argsort(keys, kind="stable")
     return keys[order], members[order]
 
