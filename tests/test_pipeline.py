@@ -121,3 +121,9 @@ def test_shared_seattle_log(logs_dir) -> None:
         assert set(np.unique(seg_map.hallway(h).sides)) <= {LEFT, RIGHT}
     lengths = seg_map.hallway(0).lengths
     assert 0.2 < np.median(lengths) < 3.0
+
+
+def test_map_log_pdf_pictures(log, tmp_path) -> None:
+    result = map_log(log, tmp_path, LengthLabeler(), image_format="pdf")
+    assert result.overview_path.read_bytes().startswith(b"%PDF")
+    assert all(p.read_bytes().startswith(b"%PDF") for p in result.hallway_paths)

@@ -156,6 +156,22 @@ def _write_map_json_fallback(seg_map: SegmentMap, path: str | Path) -> None:
     atomic_write_text(path, json.dumps(doc, indent=1, allow_nan=False) + "\n")
 
 
+def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) -> None:
+    """Figure-1 style panel from :mod:`romap.plot` when it can write the format, else our own."""
+    try:
+        from romap.plot import PICTURE_FORMATS, plot_map  # noqa: PLC0415
+    except ImportError:
+        fallback(seg_map, h, path)
+        return
+    if path.suffix.lower() not in PICTURE_FORMATS:
+        fallback(seg_map, h, path)
+        return
+    hallway = seg_map.hallway(h)
+    plot_map(hallway, path, show_truth=hallway.has_truth,
+             title=f"{Path(seg_map.source).name}: hallway {h}, "
+             f"width {seg_map.frames[h].width:.2f} m")
+
+
 @dataclass
 class MapResult:
     """What ``map_log`` produced: the map and the files written."""
@@ -195,6 +211,6 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     hallway_paths = []
     for h in seg_map.hallway_ids:
         picture = out / f"hallway_{h}.{image_format}"
-        plot_hallway(seg_map, h, picture)
+        _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)
     return MapResult(seg_map, map_path, overview, hallway_paths, labeler is not None)
