@@ -41,7 +41,7 @@ class FusionParams:
     Attributes:
         angle_tolerance: largest angle between compatible lines (rad). Default 5 degrees.
         offset_tolerance: largest distance of the shorter line's end points from the longer
-            line (m). Default 0.06.
+            line (m). Default 0.04: door recesses are 0.05-0.15 m deep.
         gap_tolerance: largest gap along the line between compatible lines (m); must stay below
             a door width so that walls either side of an open door stay apart. Default 0.15.
         overlap_offset_tolerance: lines farther apart than ``offset_tolerance`` but within this
@@ -59,7 +59,7 @@ class FusionParams:
     """
 
     angle_tolerance: float = float(np.deg2rad(5.0))
-    offset_tolerance: float = 0.06
+    offset_tolerance: float = 0.04
     gap_tolerance: float = 0.15
     overlap_offset_tolerance: float = 0.12
     overlap_fraction: float = 0.5
