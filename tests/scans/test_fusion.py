@@ -70,7 +70,7 @@ def test_refit_equals_tls_of_all_points() -> None:
     log = scan_log(wall, poses, noise=0.01, seed=2)
     lines = extract_lines(log, ExtractParams(split_distance=0.1))
     assert len(lines) == 3
-    seg_map = fuse_lines(lines)
+    seg_map = fuse_lines(lines, FusionParams(end_support=1))
     assert len(seg_map) == 1
     pts = log.all_points()
     centre = pts.mean(axis=0)
@@ -126,3 +126,16 @@ def test_result_does_not_depend_on_line_order(corridor) -> None:
 def test_empty_input() -> None:
     empty = lines_from_points([(points_on((0, 0), (1, 0), 5), 0)]).subset(np.zeros(0, int))
     assert len(fuse_lines(empty)) == 0
+
+
+def test_one_overlong_scan_line_does_not_stretch_the_end() -> None:
+    wall = [points_on((0.0, 0.0), (4.0, 0.0), 40) for _ in range(4)]
+    stretched = points_on((0.0, 0.0), (4.8, 0.0), 48)  # one misaligned scan runs on 0.8 m
+    lines = lines_from_points([(w, s) for s, w in enumerate(wall)] + [(stretched, 9)])
+    fused = fuse_lines(lines)
+    assert len(fused) == 1
+    np.testing.assert_allclose(np.sort([fused.starts[0, 0], fused.ends[0, 0]]), [0.0, 4.0],
+                               atol=1e-9)
+    full = fuse_lines(lines, FusionParams(end_support=1))
+    np.testing.assert_allclose(np.sort([full.starts[0, 0], full.ends[0, 0]]), [0.0, 4.8],
+                               atol=1e-9)

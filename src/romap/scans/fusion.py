@@ -52,6 +52,9 @@ class FusionParams:
         overlap_fraction: see ``overlap_offset_tolerance``. Default 0.5.
         cell_size: side of the hash-grid cells (m); only affects speed. Default 1.0.
         passes: grouping passes; the second joins refitted segments. Default 2.
+        end_support: each end of a fused segment is the farthest point reached by at least
+            this many of its scan lines (in the first pass, when it has that many), so that one
+            misaligned scan cannot stretch a wall over the door beside it. Default 2.
         min_scans: fused segments seen in fewer scans are dropped (moving people, noise).
             Default 2.
         min_points: fused segments with fewer points are dropped. Default 10.
@@ -65,6 +68,7 @@ class FusionParams:
     overlap_fraction: float = 0.5
     cell_size: float = 1.0
     passes: int = 2
+    end_support: int = 2
     min_scans: int = 2
     min_points: int = 10
     min_length: float = 0.2
@@ -192,8 +196,21 @@ def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarr
     return np.stack([cx, cy], axis=1), np.stack([np.cos(theta), np.sin(theta)], axis=1)
 
 
-def _group(lines: ScanLines, groups: np.ndarray) -> ScanLines:
-    """One line per group: summed statistics, TLS refit, extent of the members' support."""
+def _kth_extreme(values: np.ndarray, groups: np.ndarray, k: int) -> np.ndarray:
+    """Per group, the member index holding the k-th smallest value (the largest one in groups
+    with fewer than k members)."""
+    order = np.lexsort((values, groups))
+    starts = np.r_[0, np.flatnonzero(np.diff(groups[order])) + 1]
+    sizes = np.diff(np.r_[starts, len(order)])
+    return order[starts + np.minimum(k, sizes) - 1]
+
+
+def _group(lines: ScanLines, groups: np.ndarray, end_support: int = 1) -> ScanLines:
+    """One line per group: summed statistics, TLS refit, extent of the members' support.
+
+    Each end is the farthest reached by at least ``end_support`` members (in groups that have
+    that many), so one misaligned scan cannot stretch a wall across the door beside it.
+    """
     _, inverse = np.unique(groups, return_inverse=True)
     g = int(inverse.max()) + 1 if len(inverse) else 0
     counts = np.bincount(inverse, weights=lines.counts, minlength=g).astype(np.int64)
@@ -202,25 +219,35 @@ def _group(lines: ScanLines, groups: np.ndarray) -> ScanLines:
     centre, direction = _tls_from_moments(counts, moments)
     tf = np.einsum("ij,ij->i", lines.first - centre[inverse], direction[inverse])
     tl = np.einsum("ij,ij->i", lines.last - centre[inverse], direction[inverse])
-    t_lo = np.full(g, np.inf)
-    t_hi = np.full(g, -np.inf)
-    np.minimum.at(t_lo, inverse, np.minimum(tf, tl))
-    np.maximum.at(t_hi, inverse, np.maximum(tf, tl))
-    starts = centre + t_lo[:, None] * direction
-    ends = centre + t_hi[:, None] * direction
-    # First and last support points of the group: the members' extreme raw points.
-    first = np.empty((g, 2))
-    last = np.empty((g, 2))
     lo_member = np.where(tf <= tl, 0, 1)
     t_member_lo = np.minimum(tf, tl)
     t_member_hi = np.maximum(tf, tl)
-    order_lo = np.lexsort((t_member_lo, inverse))
-    take_lo = order_lo[np.r_[0, np.flatnonzero(np.diff(inverse[order_lo])) + 1]]
-    order_hi = np.lexsort((-t_member_hi, inverse))
-    take_hi = order_hi[np.r_[0, np.flatnonzero(np.diff(inverse[order_hi])) + 1]]
+    k = max(int(end_support), 1)
+    take_lo = _kth_extreme(t_member_lo, inverse, k) if g else np.zeros(0, np.int64)
+    take_hi = _kth_extreme(-t_member_hi, inverse, k) if g else np.zeros(0, np.int64)
+    t_lo = np.empty(g)
+    t_hi = np.empty(g)
+    t_lo[inverse[take_lo]] = t_member_lo[take_lo]
+    t_hi[inverse[take_hi]] = t_member_hi[take_hi]
+    # A group whose k-th ends cross (short, scattered members) keeps its full extent.
+    crossed = t_hi - t_lo <= 0
+    if crossed.any():
+        full_lo = np.full(g, np.inf)
+        full_hi = np.full(g, -np.inf)
+        np.minimum.at(full_lo, inverse, t_member_lo)
+        np.maximum.at(full_hi, inverse, t_member_hi)
+        t_lo[crossed] = full_lo[crossed]
+        t_hi[crossed] = full_hi[crossed]
+    starts = centre + t_lo[:, None] * direction
+    ends = centre + t_hi[:, None] * direction
+    # First and last support points: the raw points the ends were taken from.
     raw = np.stack([lines.first, lines.last], axis=1)
-    first[inverse[take_lo]] = raw[take_lo, lo_member[take_lo]]
-    last[inverse[take_hi]] = raw[take_hi, 1 - lo_member[take_hi]]
+    first = centre + t_lo[:, None] * direction
+    last = centre + t_hi[:, None] * direction
+    keep = ~crossed[inverse[take_lo]]
+    first[inverse[take_lo[keep]]] = raw[take_lo[keep], lo_member[take_lo[keep]]]
+    keep = ~crossed[inverse[take_hi]]
+    last[inverse[take_hi[keep]]] = raw[take_hi[keep], 1 - lo_member[take_hi[keep]]]
     scans = np.zeros(g, np.int64)  # not meaningful for a group; distinct scans counted apart
     return ScanLines(starts, ends, scans, counts, moments, first, last)
 
@@ -231,7 +258,7 @@ def fuse_groups(lines: ScanLines,
     p = params or FusionParams()
     current = lines
     assignment = np.arange(len(lines))
-    for _ in range(max(p.passes, 1)):
+    for n_pass in range(max(p.passes, 1)):
         if len(current) == 0:
             break
         keys, members = _grid_entries(current.starts, current.ends, p)
@@ -241,7 +268,7 @@ def fuse_groups(lines: ScanLines,
                               float(p.overlap_fraction), len(current))
         _, inverse = np.unique(roots, return_inverse=True)
         assignment = inverse[assignment]
-        current = _group(current, inverse)
+        current = _group(current, inverse, p.end_support if n_pass == 0 else 1)
     return current, assignment
 
 
