@@ -171,3 +171,16 @@ def test_world_frame_follows_pose(heading: float) -> None:
     found = rows(extract_lines(log))
     assert len(found) == 1
     assert endpoint_error(found[0], wall) < END_TOL
+
+
+@pytest.mark.parametrize(("step_deg", "n_hit", "found"), [(1.0, 5, 1), (1.0, 3, 0),
+                                                          (0.5, 7, 0), (0.5, 8, 1)])
+def test_min_points_scale_with_beam_spacing(step_deg: float, n_hit: int, found: int) -> None:
+    # ExtractParams.min_points = 8 at 0.5 degree spacing: 4 at 1 degree.
+    angles = np.deg2rad(-90.0 + step_deg * np.arange(int(180 / step_deg) + 1))
+    ranges = np.full(len(angles), np.nan)
+    mid = len(angles) // 2
+    hit = slice(mid, mid + n_hit)
+    ranges[hit] = 3.0 / np.cos(angles[hit])  # points on the line x = 3
+    lines = extract_scan(ranges, angles, params=ExtractParams(min_length=0.0))
+    assert len(lines) == found

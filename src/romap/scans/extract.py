@@ -31,7 +31,10 @@ class ExtractParams:
     Attributes:
         split_distance: a run is split while some point lies farther than this from the chord
             between the run's end points (m). Default 0.03.
-        min_points: fewest points a line may have (count). Default 5.
+        min_points: fewest points a line may have at a beam spacing of ``min_points_spacing``
+            (count); scaled for other spacings (4 at 1 degree), never below min(4, min_points).
+            Default 8: lines with fewer points are noisy and bridge walls and doors in fusion.
+        min_points_spacing: the beam spacing ``min_points`` refers to (rad). Default 0.5 degree.
         min_length: shortest line kept (m). Default 0.1.
         gap_distance: consecutive points farther apart than ``gap_distance + gap_range_factor *
             range`` start a new run (m). Default 0.15.
@@ -50,7 +53,8 @@ class ExtractParams:
     """
 
     split_distance: float = 0.03
-    min_points: int = 5
+    min_points: int = 8
+    min_points_spacing: float = float(np.deg2rad(0.5))
     min_length: float = 0.1
     gap_distance: float = 0.15
     gap_range_factor: float = 0.05
@@ -184,7 +188,7 @@ def _split(px, py, idx, a, b, split_distance, out_a, out_b, n_out) -> int:  # no
 @numba.njit(cache=True)
 def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, gap_distance,  # noqa: PLR0917
                  gap_range_factor, merge_angle, merge_offset, min_range, max_range,
-                 max_incidence):
+                 max_incidence, points_spacing):
     n_scans, n_beams = ranges.shape
     cap = n_scans * (n_beams // 2 + 1)
     starts = np.empty((cap, 2))
@@ -229,7 +233,12 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
             rr[nv] = r
             beam[nv] = j
             nv += 1
-        if nv < min_points:
+        # Fewest points per line, scaled to this scan's beam spacing (see ExtractParams).
+        step = (amax - amin) / max(n_ang - 1, 1)
+        need = min_points
+        if step > 0:
+            need = max(min(min_points, 4), int(np.round(min_points * points_spacing / step)))
+        if nv < need:
             continue
         # Runs: break at no-return beams and at gaps between consecutive points.
         n_runs = 0
@@ -246,7 +255,6 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
         for k in range(nv):
             order[k] = k
         # Full circle: join the last run to the first when they are contiguous across the wrap.
-        step = (amax - amin) / max(n_ang - 1, 1)
         full_circle = amax - amin + 1.5 * step >= 2 * np.pi
         closed = False
         if full_circle and beam[0] == 0 and beam[nv - 1] == n_beams - 1:
@@ -269,7 +277,7 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
         for q in range(n_runs):
             a0 = run_a[q]
             b0 = run_b[q]
-            if b0 - a0 + 1 < min_points:
+            if b0 - a0 + 1 < need:
                 continue
             n_p = _split(px, py, order, a0, b0, split_distance, piece_a, piece_b, 0)
             if closed and n_p >= 2:
@@ -306,7 +314,7 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
             for p in range(n_p):
                 a1, b1 = piece_a[p], piece_b[p]
                 n = b1 - a1 + 1
-                if n < min_points:
+                if n < need:
                     continue
                 cx, cy, dx, dy = _tls(px, py, order, a1, b1)
                 f = order[a1]
@@ -370,7 +378,8 @@ def extract_lines(log: ScanLog, params: ExtractParams | None = None) -> ScanLine
     out = _extract_all(ranges, angles, poses, float(p.split_distance), int(max(p.min_points, 2)),
                        float(p.min_length), float(p.gap_distance), float(p.gap_range_factor),
                        float(p.merge_angle), float(p.merge_offset), float(p.min_range),
-                       float(p.max_range), float(p.max_incidence))
+                       float(p.max_range), float(p.max_incidence),
+                       float(p.min_points_spacing))
     return ScanLines(*out)
 
 
