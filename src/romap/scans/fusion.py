@@ -126,9 +126,14 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # no
 
 
 @numba.njit(cache=True)
-def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap_tol,  # noqa: PLR0917
-                  overlap_offset_tol, overlap_fraction, n):
-    """Union-find over lines sharing a grid key (entries sorted by key)."""
+def _union_groups(keys, members, t_lo, t_hi, starts, ends, lengths, cos_tol,  # noqa: PLR0917
+                  offset_tol, gap_tol, overlap_offset_tol, overlap_fraction, reach, n):
+    """Union-find over lines sharing a grid key.
+
+    Entries are sorted by key, then by ``t_lo``, the start of their extent ``[t_lo, t_hi]``
+    along the key's angle bin: a line cannot be compatible with entries starting more than
+    ``reach`` past its own end, so the inner loop stops there (a sweep).
+    """
     parent = np.arange(n)
     m = len(keys)
     a = 0
@@ -139,6 +144,8 @@ def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap
         for p in range(a, b):
             i = members[p]
             for q in range(p + 1, b):
+                if t_lo[q] > t_hi[p] + reach:
+                    break
                 j = members[q]
                 ri = _find(parent, i)
                 rj = _find(parent, j)
@@ -154,7 +161,8 @@ def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap
 
 
 def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tuple:
-    """(keys, line indices) of every grid cell / angle bin a line is entered in."""
+    """(keys, line indices, t_lo, t_hi) of every grid cell / angle bin a line is entered in,
+    sorted by key and t_lo (the line's extent along the bin's direction)."""
     n = len(starts)
     reach = max(p.offset_tolerance, p.gap_tolerance, p.overlap_offset_tolerance)
     lo = np.minimum(starts, ends) - reach
@@ -178,10 +186,17 @@ def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tupl
     cx = c0[line, 0] + offset % span_x[line]
     cy = c0[line, 1] + offset // span_x[line]
     cell = cx * n_y + cy
-    keys = np.concatenate([cell * n_bins + (own[line] + k) % n_bins for k in (-1, 0, 1)])
+    bins = np.concatenate([(own[line] + k) % n_bins for k in (-1, 0, 1)])
     members = np.concatenate([line, line, line])
-    order = np.argsort(keys, kind="stable")
-    return keys[order], members[order]
+    keys = np.tile(cell, 3) * n_bins + bins
+    # Extent of each entry's line along its bin's direction, for the sweep.
+    centre = (bins + 0.5) * bin_width
+    c, s = np.cos(centre), np.sin(centre)
+    t0 = starts[members, 0] * c + starts[members, 1] * s
+    t1 = ends[members, 0] * c + ends[members, 1] * s
+    t_lo, t_hi = np.minimum(t0, t1), np.maximum(t0, t1)
+    order = np.lexsort((t_lo, keys))
+    return keys[order], members[order], t_lo[order], t_hi[order]
 
 
 def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -261,11 +276,15 @@ def fuse_groups(lines: ScanLines,
     for n_pass in range(max(p.passes, 1)):
         if len(current) == 0:
             break
-        keys, members = _grid_entries(current.starts, current.ends, p)
-        roots = _union_groups(keys, members, current.starts, current.ends, current.lengths,
-                              float(np.cos(p.angle_tolerance)), float(p.offset_tolerance),
-                              float(p.gap_tolerance), float(p.overlap_offset_tolerance),
-                              float(p.overlap_fraction), len(current))
+        keys, members, t_lo, t_hi = _grid_entries(current.starts, current.ends, p)
+        # Compatible lines come within this distance of each other somewhere.
+        reach = float(np.hypot(p.gap_tolerance, max(p.offset_tolerance,
+                                                    p.overlap_offset_tolerance))) + 1e-9
+        roots = _union_groups(keys, members, t_lo, t_hi, current.starts, current.ends,
+                              current.lengths, float(np.cos(p.angle_tolerance)),
+                              float(p.offset_tolerance), float(p.gap_tolerance),
+                              float(p.overlap_offset_tolerance), float(p.overlap_fraction),
+                              reach, len(current))
         _, inverse = np.unique(roots, return_inverse=True)
         assignment = inverse[assignment]
         current = _group(current, inverse, p.end_support if n_pass == 0 else 1)
