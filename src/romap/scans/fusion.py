@@ -1,16 +1,24 @@
 """Fusion of per-scan lines into one segment map.
 
-Two lines are *compatible* when they are near-parallel (``angle_tolerance``), the end points of
-the shorter lie within ``offset_tolerance`` of the longer's line, and their extents along the
-longer line overlap or leave a gap of at most ``gap_tolerance``. Compatible lines are joined by
-union-find; every group becomes one segment refitted by total least squares to all the points of
-its members (from their summed sufficient statistics), its end points the extent of the members'
-support projected on the fitted line. The grouping is run twice (``passes``): the second pass joins
-fused segments that became compatible once refitted.
+Two lines are *compatible* when
+
+* they are near-parallel (``angle_tolerance``; a line past it still qualifies against one at
+  least three times longer and at least 1 m long when its turn across its own length is at
+  most twice ``offset_tolerance``, since a short line's angle is noisy), the
+  end points of the shorter lie within ``offset_tolerance`` of the longer's line, and their
+  extents along the longer line overlap or leave a gap of at most ``gap_tolerance``; or
+* they are near-parallel, within ``overlap_offset_tolerance`` of each other and overlap along the
+  line by at least ``overlap_fraction`` of the shorter: side-by-side copies of one surface from
+  slightly misaligned scans. A recessed door only touches its wall's ends, so it stays apart.
+
+Compatible lines are joined by union-find; every group becomes one segment refitted by total
+least squares to all the points of its members (from their summed sufficient statistics), its end
+points the extent of the members' support projected on the fitted line. The grouping is run twice
+(``passes``): the second pass joins fused segments that became compatible once refitted.
 
 Candidate pairs come from a hash grid: every line is entered in each square cell (``cell_size``)
-its tolerance-expanded bounding box touches, in its angle bin and the nearest neighbouring angle
-bin (bins two angle tolerances wide), so that any compatible pair shares at least one grid key.
+its tolerance-expanded bounding box touches, in its angle bin and both neighbouring angle bins
+(bins two angle tolerances wide), so that any pair within two angle tolerances shares a grid key.
 Only lines with the same key are compared, and pairs already in one group are skipped, which keeps
 the work near linear in the number of lines.
 """
@@ -33,25 +41,37 @@ class FusionParams:
     Attributes:
         angle_tolerance: largest angle between compatible lines (rad). Default 5 degrees.
         offset_tolerance: largest distance of the shorter line's end points from the longer
-            line (m). Default 0.06.
+            line (m). Default 0.04: door recesses are 0.05-0.15 m deep.
         gap_tolerance: largest gap along the line between compatible lines (m); must stay below
             a door width so that walls either side of an open door stay apart. Default 0.15.
+        overlap_offset_tolerance: lines farther apart than ``offset_tolerance`` but within this
+            are still compatible when they overlap along the line by at least
+            ``overlap_fraction`` of the shorter one: copies of one surface from slightly
+            misaligned scans; a recessed door only touches its wall's ends and stays apart (m).
+            Default 0.12.
+        overlap_fraction: see ``overlap_offset_tolerance``. Default 0.5.
         cell_size: side of the hash-grid cells (m); only affects speed. Default 1.0.
         passes: grouping passes; the second joins refitted segments. Default 2.
+        end_support: each end of a fused segment is the farthest point reached by at least
+            this many of its scan lines (in the first pass, when it has that many), so that one
+            misaligned scan cannot stretch a wall over the door beside it. Default 2.
         min_scans: fused segments seen in fewer scans are dropped (moving people, noise).
             Default 2.
         min_points: fused segments with fewer points are dropped. Default 10.
-        min_length: fused segments shorter than this are dropped (m). Default 0.15.
+        min_length: fused segments shorter than this are dropped (m). Default 0.2.
     """
 
     angle_tolerance: float = float(np.deg2rad(5.0))
-    offset_tolerance: float = 0.06
+    offset_tolerance: float = 0.04
     gap_tolerance: float = 0.15
+    overlap_offset_tolerance: float = 0.12
+    overlap_fraction: float = 0.5
     cell_size: float = 1.0
     passes: int = 2
+    end_support: int = 2
     min_scans: int = 2
     min_points: int = 10
-    min_length: float = 0.15
+    min_length: float = 0.2
 
 
 @numba.njit(cache=True)
@@ -67,7 +87,8 @@ def _find(parent: np.ndarray, i: int) -> int:
 
 
 @numba.njit(cache=True)
-def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bool:  # noqa: PLR0917
+def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # noqa: PLR0917
+                overlap_offset_tol, overlap_fraction) -> bool:
     if lengths[i] < lengths[j]:
         i, j = j, i
     li = lengths[i]
@@ -76,28 +97,43 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol) -> bo
     dx = (ends[i, 0] - starts[i, 0]) / li
     dy = (ends[i, 1] - starts[i, 1]) / li
     lj = lengths[j]
+    parallel = True
     if lj > 0.0:
         ex = (ends[j, 0] - starts[j, 0]) / lj
         ey = (ends[j, 1] - starts[j, 1]) / lj
-        if abs(dx * ex + dy * ey) < cos_tol:
+        parallel = abs(dx * ex + dy * ey) >= cos_tol
+        # A short line's angle is noisy: past the angle tolerance it may still join a line at
+        # least three times and 1 m longer when its turn across its own length stays within
+        # twice the offset tolerance (short lines among themselves could chain wall to door).
+        if not parallel and (li < max(3.0 * lj, 1.0)
+                             or abs(dx * ey - dy * ex) * lj > 2.0 * offset_tol):
             return False
     ax = starts[j, 0] - starts[i, 0]
     ay = starts[j, 1] - starts[i, 1]
     bx = ends[j, 0] - starts[i, 0]
     by = ends[j, 1] - starts[i, 1]
-    if abs(-ax * dy + ay * dx) > offset_tol or abs(-bx * dy + by * dx) > offset_tol:
-        return False
+    offset = max(abs(-ax * dy + ay * dx), abs(-bx * dy + by * dx))
     ta = ax * dx + ay * dy
     tb = bx * dx + by * dy
     lo = min(ta, tb)
     hi = max(ta, tb)
-    gap = max(lo - li, -hi)
-    return gap <= gap_tol
+    if offset <= offset_tol:
+        return max(lo - li, -hi) <= gap_tol
+    # Side by side copies of one surface (scans slightly misaligned): overlapping, a bit apart.
+    overlap = min(hi, li) - max(lo, 0.0)
+    return (parallel and offset <= overlap_offset_tol
+            and overlap >= overlap_fraction * max(lj, 1e-12))
 
 
 @numba.njit(cache=True)
-def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap_tol, n):  # noqa: PLR0917
-    """Union-find over lines sharing a grid key (entries sorted by key)."""
+def _union_groups(keys, members, t_lo, t_hi, starts, ends, lengths, cos_tol,  # noqa: PLR0917
+                  offset_tol, gap_tol, overlap_offset_tol, overlap_fraction, reach, n):
+    """Union-find over lines sharing a grid key.
+
+    Entries are sorted by key, then by ``t_lo``, the start of their extent ``[t_lo, t_hi]``
+    along the key's angle bin: a line cannot be compatible with entries starting more than
+    ``reach`` past its own end, so the inner loop stops there (a sweep).
+    """
     parent = np.arange(n)
     m = len(keys)
     a = 0
@@ -108,12 +144,15 @@ def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap
         for p in range(a, b):
             i = members[p]
             for q in range(p + 1, b):
+                if t_lo[q] > t_hi[p] + reach:
+                    break
                 j = members[q]
                 ri = _find(parent, i)
                 rj = _find(parent, j)
                 if ri == rj:
                     continue
-                if _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol):
+                if _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,
+                               overlap_offset_tol, overlap_fraction):
                     parent[max(ri, rj)] = min(ri, rj)
         a = b
     for i in range(n):
@@ -122,9 +161,10 @@ def _union_groups(keys, members, starts, ends, lengths, cos_tol, offset_tol, gap
 
 
 def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tuple:
-    """(keys, line indices) of every grid cell / angle bin a line is entered in."""
+    """(keys, line indices, t_lo, t_hi) of every grid cell / angle bin a line is entered in,
+    sorted by key and t_lo (the line's extent along the bin's direction)."""
     n = len(starts)
-    reach = max(p.offset_tolerance, p.gap_tolerance)
+    reach = max(p.offset_tolerance, p.gap_tolerance, p.overlap_offset_tolerance)
     lo = np.minimum(starts, ends) - reach
     hi = np.maximum(starts, ends) + reach
     origin = lo.min(axis=0) if n else np.zeros(2)
@@ -138,7 +178,6 @@ def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tupl
     theta = np.mod(np.arctan2(vec[:, 1], vec[:, 0]), np.pi)
     pos = theta / bin_width
     own = np.minimum(np.floor(pos).astype(np.int64), n_bins - 1)
-    other = np.where(pos - own >= 0.5, own + 1, own - 1) % n_bins
     span_x = c1[:, 0] - c0[:, 0] + 1
     span_y = c1[:, 1] - c0[:, 1] + 1
     n_cells = span_x * span_y
@@ -147,10 +186,17 @@ def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tupl
     cx = c0[line, 0] + offset % span_x[line]
     cy = c0[line, 1] + offset // span_x[line]
     cell = cx * n_y + cy
-    keys = np.concatenate([cell * n_bins + own[line], cell * n_bins + other[line]])
-    members = np.concatenate([line, line])
-    order = np.argsort(keys, kind="stable")
-    return keys[order], members[order]
+    bins = np.concatenate([(own[line] + k) % n_bins for k in (-1, 0, 1)])
+    members = np.concatenate([line, line, line])
+    keys = np.tile(cell, 3) * n_bins + bins
+    # Extent of each entry's line along its bin's direction, for the sweep.
+    centre = (bins + 0.5) * bin_width
+    c, s = np.cos(centre), np.sin(centre)
+    t0 = starts[members, 0] * c + starts[members, 1] * s
+    t1 = ends[members, 0] * c + ends[members, 1] * s
+    t_lo, t_hi = np.minimum(t0, t1), np.maximum(t0, t1)
+    order = np.lexsort((t_lo, keys))
+    return keys[order], members[order], t_lo[order], t_hi[order]
 
 
 def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -165,8 +211,21 @@ def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarr
     return np.stack([cx, cy], axis=1), np.stack([np.cos(theta), np.sin(theta)], axis=1)
 
 
-def _group(lines: ScanLines, groups: np.ndarray) -> ScanLines:
-    """One line per group: summed statistics, TLS refit, extent of the members' support."""
+def _kth_extreme(values: np.ndarray, groups: np.ndarray, k: int) -> np.ndarray:
+    """Per group, the member index holding the k-th smallest value (the largest one in groups
+    with fewer than k members)."""
+    order = np.lexsort((values, groups))
+    starts = np.r_[0, np.flatnonzero(np.diff(groups[order])) + 1]
+    sizes = np.diff(np.r_[starts, len(order)])
+    return order[starts + np.minimum(k, sizes) - 1]
+
+
+def _group(lines: ScanLines, groups: np.ndarray, end_support: int = 1) -> ScanLines:
+    """One line per group: summed statistics, TLS refit, extent of the members' support.
+
+    Each end is the farthest reached by at least ``end_support`` members (in groups that have
+    that many), so one misaligned scan cannot stretch a wall across the door beside it.
+    """
     _, inverse = np.unique(groups, return_inverse=True)
     g = int(inverse.max()) + 1 if len(inverse) else 0
     counts = np.bincount(inverse, weights=lines.counts, minlength=g).astype(np.int64)
@@ -175,25 +234,35 @@ def _group(lines: ScanLines, groups: np.ndarray) -> ScanLines:
     centre, direction = _tls_from_moments(counts, moments)
     tf = np.einsum("ij,ij->i", lines.first - centre[inverse], direction[inverse])
     tl = np.einsum("ij,ij->i", lines.last - centre[inverse], direction[inverse])
-    t_lo = np.full(g, np.inf)
-    t_hi = np.full(g, -np.inf)
-    np.minimum.at(t_lo, inverse, np.minimum(tf, tl))
-    np.maximum.at(t_hi, inverse, np.maximum(tf, tl))
-    starts = centre + t_lo[:, None] * direction
-    ends = centre + t_hi[:, None] * direction
-    # First and last support points of the group: the members' extreme raw points.
-    first = np.empty((g, 2))
-    last = np.empty((g, 2))
     lo_member = np.where(tf <= tl, 0, 1)
     t_member_lo = np.minimum(tf, tl)
     t_member_hi = np.maximum(tf, tl)
-    order_lo = np.lexsort((t_member_lo, inverse))
-    take_lo = order_lo[np.r_[0, np.flatnonzero(np.diff(inverse[order_lo])) + 1]]
-    order_hi = np.lexsort((-t_member_hi, inverse))
-    take_hi = order_hi[np.r_[0, np.flatnonzero(np.diff(inverse[order_hi])) + 1]]
+    k = max(int(end_support), 1)
+    take_lo = _kth_extreme(t_member_lo, inverse, k) if g else np.zeros(0, np.int64)
+    take_hi = _kth_extreme(-t_member_hi, inverse, k) if g else np.zeros(0, np.int64)
+    t_lo = np.empty(g)
+    t_hi = np.empty(g)
+    t_lo[inverse[take_lo]] = t_member_lo[take_lo]
+    t_hi[inverse[take_hi]] = t_member_hi[take_hi]
+    # A group whose k-th ends cross (short, scattered members) keeps its full extent.
+    crossed = t_hi - t_lo <= 0
+    if crossed.any():
+        full_lo = np.full(g, np.inf)
+        full_hi = np.full(g, -np.inf)
+        np.minimum.at(full_lo, inverse, t_member_lo)
+        np.maximum.at(full_hi, inverse, t_member_hi)
+        t_lo[crossed] = full_lo[crossed]
+        t_hi[crossed] = full_hi[crossed]
+    starts = centre + t_lo[:, None] * direction
+    ends = centre + t_hi[:, None] * direction
+    # First and last support points: the raw points the ends were taken from.
     raw = np.stack([lines.first, lines.last], axis=1)
-    first[inverse[take_lo]] = raw[take_lo, lo_member[take_lo]]
-    last[inverse[take_hi]] = raw[take_hi, 1 - lo_member[take_hi]]
+    first = centre + t_lo[:, None] * direction
+    last = centre + t_hi[:, None] * direction
+    keep = ~crossed[inverse[take_lo]]
+    first[inverse[take_lo[keep]]] = raw[take_lo[keep], lo_member[take_lo[keep]]]
+    keep = ~crossed[inverse[take_hi]]
+    last[inverse[take_hi[keep]]] = raw[take_hi[keep], 1 - lo_member[take_hi[keep]]]
     scans = np.zeros(g, np.int64)  # not meaningful for a group; distinct scans counted apart
     return ScanLines(starts, ends, scans, counts, moments, first, last)
 
@@ -204,16 +273,21 @@ def fuse_groups(lines: ScanLines,
     p = params or FusionParams()
     current = lines
     assignment = np.arange(len(lines))
-    for _ in range(max(p.passes, 1)):
+    for n_pass in range(max(p.passes, 1)):
         if len(current) == 0:
             break
-        keys, members = _grid_entries(current.starts, current.ends, p)
-        roots = _union_groups(keys, members, current.starts, current.ends, current.lengths,
-                              float(np.cos(p.angle_tolerance)), float(p.offset_tolerance),
-                              float(p.gap_tolerance), len(current))
+        keys, members, t_lo, t_hi = _grid_entries(current.starts, current.ends, p)
+        # Compatible lines come within this distance of each other somewhere.
+        reach = float(np.hypot(p.gap_tolerance, max(p.offset_tolerance,
+                                                    p.overlap_offset_tolerance))) + 1e-9
+        roots = _union_groups(keys, members, t_lo, t_hi, current.starts, current.ends,
+                              current.lengths, float(np.cos(p.angle_tolerance)),
+                              float(p.offset_tolerance), float(p.gap_tolerance),
+                              float(p.overlap_offset_tolerance), float(p.overlap_fraction),
+                              reach, len(current))
         _, inverse = np.unique(roots, return_inverse=True)
         assignment = inverse[assignment]
-        current = _group(current, inverse)
+        current = _group(current, inverse, p.end_support if n_pass == 0 else 1)
     return current, assignment
 
 
