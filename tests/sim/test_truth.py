@@ -84,3 +84,18 @@ def test_hit_counts() -> None:
     hits = np.array([[0, 1, -1], [1, 1, 2]])
     ranges = np.array([[1.0, np.nan, np.nan], [1.0, 2.0, 3.0]])
     assert list(hit_counts(hits, ranges, 4)) == [1, 2, 1, 0]
+
+
+def test_hidden_surfaces_do_not_take_points() -> None:
+    wall = Wall("wall", np.array([[0.0, 0.0], [10.0, 0.0]]))
+    # a long cabinet against the wall; its back (edge-2) is hidden behind it
+    cabinet = Clutter("cab", "furniture", np.array([[2.0, 0.4], [8.0, 0.4], [8.0, 0.015],
+                                                    [2.0, 0.015]]))
+    world = World(walls=[wall], clutter=[cabinet])
+    seg_map = SegmentMap.from_arrays([[0.0, 0.01]], [[10.0, 0.01]])
+    surf = world.surfaces()
+    naive, _ = assign_truth(seg_map, world)
+    assert naive.true_labels[0] == OT  # 6 m of the 10 m are nearer the cabinet's back
+    visible = np.array([part != "edge-2" for part in surf.parts])
+    seen, assoc = assign_truth(seg_map, world, visible=visible)
+    assert seen.true_labels[0] == W and assoc.share[0] == pytest.approx(1.0)

@@ -67,10 +67,16 @@ def _surfaces(world: World | Surfaces) -> Surfaces:
 
 
 def associate(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STEP,
-              tolerance: float = TOLERANCE) -> Association:
+              tolerance: float = TOLERANCE, visible: np.ndarray | None = None) -> Association:
     """Sample each segment every ``step`` m and match the points to surfaces within
-    ``tolerance`` m (defaults 0.05 and 0.15)."""
+    ``tolerance`` m (defaults 0.05 and 0.15).
+
+    ``visible`` (M,) bool, when given, restricts matching to surfaces the laser saw (e.g.
+    ``hit_counts(...) > 0``): the hidden back of a box standing against a wall must not take the
+    wall's points.
+    """
     surf = _surfaces(world)
+    hidden = None if visible is None else ~np.asarray(visible, bool)
     counts = np.maximum(np.ceil(seg_map.lengths / step).astype(int), 1) + 1
     seg_of = np.repeat(np.arange(len(seg_map)), counts)
     t = np.concatenate([np.linspace(0.0, 1.0, c) for c in counts]) if len(seg_map) else np.zeros(0)
@@ -82,6 +88,8 @@ def associate(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STE
         d, s = point_segment_distance(pts[lo:lo + chunk], surf.starts, surf.ends)
         if d.shape[1] == 0:
             break
+        if hidden is not None:
+            d[:, hidden] = np.inf
         k = np.argmin(d, axis=1)
         rows = np.arange(len(k))
         close = d[rows, k] <= tolerance
@@ -100,10 +108,12 @@ def associate(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STE
 
 
 def assign_truth(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STEP,
-                 tolerance: float = TOLERANCE) -> tuple[SegmentMap, Association]:
-    """A copy of ``seg_map`` with ``true_labels`` from the world, and the association."""
+                 tolerance: float = TOLERANCE, visible: np.ndarray | None = None,
+                 ) -> tuple[SegmentMap, Association]:
+    """A copy of ``seg_map`` with ``true_labels`` from the world, and the association
+    (arguments as for :func:`associate`)."""
     surf = _surfaces(world)
-    assoc = associate(seg_map, surf, step=step, tolerance=tolerance)
+    assoc = associate(seg_map, surf, step=step, tolerance=tolerance, visible=visible)
     labels = np.where(assoc.surface >= 0, surf.labels[np.maximum(assoc.surface, 0)],
                       int(Label.OTHER)).astype(np.int8)
     return replace(seg_map, true_labels=labels), assoc
@@ -122,7 +132,9 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
     (metres) of their segment.
     """
     surf = _surfaces(world)
-    assoc = assoc or associate(seg_map, surf)
+    if assoc is None:
+        visible = None if hit_counts is None else np.asarray(hit_counts) > 0
+        assoc = associate(seg_map, surf, visible=visible)
     m = len(surf)
     scored = surf.lengths >= min_length
     if hit_counts is not None:
