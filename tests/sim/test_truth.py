@@ -98,4 +98,4 @@ def test_hidden_surfaces_do_not_take_points() -> None:
     assert naive.true_labels[0] == OT  # 6 m of the 10 m are nearer the cabinet's back
     visible = np.array([part != "edge-2" for part in surf.parts])
     seen, assoc = assign_truth(seg_map, world, visible=visible)
-    assert seen.true_labels[0] == W and assoc.share[0] == pytest.approx(1.0)
+    assert seen.true_labels[0] == W and assoc.share[0] > 0.98  # the sides touch the wall
