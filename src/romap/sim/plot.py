@@ -44,15 +44,20 @@ def _draw_lines(ax: plt.Axes, frame: HallwayFrame, starts: np.ndarray, ends: np.
 
 
 def world_figure(world: World, log: ScanLog | None = None, *, n_scans: int = 4,
-                 seg_map: SegmentMap | None = None, title: str | None = None) -> Figure:
-    """A figure of the world (top) and, when ``seg_map`` is given, its labelled segments."""
+                 seg_map: SegmentMap | None = None, title: str | None = None,
+                 crop: float | None = None) -> Figure:
+    """A figure of the world (top) and, when ``seg_map`` is given, its labelled segments
+    below; ``crop`` (metres) limits the view to that far beyond the hallway walls."""
     frame = _frame(world)
     surf = world.surfaces()
     rows = 1 if seg_map is None else 2
     uv = np.concatenate([frame.to_frame(surf.starts), frame.to_frame(surf.ends)])
-    span = np.ptp(uv, axis=0) + 1.0
+    lo, hi = uv.min(axis=0) - 0.5, uv.max(axis=0) + 0.5
+    if crop is not None:  # the hallway band only: long hallways stay readable
+        lo[1], hi[1] = max(lo[1], -frame.width / 2 - crop), min(hi[1], frame.width / 2 + crop)
+    span = hi - lo
     fig_w = 14.0
-    height = min(max(fig_w * span[1] / span[0] * rows + 1.2, 2.5), 10.0)
+    height = min(max(fig_w * span[1] / span[0] * rows * 1.15 + 1.0, 2.5), 10.0)
     fig, axes = plt.subplots(rows, 1, figsize=(fig_w, height), squeeze=False, sharex=True)
     ax = axes[0, 0]
     _draw_lines(ax, frame, surf.starts, surf.ends, surf.labels)
@@ -81,6 +86,8 @@ def world_figure(world: World, log: ScanLog | None = None, *, n_scans: int = 4,
         ax2.set_title(f"extracted segments, {kind} labels "
                       "(orange circle: label differs from the truth)", fontsize=9)
     for a in axes[:, 0]:
+        a.set_xlim(lo[0], hi[0])
+        a.set_ylim(lo[1], hi[1])
         a.set_aspect("equal")
         a.set_ylabel("v [m]")
         a.tick_params(labelsize=8)

@@ -123,11 +123,12 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
                       assoc: Association | None = None, *, hit_counts: np.ndarray | None = None,
                       min_length: float = MIN_LENGTH, min_hits: int = MIN_HITS,
                       min_coverage: float = MIN_COVERAGE, min_piece: float = MIN_PIECE,
-                      ) -> dict[str, object]:
+                      only: np.ndarray | None = None) -> dict[str, object]:
     """Counts of recovered / split / merged / missed surfaces, overall and per label.
 
     Surfaces shorter than ``min_length`` m, or with fewer than ``min_hits`` beam returns when
-    ``hit_counts`` (M,) is given, are not scored. Also reports the spurious segments and, for
+    ``hit_counts`` (M,) is given, are not scored, nor those outside the (M,) bool mask ``only``
+    (e.g. :func:`in_hallway_band`). Also reports the spurious segments and, for
     recovered surfaces, the median and maximum angle (degrees) and endpoint-to-line offset
     (metres) of their segment.
     """
@@ -139,6 +140,8 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
     scored = surf.lengths >= min_length
     if hit_counts is not None:
         scored &= np.asarray(hit_counts) >= min_hits
+    if only is not None:
+        scored &= np.asarray(only, bool)
     ok = assoc.point_surface >= 0
     # metres of each segment on each surface
     on = np.zeros((len(seg_map), m))
@@ -200,3 +203,21 @@ def hit_counts(hits: np.ndarray, ranges: np.ndarray, n_surfaces: int) -> np.ndar
     """(M,) number of returned beams (finite range) that hit each surface."""
     h = np.asarray(hits)[np.isfinite(ranges) & (np.asarray(hits) >= 0)]
     return np.bincount(h, minlength=n_surfaces)
+
+
+def in_hallway_band(world: World, surfaces: Surfaces | None = None, *,
+                    margin: float = 0.8) -> np.ndarray:
+    """(M,) True for surfaces lying wholly within ``margin`` metres (default 0.8, beyond the
+    deepest recess) of the walls of the world's first hallway, between its ends: what a
+    hallway map holds. Rooms seen through open doors and the far parts of crossing corridors
+    are outside."""
+    surf = surfaces if surfaces is not None else world.surfaces()
+    if not world.hallways:
+        return np.ones(len(surf), bool)
+    hall = world.hallways[0]
+    ok = np.ones(len(surf), bool)
+    for pts in (surf.starts, surf.ends):
+        uv = hall.frame.to_frame(pts)
+        ok &= (np.abs(uv[:, 1]) <= hall.frame.width / 2 + margin)
+        ok &= (uv[:, 0] >= -margin) & (uv[:, 0] <= hall.length + margin)
+    return ok

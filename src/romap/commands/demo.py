@@ -1,0 +1,46 @@
+"""``romap demo [--out DIR]``: simulate a hallway, extract and label its map, print the accuracy.
+
+The first thing to run after installing: it needs no data, exercises the whole road from laser
+scans to labels (simulator -> CARMEN log -> reader -> line extraction and fusion -> hallways ->
+labelling with the shipped default model) and compares the labels with the simulator's truth.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from romap.commands._common import add_out, add_seed, add_verb
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    from romap.sim.styles import STYLES  # noqa: PLC0415
+
+    parser = add_verb(subparsers, "demo", "simulate a hallway, map and label it, print accuracy",
+                      description="Simulate a hallway of a building style, write its CARMEN log, "
+                      "extract the segment map from the log, label it with the default model and "
+                      "print the extraction scores and the labelling accuracy against the "
+                      "simulator's truth. Writes world.json, scans.log.gz, truth.npz, map.json "
+                      "and demo.png into --out.")
+    add_out(parser, "output folder (created if missing)", required=False)
+    parser.set_defaults(out="romap-demo")
+    add_seed(parser)
+    parser.add_argument("--style", default="office", choices=sorted(STYLES),
+                        help="building style of the simulated hallway")
+    parser.add_argument("--length", type=float, default=30.0,
+                        help="hallway length, metres")
+    parser.add_argument("--model", default=None, metavar="MODEL",
+                        help="labelling model file (default: the model shipped with romap)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from romap.errors import RomapError  # noqa: PLC0415
+    from romap.sim.demo import format_report, run_demo  # noqa: PLC0415
+
+    if not args.length >= 5.0:
+        raise RomapError(f"--length must be at least 5 metres, got {args.length}")
+    result = run_demo(args.out, style=args.style, seed=args.seed, model=args.model,
+                      length=args.length)
+    for line in format_report(result):
+        print(line)
+    return 0

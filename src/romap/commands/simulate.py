@@ -1,0 +1,95 @@
+"""``romap simulate --style NAME --seed N --out DIR``: a random hallway, its laser log and truth.
+
+Writes ``world.json`` (the labelled geometry), ``scans.log.gz`` (a CARMEN log, readable by
+``romap extract`` and ``romap map``), ``truth.npz`` (the surface each beam hit) and a picture of
+the world with its trajectory and a few scans. ``--world FILE`` simulates a given world instead
+of generating one.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from romap.commands._common import add_out, add_plot, add_seed, add_verb
+
+
+def add_scanner_flags(parser: argparse.ArgumentParser) -> None:
+    """Scanner and log-noise flags, with the defaults of :class:`romap.sim.laser.Scanner`."""
+    from romap.sim.laser import Scanner  # noqa: PLC0415
+
+    d = Scanner()
+    g = parser.add_argument_group("scanner")
+    g.add_argument("--beams", type=int, default=d.beams, help="beams per scan")
+    g.add_argument("--fov", type=float, default=d.fov_deg, help="field of view, degrees")
+    g.add_argument("--max-range", type=float, default=d.max_range, help="maximum range, metres")
+    g.add_argument("--range-noise", type=float, default=d.range_sigma,
+                   help="standard deviation of range noise, metres")
+    g.add_argument("--dropout", type=float, default=d.dropout,
+                   help="probability that a beam returns nothing")
+    g.add_argument("--scan-spacing", type=float, default=d.scan_spacing,
+                   help="metres travelled between scans")
+    g.add_argument("--pose-noise", type=float, default=d.pose_sigma,
+                   help="standard deviation of the residual pose error in x and y, metres")
+    g.add_argument("--heading-noise", type=float, default=d.heading_sigma_deg,
+                   help="standard deviation of the residual heading error, degrees")
+
+
+def scanner_from_args(args: argparse.Namespace):
+    """The :class:`~romap.sim.laser.Scanner` the flags describe."""
+    from romap.sim.laser import Scanner  # noqa: PLC0415
+
+    return Scanner(beams=args.beams, fov_deg=args.fov, max_range=args.max_range,
+                   range_sigma=args.range_noise, dropout=args.dropout,
+                   scan_spacing=args.scan_spacing, pose_sigma=args.pose_noise,
+                   heading_sigma_deg=args.heading_noise)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    from romap.sim.styles import STYLES  # noqa: PLC0415
+
+    styles = "; ".join(f"{name}: {s.description}" for name, s in STYLES.items())
+    parser = add_verb(subparsers, "simulate", "simulate a labelled hallway and its laser log",
+                      description=f"Generate a random hallway of a building style, simulate a "
+                      f"laser scanner driven along it and write world.json, scans.log.gz "
+                      f"(CARMEN), truth.npz and a picture into --out. Styles: {styles}.")
+    parser.add_argument("--style", default="office", choices=sorted(STYLES),
+                        help="building style of the generated hallway")
+    parser.add_argument("--world", default=None, metavar="FILE",
+                        help="simulate this world JSON instead of generating one")
+    parser.add_argument("--length", type=float, default=None,
+                        help="hallway length in metres (default: drawn from the style)")
+    add_seed(parser)
+    add_out(parser, "output folder (created if missing)")
+    add_plot(parser, "picture of the world, trajectory and a few scans (.png or .svg; "
+             "default OUT/world.png)")
+    add_scanner_flags(parser)
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from romap.errors import RomapError  # noqa: PLC0415
+    from romap.sim.generate import generate_world  # noqa: PLC0415
+    from romap.sim.run import simulate_to_dir  # noqa: PLC0415
+    from romap.sim.world_io import read_world  # noqa: PLC0415
+
+    if args.world is not None:
+        world = read_world(args.world)
+    else:
+        overrides = {}
+        if args.length is not None:
+            if not args.length >= 5.0:
+                raise RomapError(f"--length must be at least 5 metres, got {args.length}")
+            overrides["hallway_length"] = (args.length, args.length)
+        world = generate_world(args.style, seed=args.seed, **overrides)
+    files = simulate_to_dir(world, args.out, scanner=scanner_from_args(args), seed=args.seed,
+                            picture=args.plot or "world.png")
+    log = files.simulated.log
+    print(f"world {world.name}: {len(world.walls)} walls, {len(world.doors)} doors "
+          f"({sum(d.leaves == 2 for d in world.doors)} double, "
+          f"{sum(d.is_open for d in world.doors)} open), {len(world.clutter)} clutter, "
+          f"{len(files.simulated.surfaces)} surfaces")
+    print(f"{len(log)} scans x {log.ranges.shape[1]} beams ({files.message}) along "
+          f"{world.hallways[0].length:.1f} m" if world.hallways else f"{len(log)} scans")
+    for path in (files.world_path, files.log_path, files.truth_path, files.picture_path):
+        print(f"wrote {path}")
+    return 0

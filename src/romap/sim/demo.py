@@ -1,0 +1,135 @@
+"""The end-to-end demo: simulate a hallway, extract its map from the log, label it, score it.
+
+Used by ``romap demo`` and by the end-to-end tests. Every stage is the one a real log goes
+through: the simulated scans are written as a CARMEN log and read back with the CARMEN reader,
+extracted and fused by :func:`romap.pipeline.extract_map` and labelled hallway by hallway with a
+:class:`romap.labeler.Labeler` (the shipped default model unless another is given). Truth comes
+from the world by :func:`romap.sim.truth.assign_truth`, restricted to surfaces the laser saw.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from romap.errors import RomapError
+from romap.segment_map import NO_HALLWAY, SegmentMap
+from romap.sim.generate import generate_world
+from romap.sim.laser import Scanner
+from romap.sim.run import SimulationFiles, simulate_to_dir
+from romap.sim.truth import (
+    assign_truth,
+    extraction_scores,
+    hit_counts,
+    in_hallway_band,
+    labelling_scores,
+)
+from romap.sim.world import World
+
+#: Hallway length of the demo (metres): long enough for a dozen doors, short enough to be quick.
+DEMO_LENGTH = 30.0
+
+
+@dataclass
+class DemoResult:
+    """Everything the demo produced."""
+
+    world: World
+    files: SimulationFiles
+    seg_map: SegmentMap  # extracted, with true labels and (when labelled) predicted labels
+    extraction: dict[str, Any]
+    labelling: dict[str, Any] | None
+    map_path: Path
+    picture_path: Path
+
+
+def _pipeline() -> Any:
+    try:
+        from romap import pipeline  # noqa: PLC0415
+    except ImportError as err:
+        msg = f"the demo needs romap.pipeline (extraction), which this installation lacks: {err}"
+        raise RomapError(msg) from err
+    return pipeline
+
+
+def extract_with_truth(world: World, files: SimulationFiles) -> tuple[SegmentMap, dict[str, Any]]:
+    """Read the written log back, extract the map, attach true labels, score the extraction."""
+    pipeline = _pipeline()
+    log = pipeline.load_log(files.log_path)
+    seg_map = pipeline.extract_map(log)
+    sim = files.simulated
+    hits = hit_counts(sim.hits, sim.log.ranges, len(sim.surfaces))
+    seg_map, _ = assign_truth(seg_map, sim.surfaces, visible=hits > 0)
+    in_hallway = seg_map.hallways != NO_HALLWAY
+    scores: dict[str, Any] = {}
+    if in_hallway.any():
+        scores = extraction_scores(seg_map.subset(in_hallway), sim.surfaces, hit_counts=hits,
+                                   only=in_hallway_band(world, sim.surfaces))
+    scores["segments_total"] = len(seg_map)
+    return seg_map, scores
+
+
+def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
+             model: str | Path | Any | None = None, length: float | None = DEMO_LENGTH,
+             scanner: Scanner | None = None, require_model: bool = True) -> DemoResult:
+    """Simulate, extract, label and score; writes the simulation files, ``map.json`` and
+    ``demo.png`` into ``out_dir``. Without a model (and ``require_model=False``) the map is
+    written unlabelled and ``labelling`` is None."""
+    overrides = {} if length is None else {"hallway_length": (length, length)}
+    world = generate_world(style, seed=seed, **overrides)
+    out = Path(out_dir)
+    files = simulate_to_dir(world, out, scanner=scanner, seed=seed)
+    seg_map, extraction = extract_with_truth(world, files)
+    pipeline = _pipeline()
+    labeler = pipeline.resolve_labeler(model)
+    labelling = None
+    if labeler is None and require_model:
+        msg = ("no labelling model: this installation ships no default model "
+               "(romap.learning.default_model); pass --model MODEL.json")
+        raise RomapError(msg)
+    if labeler is not None:
+        seg_map = pipeline.label_hallways(seg_map, labeler)
+        labelled = seg_map.labels >= 0
+        labelling = labelling_scores(seg_map.true_labels[labelled], seg_map.labels[labelled])
+    map_path = out / "map.json"
+    pipeline.write_map_json(seg_map, map_path)
+    picture = out / "demo.png"
+    from romap.sim.plot import save_figure, world_figure  # noqa: PLC0415
+
+    acc = "" if labelling is None else f", labelling accuracy {labelling['accuracy']:.1%}"
+    fig = world_figure(world, files.simulated.log, seg_map=seg_map.subset(
+        seg_map.hallways != NO_HALLWAY), title=f"simulated {style} hallway (seed {seed}): "
+        f"world (black wall, red door, green other), trajectory and a few scans{acc}",
+        crop=1.5)
+    save_figure(fig, picture)
+    return DemoResult(world, files, seg_map, extraction, labelling, map_path, picture)
+
+
+def format_report(result: DemoResult) -> list[str]:
+    """The lines ``romap demo`` prints."""
+    w, ex = result.world, result.extraction
+    lines = [f"simulated {w.style} hallway {w.name}: {w.hallways[0].length:.0f} m, "
+             f"{len(w.doors)} doors, {len(w.clutter)} clutter objects; "
+             f"{len(result.files.simulated.log)} scans -> {result.files.log_path}"]
+    if "surfaces" in ex:
+        lines.append(f"extraction: {ex['segments']} segments in the hallway "
+                     f"({ex['segments_total']} in all); of {ex['surfaces']} visible world "
+                     f"surfaces {ex['recovered']} recovered, {ex['split']} split, "
+                     f"{ex['merged']} merged, {ex['missed']} missed")
+        by = ex["by_label"]
+        lines.append("  by label (recovered/visible): " + ", ".join(
+            f"{code} {by[code]['recovered']}/{by[code]['surfaces']}" for code in "WDO"))
+    lab = result.labelling
+    if lab is None:
+        lines.append("labelling: skipped (no model)")
+    else:
+        c = np.array(lab["confusion"])
+        lines.append(f"labelling accuracy against the truth: {lab['accuracy']:.1%} "
+                     f"of {lab['segments']} segments")
+        lines.append("  confusion (rows true W D O, columns predicted): "
+                     + " | ".join(" ".join(f"{v:3d}" for v in row) for row in c))
+    lines.append(f"wrote {result.map_path} and {result.picture_path}")
+    return lines
