@@ -27,6 +27,11 @@ NO_HIT = -1
 class Scanner:
     """Scanner and log-noise parameters (defaults: a SICK LMS in a SLAM-corrected log).
 
+    The pose-noise defaults were calibrated on the shared corrected Radish logs: the RMS scatter
+    of all scan points about the long fused lines of ``extract_map`` is 1.3 cm (Seattle), 2.0 cm
+    (CSAIL), 2.8 cm (ACES), 3.3 cm (Intel); simulated office hallways with these defaults give
+    1.2-1.9 cm (0.7 cm without pose noise, 1.4-3.4 cm with 2 cm / 0.3 degrees).
+
     Attributes:
         beams: rays per scan (361).
         fov_deg: field of view in degrees, centred on the heading (180).
@@ -35,8 +40,8 @@ class Scanner:
         dropout: probability that a beam returns nothing at random (0.002).
         max_incidence_deg: beams hitting a surface more obliquely than this return nothing (86).
         scan_spacing: metres travelled between scans (0.25).
-        pose_sigma: standard deviation of the residual pose error in x and y, metres (0.02).
-        heading_sigma_deg: standard deviation of the residual heading error, degrees (0.3).
+        pose_sigma: standard deviation of the residual pose error in x and y, metres (0.015).
+        heading_sigma_deg: standard deviation of the residual heading error, degrees (0.15).
         pose_correlation: distance over which the pose error changes, metres (3).
     """
 
@@ -47,8 +52,8 @@ class Scanner:
     dropout: float = 0.002
     max_incidence_deg: float = 86.0
     scan_spacing: float = 0.25
-    pose_sigma: float = 0.02
-    heading_sigma_deg: float = 0.3
+    pose_sigma: float = 0.015
+    heading_sigma_deg: float = 0.15
     pose_correlation: float = 3.0
 
     def __post_init__(self) -> None:
