@@ -78,18 +78,18 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
     """Simulate, extract, label and score; writes the simulation files, ``map.json`` and
     ``demo.png`` into ``out_dir``. Without a model (and ``require_model=False``) the map is
     written unlabelled and ``labelling`` is None."""
+    pipeline = _pipeline()
+    labeler = pipeline.resolve_labeler(model)  # first, so that a bad model fails at once
+    if labeler is None and require_model:
+        msg = ("no labelling model: this installation ships no default model "
+               "(romap.learning.default_model); pass --model MODEL.json")
+        raise RomapError(msg)
     overrides = {} if length is None else {"hallway_length": (length, length)}
     world = generate_world(style, seed=seed, **overrides)
     out = Path(out_dir)
     files = simulate_to_dir(world, out, scanner=scanner, seed=seed)
     seg_map, extraction = extract_with_truth(world, files)
-    pipeline = _pipeline()
-    labeler = pipeline.resolve_labeler(model)
     labelling = None
-    if labeler is None and require_model:
-        msg = ("no labelling model: this installation ships no default model "
-               "(romap.learning.default_model); pass --model MODEL.json")
-        raise RomapError(msg)
     if labeler is not None:
         seg_map = pipeline.label_hallways(seg_map, labeler)
         labelled = seg_map.labels >= 0
