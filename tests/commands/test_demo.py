@@ -15,9 +15,9 @@ HAVE_PIPELINE = importlib.util.find_spec("romap.pipeline") is not None
 def _default_model_or_skip() -> None:
     if not HAVE_PIPELINE:
         pytest.skip("romap.pipeline (extraction) not merged yet")
-    from romap.pipeline import resolve_labeler  # noqa: PLC0415
+    from romap.sim.demo import resolve_model  # noqa: PLC0415
 
-    if resolve_labeler(None) is None:
+    if resolve_model(None) is None:
         pytest.skip("no default model yet (romap.learning.default_model missing)")
 
 
@@ -25,7 +25,7 @@ def _default_model_or_skip() -> None:
 def test_demo_without_a_model_writes_the_extracted_map(tmp_path: Path) -> None:
     from romap.sim.demo import format_report, run_demo  # noqa: PLC0415
 
-    result = run_demo(tmp_path, style="office", seed=0, length=12.0, require_model=False)
+    result = run_demo(tmp_path, style="office", seed=0, length=12.0, label=False)
     assert result.labelling is None
     assert (tmp_path / "map.json").is_file() and (tmp_path / "demo.png").is_file()
     assert result.seg_map.has_truth

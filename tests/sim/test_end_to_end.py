@@ -4,10 +4,10 @@ Tolerances (seeded, 20 m hallways, default scanner) are stated here and asserted
 
 * a hallway is found and at least 75% of the visible walls and doors are covered by segments;
 * recovered surfaces lie within 3 degrees and 6 cm of their segments;
-* at least 25% of the visible walls and doors come out as their own segment(s) (recovered or
-  split), not merged with a neighbour. This floor is low on purpose: the current fusion chains
-  doors recessed by less than ~10 cm into the wall (see docs/simulator.md); raise it with the
-  extraction;
+* over both seeds of a style, at least 30% of the visible walls and doors come out as their own
+  segment(s) (recovered or split), not merged with a neighbour. This floor is low on purpose:
+  the current fusion chains doors recessed by less than ~10 cm into the wall (measured per
+  hallway 14-67%, pooled office 38%, university 61%, lab 52%); raise it with the extraction;
 * labelling with the shipped default model: see ``MIN_ACCURACY``.
 """
 
@@ -17,6 +17,7 @@ import importlib.util
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from romap.sim import STYLES, generate_world
@@ -24,50 +25,71 @@ from romap.sim import STYLES, generate_world
 pytestmark = pytest.mark.skipif(importlib.util.find_spec("romap.pipeline") is None,
                                 reason="romap.pipeline (extraction) not merged yet")
 
-#: Accuracy of the default model on the simulated hallway of each style (seed 0, 20 m).
-MIN_ACCURACY = {"office": 0.0, "university": 0.0, "lab": 0.0}
+#: Pooled accuracy floor of the default model on the two simulated hallways (seeds 0 and 1,
+#: 20 m) of each style. Measured: office 92.5% (40 segments), university 78.9% (38; the wide,
+#: deep double doors are labelled Other, as in the paper's hardest building), lab 74.3% (74).
+MIN_ACCURACY = {"office": 0.87, "university": 0.73, "lab": 0.69}
+SEEDS = (0, 1)
 
 
 @pytest.fixture(scope="module")
-def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, int], Any]:
     from romap.sim.demo import extract_with_truth  # noqa: PLC0415
     from romap.sim.run import simulate_to_dir  # noqa: PLC0415
 
     results = {}
     for style in STYLES:
-        world = generate_world(style, seed=0, hallway_length=(20.0, 20.0))
-        out: Path = tmp_path_factory.mktemp(style)
-        files = simulate_to_dir(world, out, seed=0, picture=None)
-        results[style] = (world, *extract_with_truth(world, files))
+        for seed in SEEDS:
+            world = generate_world(style, seed=seed, hallway_length=(20.0, 20.0))
+            out: Path = tmp_path_factory.mktemp(f"{style}{seed}")
+            files = simulate_to_dir(world, out, seed=seed, picture=None)
+            results[style, seed] = (world, *extract_with_truth(world, files))
     return results
 
 
+@pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("style", sorted(STYLES))
-def test_extraction_recovers_walls_and_doors(extracted: dict[str, Any], style: str) -> None:
-    _, seg_map, scores = extracted[style]
+def test_extraction_recovers_walls_and_doors(extracted: dict[tuple[str, int], Any], style: str,
+                                             seed: int) -> None:
+    _, seg_map, scores = extracted[style, seed]
     assert seg_map.hallway_ids, "a hallway is found"
     by = scores["by_label"]
     visible = by["W"]["surfaces"] + by["D"]["surfaces"]
     missed = by["W"]["missed"] + by["D"]["missed"]
-    alone = sum(by[c][k] for c in "WD" for k in ("recovered", "split"))
     assert visible >= 10
     assert missed <= 0.25 * visible, scores
-    assert alone >= 0.25 * visible, scores
     assert scores["angle_error_deg"]["max"] <= 3.0
     assert scores["offset_error_m"]["max"] <= 0.06
     assert scores["spurious_segments"] <= 0.1 * scores["segments"]
 
 
 @pytest.mark.parametrize("style", sorted(STYLES))
-def test_default_model_labels_simulated_hallways(extracted: dict[str, Any], style: str) -> None:
-    from romap.pipeline import label_hallways, resolve_labeler  # noqa: PLC0415
+def test_walls_and_doors_are_kept_apart(extracted: dict[tuple[str, int], Any],
+                                        style: str) -> None:
+    visible = alone = 0
+    for seed in SEEDS:
+        by = extracted[style, seed][2]["by_label"]
+        visible += by["W"]["surfaces"] + by["D"]["surfaces"]
+        alone += sum(by[c][k] for c in "WD" for k in ("recovered", "split"))
+    assert alone >= 0.3 * visible, (alone, visible)
+
+
+@pytest.mark.parametrize("style", sorted(STYLES))
+def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int], Any],
+                                                 style: str) -> None:
+    from romap.pipeline import label_hallways  # noqa: PLC0415
+    from romap.sim.demo import resolve_model  # noqa: PLC0415
     from romap.sim.truth import labelling_scores  # noqa: PLC0415
 
-    labeler = resolve_labeler(None)
+    labeler = resolve_model(None)
     if labeler is None:
         pytest.skip("no default model yet (romap.learning.default_model missing)")
-    _, seg_map, _ = extracted[style]
-    labelled = label_hallways(seg_map, labeler)
-    ok = labelled.labels >= 0
-    scores = labelling_scores(labelled.true_labels[ok], labelled.labels[ok])
-    assert scores["accuracy"] >= MIN_ACCURACY[style], scores
+    confusion = np.zeros((3, 3), dtype=int)
+    for seed in SEEDS:
+        _, seg_map, _ = extracted[style, seed]
+        labelled = label_hallways(seg_map, labeler)
+        ok = labelled.labels >= 0
+        scores = labelling_scores(labelled.true_labels[ok], labelled.labels[ok])
+        confusion += np.array(scores["confusion"])
+    accuracy = np.trace(confusion) / confusion.sum()
+    assert accuracy >= MIN_ACCURACY[style], confusion.tolist()

@@ -9,6 +9,7 @@ from the world by :func:`romap.sim.truth.assign_truth`, restricted to surfaces t
 
 from __future__ import annotations
 
+import importlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -55,6 +56,21 @@ def _pipeline() -> Any:
     return pipeline
 
 
+def resolve_model(model: str | Path | Any | None) -> Any | None:
+    """The labeller: ``model`` (a file or an object with ``predict``) or the shipped default
+    model, None when this installation has none."""
+    if model is not None:
+        return _pipeline().resolve_labeler(model)
+    for name in ("romap.learning.defaults", "romap.learning"):
+        try:
+            module = importlib.import_module(name)
+        except ImportError:
+            continue
+        if hasattr(module, "default_model"):
+            return module.default_model()
+    return None
+
+
 def extract_with_truth(world: World, files: SimulationFiles) -> tuple[SegmentMap, dict[str, Any]]:
     """Read the written log back, extract the map, attach true labels, score the extraction."""
     pipeline = _pipeline()
@@ -74,13 +90,13 @@ def extract_with_truth(world: World, files: SimulationFiles) -> tuple[SegmentMap
 
 def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
              model: str | Path | Any | None = None, length: float | None = DEMO_LENGTH,
-             scanner: Scanner | None = None, require_model: bool = True) -> DemoResult:
+             scanner: Scanner | None = None, label: bool = True) -> DemoResult:
     """Simulate, extract, label and score; writes the simulation files, ``map.json`` and
-    ``demo.png`` into ``out_dir``. Without a model (and ``require_model=False``) the map is
-    written unlabelled and ``labelling`` is None."""
+    ``demo.png`` into ``out_dir``. With ``label=False`` the map is written unlabelled and
+    ``labelling`` is None; otherwise a missing model raises :class:`RomapError`."""
     pipeline = _pipeline()
-    labeler = pipeline.resolve_labeler(model)  # first, so that a bad model fails at once
-    if labeler is None and require_model:
+    labeler = resolve_model(model) if label else None  # first: a bad model fails at once
+    if labeler is None and label:
         msg = ("no labelling model: this installation ships no default model "
                "(romap.learning.default_model); pass --model MODEL.json")
         raise RomapError(msg)

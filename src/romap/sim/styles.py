@@ -46,7 +46,7 @@ class Style:
     room_depth: Range = (2.5, 5.0)  #: room behind an open door, beyond the recess
     crossings_per_10m: float = 0.1  #: crossing corridors (openings in one side wall)
     crossing_width: Range = (1.5, 2.5)
-    clutter_per_10m: float = 0.6  #: expected clutter items per 10 m of hallway (both sides)
+    clutter_per_10m: float = 1.0  #: expected clutter items per 10 m of hallway (both sides)
     clutter_mix: dict[str, float] = field(
         default_factory=lambda: {"box": 0.4, "bin": 0.3, "furniture": 0.2, "person": 0.1})
     end_walls: bool = True  #: close the hallway at both ends (walls across the axis: Other)
