@@ -8,6 +8,7 @@ import pytest
 from romap.labels import UNLABELLED, Label
 from romap.segment_map import SegmentMap
 from romap.sim import assign_truth, extraction_scores, hit_counts, labelling_scores
+from romap.sim.truth import detection_scores
 from romap.sim.world import Clutter, Door, Wall, World
 
 W, D, OT = int(Label.WALL), int(Label.DOOR), int(Label.OTHER)
@@ -99,3 +100,15 @@ def test_hidden_surfaces_do_not_take_points() -> None:
     visible = np.array([part != "edge-2" for part in surf.parts])
     seen, assoc = assign_truth(seg_map, world, visible=visible)
     assert seen.true_labels[0] == W and assoc.share[0] > 0.98  # the sides touch the wall
+
+
+def test_detection_counts_surfaces_covered_by_segments_predicted_with_their_label() -> None:
+    world = _world()
+    seg_map, assoc = assign_truth(_map(), world)
+    seg_map.labels[:] = seg_map.true_labels  # the labeller is right about every segment...
+    scores = detection_scores(seg_map, world, assoc)
+    # ...yet the flush door merged into the top wall segment is not detected
+    assert scores == {"W": {"visible": 4, "detected": 4}, "D": {"visible": 2, "detected": 1},
+                      "O": {"visible": 2, "detected": 1}}
+    seg_map.labels[1] = OT
+    assert detection_scores(seg_map, world, assoc)["D"]["detected"] == 0

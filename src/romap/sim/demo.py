@@ -23,6 +23,8 @@ from romap.sim.laser import Scanner
 from romap.sim.run import SimulationFiles, simulate_to_dir
 from romap.sim.truth import (
     assign_truth,
+    associate,
+    detection_scores,
     extraction_scores,
     hit_counts,
     in_hallway_band,
@@ -43,6 +45,7 @@ class DemoResult:
     seg_map: SegmentMap  # extracted, with true labels and (when labelled) predicted labels
     extraction: dict[str, Any]
     labelling: dict[str, Any] | None
+    detection: dict[str, dict[str, int]] | None
     map_path: Path
     picture_path: Path
 
@@ -105,11 +108,12 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
     out = Path(out_dir)
     files = simulate_to_dir(world, out, scanner=scanner, seed=seed)
     seg_map, extraction = extract_with_truth(world, files)
-    labelling = None
+    labelling = detection = None
     if labeler is not None:
         seg_map = pipeline.label_hallways(seg_map, labeler)
         labelled = seg_map.labels >= 0
         labelling = labelling_scores(seg_map.true_labels[labelled], seg_map.labels[labelled])
+        detection = object_detection(world, files, seg_map.subset(labelled))
     map_path = out / "map.json"
     pipeline.write_map_json(seg_map, map_path)
     picture = out / "demo.png"
@@ -121,7 +125,18 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
         f"world (black wall, red door, green other), trajectory and a few scans{acc}",
         crop=1.5)
     save_figure(fig, picture)
-    return DemoResult(world, files, seg_map, extraction, labelling, map_path, picture)
+    return DemoResult(world, files, seg_map, extraction, labelling, detection, map_path, picture)
+
+
+def object_detection(world: World, files: SimulationFiles,
+                     labelled: SegmentMap) -> dict[str, dict[str, int]]:
+    """:func:`~romap.sim.truth.detection_scores` of labelled segments against the world's
+    visible surfaces in the hallway band."""
+    sim = files.simulated
+    hits = hit_counts(sim.hits, sim.log.ranges, len(sim.surfaces))
+    assoc = associate(labelled, sim.surfaces, visible=hits > 0)
+    return detection_scores(labelled, sim.surfaces, assoc, hit_counts=hits,
+                            only=in_hallway_band(world, sim.surfaces))
 
 
 def format_report(result: DemoResult) -> list[str]:
@@ -147,5 +162,11 @@ def format_report(result: DemoResult) -> list[str]:
                      f"of {lab['segments']} segments")
         lines.append("  confusion (rows true W D O, columns predicted): "
                      + " | ".join(" ".join(f"{v:3d}" for v in row) for row in c))
+    if result.detection is not None:
+        d = result.detection
+        lines.append("objects found (half their length under segments labelled so): "
+                     + ", ".join(f"{name} {d[code]['detected']}/{d[code]['visible']}"
+                                 for code, name in (("W", "walls"), ("D", "doors"),
+                                                    ("O", "others"))))
     lines.append(f"wrote {result.map_path} and {result.picture_path}")
     return lines

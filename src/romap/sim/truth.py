@@ -148,10 +148,9 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
     np.add.at(on, (assoc.point_segment[ok], assoc.point_surface[ok]), assoc.step)
     pieces = on >= min_piece
     coverage = np.zeros(m)
+    everything = np.ones(len(assoc.point_surface), bool)
     for k in np.flatnonzero(scored):
-        params = assoc.point_param[assoc.point_surface == k]
-        bins = max(int(np.ceil(surf.lengths[k] / assoc.step)), 1)
-        coverage[k] = len(np.unique(np.minimum((params * bins).astype(int), bins - 1))) / bins
+        coverage[k] = _coverage(assoc, surf, int(k), everything)
     covered = scored & (coverage >= min_coverage)
     multi = pieces[:, scored].sum(axis=1) >= 2  # segments spanning two scored surfaces
     merged = covered & (pieces[multi].sum(axis=0) > 0)
@@ -180,6 +179,38 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
     result["angle_error_deg"] = _summary(angles)
     result["offset_error_m"] = _summary(offsets)
     return result
+
+
+def _coverage(assoc: Association, surf: Surfaces, k: int, points: np.ndarray) -> float:
+    """Fraction of surface ``k``'s length near the sample points selected by ``points``."""
+    params = assoc.point_param[points & (assoc.point_surface == k)]
+    bins = max(int(np.ceil(surf.lengths[k] / assoc.step)), 1)
+    return len(np.unique(np.minimum((params * bins).astype(int), bins - 1))) / bins
+
+
+def detection_scores(seg_map: SegmentMap, world: World | Surfaces, assoc: Association, *,
+                     hit_counts: np.ndarray | None = None, only: np.ndarray | None = None,
+                     min_length: float = MIN_LENGTH, min_hits: int = MIN_HITS,
+                     min_coverage: float = MIN_COVERAGE) -> dict[str, dict[str, int]]:
+    """Per label, how many scored surfaces (as in :func:`extraction_scores`) are *detected*:
+    at least ``min_coverage`` of their length lies near segments *predicted* with their label.
+
+    This is what a user sees: a door merged into a wall segment is not detected, whatever the
+    segment's majority truth.
+    """
+    surf = _surfaces(world)
+    scored = surf.lengths >= min_length
+    if hit_counts is not None:
+        scored &= np.asarray(hit_counts) >= min_hits
+    if only is not None:
+        scored &= np.asarray(only, bool)
+    predicted = seg_map.labels[assoc.point_segment] if len(assoc.point_segment) else np.zeros(0)
+    out = {}
+    for lab in Label:
+        ks = np.flatnonzero(scored & (surf.labels == lab))
+        hits = sum(_coverage(assoc, surf, int(k), predicted == lab) >= min_coverage for k in ks)
+        out[lab.code] = {"visible": len(ks), "detected": int(hits)}
+    return out
 
 
 def _summary(values: list[float]) -> dict[str, float]:
