@@ -8,7 +8,12 @@ Tolerances (seeded, 20 m hallways, default scanner) are stated here and asserted
   segment(s) (recovered or split), not merged with a neighbour. This floor is low on purpose:
   the current fusion chains doors recessed by less than ~10 cm into the wall (measured per
   hallway 14-67%, pooled office 38%, university 61%, lab 52%); raise it with the extraction;
-* labelling with the shipped default model: see ``MIN_ACCURACY``.
+* labelling with the shipped default model: segment accuracy, see ``MIN_ACCURACY``; objects
+  found (half a surface's length under segments predicted with its label), pooled over both
+  seeds: walls at least 60% in every style, doors at least 40% in ``office``. Measured: walls
+  21/24, 18/20, 13/20 and doors 11/21, 1/11, 4/11 (office, university, lab). University doors
+  are the paper's hard case (wide double doors in deep recesses, labelled Other by a model
+  trained on the paper's maps); lab doors are nearly flush and merge into the walls.
 """
 
 from __future__ import annotations
@@ -43,7 +48,7 @@ def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, int],
             world = generate_world(style, seed=seed, hallway_length=(20.0, 20.0))
             out: Path = tmp_path_factory.mktemp(f"{style}{seed}")
             files = simulate_to_dir(world, out, seed=seed, picture=None)
-            results[style, seed] = (world, *extract_with_truth(world, files))
+            results[style, seed] = (world, *extract_with_truth(world, files), files)
     return results
 
 
@@ -51,7 +56,7 @@ def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, int],
 @pytest.mark.parametrize("style", sorted(STYLES))
 def test_extraction_recovers_walls_and_doors(extracted: dict[tuple[str, int], Any], style: str,
                                              seed: int) -> None:
-    _, seg_map, scores = extracted[style, seed]
+    _, seg_map, scores, _ = extracted[style, seed]
     assert seg_map.hallway_ids, "a hallway is found"
     by = scores["by_label"]
     visible = by["W"]["surfaces"] + by["D"]["surfaces"]
@@ -86,10 +91,32 @@ def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int]
         pytest.skip("no default model yet (romap.learning.default_model missing)")
     confusion = np.zeros((3, 3), dtype=int)
     for seed in SEEDS:
-        _, seg_map, _ = extracted[style, seed]
+        _, seg_map, _, _ = extracted[style, seed]
         labelled = label_hallways(seg_map, labeler)
         ok = labelled.labels >= 0
         scores = labelling_scores(labelled.true_labels[ok], labelled.labels[ok])
         confusion += np.array(scores["confusion"])
     accuracy = np.trace(confusion) / confusion.sum()
     assert accuracy >= MIN_ACCURACY[style], confusion.tolist()
+
+
+@pytest.mark.parametrize("style", sorted(STYLES))
+def test_default_model_finds_walls_and_doors(extracted: dict[tuple[str, int], Any],
+                                             style: str) -> None:
+    from romap.pipeline import label_hallways  # noqa: PLC0415
+    from romap.sim.demo import object_detection, resolve_model  # noqa: PLC0415
+
+    labeler = resolve_model(None)
+    if labeler is None:
+        pytest.skip("no default model yet (romap.learning.default_model missing)")
+    found = {"W": [0, 0], "D": [0, 0]}
+    for seed in SEEDS:
+        world, seg_map, _, files = extracted[style, seed]
+        labelled = label_hallways(seg_map, labeler)
+        det = object_detection(world, files, labelled.subset(labelled.labels >= 0))
+        for code, counts in found.items():
+            counts[0] += det[code]["detected"]
+            counts[1] += det[code]["visible"]
+    assert found["W"][0] >= 0.6 * found["W"][1], found
+    if style == "office":
+        assert found["D"][0] >= 0.4 * found["D"][1], found
