@@ -29,7 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--length", type=float, default=30.0,
                         help="hallway length, metres")
     parser.add_argument("--model", default=None, metavar="MODEL",
-                        help="labelling model file (default: the model shipped with romap)")
+                        help="labelling model file; None uses the model shipped with romap")
     parser.set_defaults(func=run)
 
 

@@ -57,11 +57,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--world", default=None, metavar="FILE",
                         help="simulate this world JSON instead of generating one")
     parser.add_argument("--length", type=float, default=None,
-                        help="hallway length in metres (default: drawn from the style)")
+                        help="hallway length in metres; None draws it from the style")
     add_seed(parser)
     add_out(parser, "output folder (created if missing)")
-    add_plot(parser, "picture of the world, trajectory and a few scans (.png or .svg; "
-             "default OUT/world.png)")
+    add_plot(parser, "picture of the world, trajectory and a few scans (.png or .svg); "
+             "None writes OUT/world.png")
     add_scanner_flags(parser)
     parser.set_defaults(func=run)
 
