@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from romap.errors import InputError
 from romap.labels import Label
@@ -123,3 +125,31 @@ def test_minimal_world_defaults() -> None:
     world = parse_world(text)
     assert world.walls[0].label == Label.WALL and len(world.trajectory) == 0
     assert world_to_dict(world)["walls"][0]["side"] is None
+
+
+_JSON = st.recursive(st.none() | st.booleans() | st.integers(-3, 3) | st.floats()
+                     | st.text(max_size=3), lambda inner: st.lists(inner, max_size=3)
+                     | st.dictionaries(st.text(max_size=3), inner, max_size=3), max_leaves=6)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.data())
+def test_any_mutation_gives_a_world_or_an_input_error(data: st.DataObject) -> None:
+    doc = json.loads(format_world(generate_world("lab", seed=0, hallway_length=(8.0, 8.0))))
+    node: object = doc
+    # walk down a random path and replace what is there with arbitrary JSON
+    for _ in range(data.draw(st.integers(1, 4))):
+        if isinstance(node, dict) and node:
+            key = data.draw(st.sampled_from(sorted(node)))
+        elif isinstance(node, list) and node:
+            key = data.draw(st.integers(0, len(node) - 1))
+        else:
+            break
+        parent, node = node, node[key]  # type: ignore[index]
+    parent[key] = data.draw(_JSON)  # type: ignore[index]
+    try:
+        world = parse_world(json.dumps(doc), "fuzz.json")
+    except InputError as err:
+        assert str(err).startswith("fuzz.json") and "\n" not in str(err)
+    else:
+        world.surfaces()

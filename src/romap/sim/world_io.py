@@ -120,7 +120,7 @@ class _Checker:
             raise self.fail(where, f"unknown label {value!r}, expected W, D or O") from None
 
     def side(self, value: Any, where: str) -> int:
-        if value not in _SIDES:
+        if not (value is None or isinstance(value, str)) or value not in _SIDES:
             raise self.fail(where, f"unknown side {value!r}, expected 'left', 'right' or null")
         return _SIDES[value]
 
