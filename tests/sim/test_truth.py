@@ -8,6 +8,7 @@ import pytest
 from romap.labels import UNLABELLED, Label
 from romap.segment_map import SegmentMap
 from romap.sim import assign_truth, extraction_scores, hit_counts, labelling_scores
+from romap.sim.truth import detection_scores
 from romap.sim.world import Clutter, Door, Wall, World
 
 W, D, OT = int(Label.WALL), int(Label.DOOR), int(Label.OTHER)
@@ -84,3 +85,30 @@ def test_hit_counts() -> None:
     hits = np.array([[0, 1, -1], [1, 1, 2]])
     ranges = np.array([[1.0, np.nan, np.nan], [1.0, 2.0, 3.0]])
     assert list(hit_counts(hits, ranges, 4)) == [1, 2, 1, 0]
+
+
+def test_hidden_surfaces_do_not_take_points() -> None:
+    wall = Wall("wall", np.array([[0.0, 0.0], [10.0, 0.0]]))
+    # a long cabinet against the wall; its back (edge-2) is hidden behind it
+    cabinet = Clutter("cab", "furniture", np.array([[2.0, 0.4], [8.0, 0.4], [8.0, 0.015],
+                                                    [2.0, 0.015]]))
+    world = World(walls=[wall], clutter=[cabinet])
+    seg_map = SegmentMap.from_arrays([[0.0, 0.01]], [[10.0, 0.01]])
+    surf = world.surfaces()
+    naive, _ = assign_truth(seg_map, world)
+    assert naive.true_labels[0] == OT  # 6 m of the 10 m are nearer the cabinet's back
+    visible = np.array([part != "edge-2" for part in surf.parts])
+    seen, assoc = assign_truth(seg_map, world, visible=visible)
+    assert seen.true_labels[0] == W and assoc.share[0] > 0.98  # the sides touch the wall
+
+
+def test_detection_counts_surfaces_covered_by_segments_predicted_with_their_label() -> None:
+    world = _world()
+    seg_map, assoc = assign_truth(_map(), world)
+    seg_map.labels[:] = seg_map.true_labels  # the labeller is right about every segment...
+    scores = detection_scores(seg_map, world, assoc)
+    # ...yet the flush door merged into the top wall segment is not detected
+    assert scores == {"W": {"visible": 4, "detected": 4}, "D": {"visible": 2, "detected": 1},
+                      "O": {"visible": 2, "detected": 1}}
+    seg_map.labels[1] = OT
+    assert detection_scores(seg_map, world, assoc)["D"]["detected"] == 0
