@@ -389,6 +389,7 @@ def extract_scan(ranges: np.ndarray, angles: np.ndarray,
     """Lines of one scan given its ranges and beam angles (rad) from a laser at ``pose``."""
     r = np.asarray(ranges, dtype=float).reshape(1, -1)
     a = np.asarray(angles, dtype=float).reshape(1, -1)
-    log = ScanLog(times=[0.0], laser_poses=[pose], robot_poses=[pose], ranges=r, angles=a,
-                  max_ranges=[np.inf])
+    pose_row = np.asarray(pose, dtype=float).reshape(1, 3)
+    log = ScanLog(times=np.zeros(1), laser_poses=pose_row, robot_poses=pose_row.copy(),
+                  ranges=r, angles=a, max_ranges=np.full(1, np.inf))
     return extract_lines(log, params)

@@ -71,7 +71,7 @@ def plot_overview(seg_map: SegmentMap, path: str | Path, *, trajectory: np.ndarr
     if trajectory is not None and len(trajectory):
         ax.plot(trajectory[:, 0], trajectory[:, 1], "-", color="tab:blue", lw=0.4, alpha=0.5)
     segments = np.stack([seg_map.starts, seg_map.ends], axis=1)
-    ax.add_collection(LineCollection(segments, colors=_colours(seg_map), linewidths=1.0))
+    ax.add_collection(LineCollection(list(segments), colors=_colours(seg_map), linewidths=1.0))
     for h in seg_map.hallway_ids:
         frame = seg_map.frames.get(h)
         if frame is None:
@@ -108,8 +108,8 @@ def plot_hallway(seg_map: SegmentMap, hallway: int, path: str | Path, *,
     width = 16.0
     fig = Figure(figsize=(width, max(2.0, width * span[1] / span[0] + 0.8)))
     ax = fig.add_subplot()
-    ax.add_collection(LineCollection(np.stack([a, b], axis=1), colors=_colours(sub, use_truth),
-                                     linewidths=1.6))
+    lines = list(np.stack([a, b], axis=1))
+    ax.add_collection(LineCollection(lines, colors=_colours(sub, use_truth), linewidths=1.6))
     ax.axhline(0.0, color="tab:blue", lw=0.5, ls=":")
     ax.set_xlim(pts[:, 0].min() - 0.5, pts[:, 0].max() + 0.5)
     ax.set_ylim(pts[:, 1].min() - 0.5, pts[:, 1].max() + 0.5)
