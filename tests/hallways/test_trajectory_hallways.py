@@ -103,3 +103,19 @@ def test_no_trajectory_no_hallways() -> None:
     out = assign_hallways(seg_map, [])
     assert np.all(out.hallways == NO_HALLWAY)
     assert out.frames == {}
+
+
+def test_hallway_grows_while_both_walls_continue() -> None:
+    rows = [[0, 1, 20, 1], [0, -1, 3.5, -1], [5, -1, 30, -1],  # right wall: 1.5 m opening
+            [2, 0.9, 2.5, 0.9]]                                 # a segment near the far end
+    seg_map = map_of(rows)
+    path = polyline((6, 0), (16, 0))
+    (hallway,) = detect_hallways(seg_map, path)
+    axis_sign = np.sign(hallway.frame.axis[0])
+    ends = sorted(float(hallway.frame.origin[0] + axis_sign * u) for u in hallway.extent)
+    np.testing.assert_allclose(ends, [0.0, 20.0], atol=1e-6)  # right wall goes on alone
+    out = assign_hallways(seg_map, [hallway])
+    assert out.hallways[3] == 0
+    narrow = detect_hallways(seg_map, path, HallwayParams(wall_gap=1.0))[0]
+    ends = sorted(float(narrow.frame.origin[0] + axis_sign * u) for u in narrow.extent)
+    np.testing.assert_allclose(ends, [5.0, 20.0], atol=1e-6)  # stops at the opening

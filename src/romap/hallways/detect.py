@@ -34,7 +34,10 @@ class HallwayParams:
         min_wall_coverage: fraction of the run's length each wall must cover. Default 0.25.
         side_margin: how far behind a wall segments still belong to the hallway (door recesses)
             (m). Default 0.6.
-        end_margin: how far beyond the run's ends along the axis segments belong (m). Default 1.0.
+        end_margin: how far beyond the hallway's ends along the axis segments belong (m).
+            Default 1.0.
+        wall_gap: a hallway extends beyond the robot's run as long as both walls continue,
+            bridging gaps (open doors) up to this long (m). Default 2.0.
     """
 
     wall_angle: float = float(np.deg2rad(10.0))
@@ -44,6 +47,7 @@ class HallwayParams:
     min_wall_coverage: float = 0.25
     side_margin: float = 0.6
     end_margin: float = 1.0
+    wall_gap: float = 2.0
 
 
 @dataclass
@@ -128,7 +132,40 @@ def _hallway_of_run(seg_map: SegmentMap, run: StraightRun, p: HallwayParams) -> 
     u = (run.points - origin) @ axis
     frame = HallwayFrame(origin=(float(origin[0]), float(origin[1])),
                          axis=(float(axis[0]), float(axis[1])), width=float(width))
-    return Hallway(frame, (float(u.min()), float(u.max())), run)
+    extent = _grow_along_walls(seg_map, frame, (float(u.min()), float(u.max())), p)
+    return Hallway(frame, extent, run)
+
+
+def _reach(lo: np.ndarray, hi: np.ndarray, start: float, gap: float) -> float:
+    """How far (increasing u) wall pieces [lo, hi] continue from ``start`` with gaps <= gap."""
+    reach = start
+    for k in np.argsort(lo):
+        if lo[k] > reach + gap:
+            break
+        reach = max(reach, float(hi[k]))
+    return reach
+
+
+def _grow_along_walls(seg_map: SegmentMap, frame: HallwayFrame, extent: tuple[float, float],
+                      p: HallwayParams) -> tuple[float, float]:
+    """The run's extent grown along the axis as far as *both* walls continue (gaps up to
+    ``wall_gap``), so a hallway covers the corridor beyond where the robot turned."""
+    a = frame.to_frame(seg_map.starts)
+    b = frame.to_frame(seg_map.ends)
+    parallel = np.abs(seg_map.directions @ np.asarray(frame.axis)) >= np.cos(p.wall_angle)
+    lo, hi = np.minimum(a[:, 0], b[:, 0]), np.maximum(a[:, 0], b[:, 0])
+    v = 0.5 * (a[:, 1] + b[:, 1])
+    half = 0.5 * frame.width
+    grown = []
+    for sign in (1.0, -1.0):  # growing to +u, then to -u (mirrored)
+        reaches = []
+        for side in (1.0, -1.0):
+            wall = parallel & (np.abs(v - side * half) <= 0.5 * p.wall_band + 0.05)
+            ulo, uhi = (lo[wall], hi[wall]) if sign > 0 else (-hi[wall], -lo[wall])
+            start = extent[1] if sign > 0 else -extent[0]
+            reaches.append(_reach(ulo, uhi, start, p.wall_gap))
+        grown.append(min(reaches))
+    return (-grown[1], grown[0])
 
 
 def _membership(seg_map: SegmentMap, hallway: Hallway, p: HallwayParams) -> np.ndarray:
