@@ -67,10 +67,16 @@ def _surfaces(world: World | Surfaces) -> Surfaces:
 
 
 def associate(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STEP,
-              tolerance: float = TOLERANCE) -> Association:
+              tolerance: float = TOLERANCE, visible: np.ndarray | None = None) -> Association:
     """Sample each segment every ``step`` m and match the points to surfaces within
-    ``tolerance`` m (defaults 0.05 and 0.15)."""
+    ``tolerance`` m (defaults 0.05 and 0.15).
+
+    ``visible`` (M,) bool, when given, restricts matching to surfaces the laser saw (e.g.
+    ``hit_counts(...) > 0``): the hidden back of a box standing against a wall must not take the
+    wall's points.
+    """
     surf = _surfaces(world)
+    hidden = None if visible is None else ~np.asarray(visible, bool)
     counts = np.maximum(np.ceil(seg_map.lengths / step).astype(int), 1) + 1
     seg_of = np.repeat(np.arange(len(seg_map)), counts)
     t = np.concatenate([np.linspace(0.0, 1.0, c) for c in counts]) if len(seg_map) else np.zeros(0)
@@ -82,6 +88,8 @@ def associate(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STE
         d, s = point_segment_distance(pts[lo:lo + chunk], surf.starts, surf.ends)
         if d.shape[1] == 0:
             break
+        if hidden is not None:
+            d[:, hidden] = np.inf
         k = np.argmin(d, axis=1)
         rows = np.arange(len(k))
         close = d[rows, k] <= tolerance
@@ -100,10 +108,12 @@ def associate(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STE
 
 
 def assign_truth(seg_map: SegmentMap, world: World | Surfaces, *, step: float = STEP,
-                 tolerance: float = TOLERANCE) -> tuple[SegmentMap, Association]:
-    """A copy of ``seg_map`` with ``true_labels`` from the world, and the association."""
+                 tolerance: float = TOLERANCE, visible: np.ndarray | None = None,
+                 ) -> tuple[SegmentMap, Association]:
+    """A copy of ``seg_map`` with ``true_labels`` from the world, and the association
+    (arguments as for :func:`associate`)."""
     surf = _surfaces(world)
-    assoc = associate(seg_map, surf, step=step, tolerance=tolerance)
+    assoc = associate(seg_map, surf, step=step, tolerance=tolerance, visible=visible)
     labels = np.where(assoc.surface >= 0, surf.labels[np.maximum(assoc.surface, 0)],
                       int(Label.OTHER)).astype(np.int8)
     return replace(seg_map, true_labels=labels), assoc
@@ -113,30 +123,34 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
                       assoc: Association | None = None, *, hit_counts: np.ndarray | None = None,
                       min_length: float = MIN_LENGTH, min_hits: int = MIN_HITS,
                       min_coverage: float = MIN_COVERAGE, min_piece: float = MIN_PIECE,
-                      ) -> dict[str, object]:
+                      only: np.ndarray | None = None) -> dict[str, object]:
     """Counts of recovered / split / merged / missed surfaces, overall and per label.
 
     Surfaces shorter than ``min_length`` m, or with fewer than ``min_hits`` beam returns when
-    ``hit_counts`` (M,) is given, are not scored. Also reports the spurious segments and, for
+    ``hit_counts`` (M,) is given, are not scored, nor those outside the (M,) bool mask ``only``
+    (e.g. :func:`in_hallway_band`). Also reports the spurious segments and, for
     recovered surfaces, the median and maximum angle (degrees) and endpoint-to-line offset
     (metres) of their segment.
     """
     surf = _surfaces(world)
-    assoc = assoc or associate(seg_map, surf)
+    if assoc is None:
+        visible = None if hit_counts is None else np.asarray(hit_counts) > 0
+        assoc = associate(seg_map, surf, visible=visible)
     m = len(surf)
     scored = surf.lengths >= min_length
     if hit_counts is not None:
         scored &= np.asarray(hit_counts) >= min_hits
+    if only is not None:
+        scored &= np.asarray(only, bool)
     ok = assoc.point_surface >= 0
     # metres of each segment on each surface
     on = np.zeros((len(seg_map), m))
     np.add.at(on, (assoc.point_segment[ok], assoc.point_surface[ok]), assoc.step)
     pieces = on >= min_piece
     coverage = np.zeros(m)
+    everything = np.ones(len(assoc.point_surface), bool)
     for k in np.flatnonzero(scored):
-        params = assoc.point_param[assoc.point_surface == k]
-        bins = max(int(np.ceil(surf.lengths[k] / assoc.step)), 1)
-        coverage[k] = len(np.unique(np.minimum((params * bins).astype(int), bins - 1))) / bins
+        coverage[k] = _coverage(assoc, surf, int(k), everything)
     covered = scored & (coverage >= min_coverage)
     multi = pieces[:, scored].sum(axis=1) >= 2  # segments spanning two scored surfaces
     merged = covered & (pieces[multi].sum(axis=0) > 0)
@@ -167,6 +181,38 @@ def extraction_scores(seg_map: SegmentMap, world: World | Surfaces,
     return result
 
 
+def _coverage(assoc: Association, surf: Surfaces, k: int, points: np.ndarray) -> float:
+    """Fraction of surface ``k``'s length near the sample points selected by ``points``."""
+    params = assoc.point_param[points & (assoc.point_surface == k)]
+    bins = max(int(np.ceil(surf.lengths[k] / assoc.step)), 1)
+    return len(np.unique(np.minimum((params * bins).astype(int), bins - 1))) / bins
+
+
+def detection_scores(seg_map: SegmentMap, world: World | Surfaces, assoc: Association, *,
+                     hit_counts: np.ndarray | None = None, only: np.ndarray | None = None,
+                     min_length: float = MIN_LENGTH, min_hits: int = MIN_HITS,
+                     min_coverage: float = MIN_COVERAGE) -> dict[str, dict[str, int]]:
+    """Per label, how many scored surfaces (as in :func:`extraction_scores`) are *detected*:
+    at least ``min_coverage`` of their length lies near segments *predicted* with their label.
+
+    This is what a user sees: a door merged into a wall segment is not detected, whatever the
+    segment's majority truth.
+    """
+    surf = _surfaces(world)
+    scored = surf.lengths >= min_length
+    if hit_counts is not None:
+        scored &= np.asarray(hit_counts) >= min_hits
+    if only is not None:
+        scored &= np.asarray(only, bool)
+    predicted = seg_map.labels[assoc.point_segment] if len(assoc.point_segment) else np.zeros(0)
+    out = {}
+    for lab in Label:
+        ks = np.flatnonzero(scored & (surf.labels == lab))
+        hits = sum(_coverage(assoc, surf, int(k), predicted == lab) >= min_coverage for k in ks)
+        out[lab.code] = {"visible": len(ks), "detected": int(hits)}
+    return out
+
+
 def _summary(values: list[float]) -> dict[str, float]:
     if not values:
         return {"median": float("nan"), "max": float("nan")}
@@ -188,3 +234,21 @@ def hit_counts(hits: np.ndarray, ranges: np.ndarray, n_surfaces: int) -> np.ndar
     """(M,) number of returned beams (finite range) that hit each surface."""
     h = np.asarray(hits)[np.isfinite(ranges) & (np.asarray(hits) >= 0)]
     return np.bincount(h, minlength=n_surfaces)
+
+
+def in_hallway_band(world: World, surfaces: Surfaces | None = None, *,
+                    margin: float = 0.8) -> np.ndarray:
+    """(M,) True for surfaces lying wholly within ``margin`` metres (default 0.8, beyond the
+    deepest recess) of the walls of the world's first hallway, between its ends: what a
+    hallway map holds. Rooms seen through open doors and the far parts of crossing corridors
+    are outside."""
+    surf = surfaces if surfaces is not None else world.surfaces()
+    if not world.hallways:
+        return np.ones(len(surf), bool)
+    hall = world.hallways[0]
+    ok = np.ones(len(surf), bool)
+    for pts in (surf.starts, surf.ends):
+        uv = hall.frame.to_frame(pts)
+        ok &= (np.abs(uv[:, 1]) <= hall.frame.width / 2 + margin)
+        ok &= (uv[:, 0] >= -margin) & (uv[:, 0] <= hall.length + margin)
+    return ok
