@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import json
-import sys
 
 import numpy as np
 import pytest
 
+from romap import pipeline
 from romap.errors import InputError, RomapError
 from romap.labels import UNLABELLED, Label
 from romap.pipeline import extract_map, load_log, map_log, resolve_labeler
@@ -92,7 +92,7 @@ def test_map_log_labels_hallways_and_writes_files(log, tmp_path) -> None:
 
 
 def test_map_log_without_any_model_writes_unlabelled(log, tmp_path, monkeypatch) -> None:
-    monkeypatch.setitem(sys.modules, "romap.learning", None)  # no default model installed
+    monkeypatch.setattr(pipeline, "DEFAULT_MODEL_MODULES", ())  # no default model installed
     assert resolve_labeler(None) is None
     result = map_log(log, tmp_path, None, image_format="svg")
     assert not result.labelled
@@ -127,3 +127,11 @@ def test_map_log_pdf_pictures(log, tmp_path) -> None:
     result = map_log(log, tmp_path, LengthLabeler(), image_format="pdf")
     assert result.overview_path.read_bytes().startswith(b"%PDF")
     assert all(p.read_bytes().startswith(b"%PDF") for p in result.hallway_paths)
+
+
+def test_default_and_file_models_resolve() -> None:
+    defaults = pytest.importorskip("romap.learning.defaults")
+    if not defaults.default_model_path().is_file():
+        pytest.skip("no default model in this installation")
+    assert hasattr(resolve_labeler(None), "predict")
+    assert hasattr(resolve_labeler(defaults.default_model_path()), "predict")

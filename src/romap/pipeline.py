@@ -9,6 +9,7 @@ without the model) and writes the map JSON, one picture per hallway and an overv
 
 from __future__ import annotations
 
+import importlib
 import json
 import sys
 from dataclasses import dataclass, field, replace
@@ -26,6 +27,9 @@ from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
 from romap.segment_map import LEFT, NO_HALLWAY, RIGHT, SegmentMap
+
+#: Modules searched, in order, for a ``default_model()`` when no model is given.
+DEFAULT_MODEL_MODULES = ("romap.learning.defaults", "romap.learning")
 
 
 class SupportsPredict(Protocol):
@@ -92,11 +96,14 @@ def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredi
             msg = "labelling needs romap.labeler, which this installation lacks"
             raise RomapError(msg) from err
         return Labeler.load(model)
-    try:
-        from romap.learning import default_model  # type: ignore[attr-defined]  # noqa: PLC0415
-    except ImportError:
-        return None
-    return default_model()
+    for name in DEFAULT_MODEL_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ImportError:
+            continue
+        if hasattr(module, "default_model"):
+            return module.default_model()
+    return None
 
 
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,

@@ -3,17 +3,17 @@
 from __future__ import annotations
 
 import json
-import sys
 
 import numpy as np
 
+from romap import pipeline
 from romap.cli import main
 from tests.commands.test_extract import carmen_log  # noqa: F401  (fixture)
 
 
 def test_map_without_model_writes_unlabelled(carmen_log, tmp_path, capsys,  # noqa: F811
                                              monkeypatch) -> None:
-    monkeypatch.setitem(sys.modules, "romap.learning", None)  # no default model installed
+    monkeypatch.setattr(pipeline, "DEFAULT_MODEL_MODULES", ())  # no default model installed
     out = tmp_path / "out"
     assert main(["map", str(carmen_log), "--out", str(out)]) == 0
     names = sorted(p.name for p in out.iterdir())
