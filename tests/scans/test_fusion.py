@@ -129,7 +129,7 @@ def test_empty_input() -> None:
 
 
 def test_one_overlong_scan_line_does_not_stretch_the_end() -> None:
-    wall = [points_on((0.0, 0.0), (4.0, 0.0), 40) for _ in range(4)]
+    wall = [points_on((0.0, 0.0), (4.0, 0.0), 40) for _ in range(6)]
     stretched = points_on((0.0, 0.0), (4.8, 0.0), 48)  # one misaligned scan runs on 0.8 m
     lines = lines_from_points([(w, s) for s, w in enumerate(wall)] + [(stretched, 9)])
     fused = fuse_lines(lines)
@@ -138,4 +138,9 @@ def test_one_overlong_scan_line_does_not_stretch_the_end() -> None:
                                atol=1e-9)
     full = fuse_lines(lines, FusionParams(end_support=1))
     np.testing.assert_allclose(np.sort([full.starts[0, 0], full.ends[0, 0]]), [0.0, 4.8],
+                               atol=1e-9)
+    # A segment of few scan lines (fewer than end_support_lines) keeps every line's extent.
+    few = lines_from_points([(w, s) for s, w in enumerate(wall[:3])] + [(stretched, 9)])
+    fused = fuse_lines(few)
+    np.testing.assert_allclose(np.sort([fused.starts[0, 0], fused.ends[0, 0]]), [0.0, 4.8],
                                atol=1e-9)

@@ -55,6 +55,9 @@ class FusionParams:
         end_support: each end of a fused segment is the farthest point reached by at least
             this many of its scan lines (in the first pass, when it has that many), so that one
             misaligned scan cannot stretch a wall over the door beside it. Default 2.
+        end_support_lines: ... applied to segments of at least this many scan lines; with
+            fewer (a door seen by 3-4 scans of a log with one scan a metre) every line counts.
+            Default 6.
         min_scans: fused segments seen in fewer scans are dropped (moving people, noise).
             Default 2.
         min_points: fused segments with fewer points are dropped. Default 10.
@@ -69,6 +72,7 @@ class FusionParams:
     cell_size: float = 1.0
     passes: int = 2
     end_support: int = 2
+    end_support_lines: int = 6
     min_scans: int = 2
     min_points: int = 10
     min_length: float = 0.2
@@ -211,20 +215,24 @@ def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarr
     return np.stack([cx, cy], axis=1), np.stack([np.cos(theta), np.sin(theta)], axis=1)
 
 
-def _kth_extreme(values: np.ndarray, groups: np.ndarray, k: int) -> np.ndarray:
-    """Per group, the member index holding the k-th smallest value (the largest one in groups
-    with fewer than k members)."""
+def _kth_extreme(values: np.ndarray, groups: np.ndarray, k: int,
+                 min_members: int = 1) -> np.ndarray:
+    """Per group, the member index holding the k-th smallest value in groups of at least
+    ``min_members`` members, the smallest value in smaller groups."""
     order = np.lexsort((values, groups))
     starts = np.r_[0, np.flatnonzero(np.diff(groups[order])) + 1]
     sizes = np.diff(np.r_[starts, len(order)])
-    return order[starts + np.minimum(k, sizes) - 1]
+    rank = np.where(sizes >= max(min_members, k), k, 1)
+    return order[starts + rank - 1]
 
 
-def _group(lines: ScanLines, groups: np.ndarray, end_support: int = 1) -> ScanLines:
+def _group(lines: ScanLines, groups: np.ndarray, end_support: int = 1,
+           end_support_lines: int = 1) -> ScanLines:
     """One line per group: summed statistics, TLS refit, extent of the members' support.
 
-    Each end is the farthest reached by at least ``end_support`` members (in groups that have
-    that many), so one misaligned scan cannot stretch a wall across the door beside it.
+    Each end is the farthest reached by at least ``end_support`` members (in groups of at least
+    ``end_support_lines`` members), so one misaligned scan cannot stretch a wall across the door
+    beside it.
     """
     _, inverse = np.unique(groups, return_inverse=True)
     g = int(inverse.max()) + 1 if len(inverse) else 0
@@ -238,8 +246,9 @@ def _group(lines: ScanLines, groups: np.ndarray, end_support: int = 1) -> ScanLi
     t_member_lo = np.minimum(tf, tl)
     t_member_hi = np.maximum(tf, tl)
     k = max(int(end_support), 1)
-    take_lo = _kth_extreme(t_member_lo, inverse, k) if g else np.zeros(0, np.int64)
-    take_hi = _kth_extreme(-t_member_hi, inverse, k) if g else np.zeros(0, np.int64)
+    n_min = int(end_support_lines)
+    take_lo = _kth_extreme(t_member_lo, inverse, k, n_min) if g else np.zeros(0, np.int64)
+    take_hi = _kth_extreme(-t_member_hi, inverse, k, n_min) if g else np.zeros(0, np.int64)
     t_lo = np.empty(g)
     t_hi = np.empty(g)
     t_lo[inverse[take_lo]] = t_member_lo[take_lo]
@@ -287,7 +296,9 @@ def fuse_groups(lines: ScanLines,
                               reach, len(current))
         _, inverse = np.unique(roots, return_inverse=True)
         assignment = inverse[assignment]
-        current = _group(current, inverse, p.end_support if n_pass == 0 else 1)
+        first = n_pass == 0
+        current = _group(current, inverse, p.end_support if first else 1,
+                         p.end_support_lines if first else 1)
     return current, assignment
 
 
