@@ -93,3 +93,9 @@ def test_ros_option_on_carmen_log_is_an_error(carmen_log, tmp_path, capsys) -> N
                  str(tmp_path / "m.json"), "-q"])
     assert code == 1
     assert "scan_topic" in capsys.readouterr().err
+
+
+def test_bad_output_extension_fails_before_reading(tmp_path, capsys) -> None:
+    missing_log = tmp_path / "never-read.log"  # would be an error too, but later
+    assert main(["extract", str(missing_log), "--out", str(tmp_path / "m.txt"), "-q"]) == 1
+    assert "extension" in capsys.readouterr().err

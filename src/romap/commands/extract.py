@@ -35,6 +35,23 @@ def log_options(args: argparse.Namespace) -> dict[str, Any]:
     return {k: v for k, v in options.items() if v not in (None, False)}
 
 
+def _check_outputs(out: str, plot: str | None) -> None:
+    """Fail on a bad output or picture extension before the (long) extraction."""
+    from romap.errors import RomapError  # noqa: PLC0415
+    from romap.scans.overview_plot import PICTURE_SUFFIXES  # noqa: PLC0415
+
+    try:
+        from romap.io.formats import map_format  # noqa: PLC0415
+    except ImportError:
+        pass
+    else:
+        map_format(out)
+    if plot is not None and Path(plot).suffix.lower() not in PICTURE_SUFFIXES:
+        msg = (f"{plot}: cannot write a picture with extension {Path(plot).suffix!r}, expected "
+               f"one of {', '.join(PICTURE_SUFFIXES)}")
+        raise RomapError(msg)
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
         subparsers, "extract", "extract a segment map with hallways from a laser log",
@@ -55,6 +72,7 @@ def run(args: argparse.Namespace) -> int:
         write_map_json,
     )
 
+    _check_outputs(args.out, args.plot)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     seg_map = extract_map(log)
     write_map_json(seg_map, args.out)

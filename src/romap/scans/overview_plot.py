@@ -23,7 +23,8 @@ from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 LABEL_COLOURS = {int(Label.WALL): "black", int(Label.DOOR): "red", int(Label.OTHER): "green"}
 IN_HALLWAY_COLOUR = "0.35"
 NO_HALLWAY_COLOUR = "0.75"
-_FORMATS = (".png", ".svg", ".pdf")
+#: Picture file extensions the plots can write.
+PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
 
 
 def _colours(seg_map: SegmentMap, use_truth: bool = False) -> list[str]:
@@ -39,9 +40,9 @@ def _colours(seg_map: SegmentMap, use_truth: bool = False) -> list[str]:
 
 def _save(fig: Figure, path: str | Path) -> None:
     suffix = Path(path).suffix.lower()
-    if suffix not in _FORMATS:
+    if suffix not in PICTURE_SUFFIXES:
         msg = f"{path}: cannot write a picture with extension {suffix!r}, expected one of " \
-              f"{', '.join(_FORMATS)}"
+              f"{', '.join(PICTURE_SUFFIXES)}"
         raise RomapError(msg)
     FigureCanvasAgg(fig)
     buffer = io.BytesIO()
