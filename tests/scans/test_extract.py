@@ -184,3 +184,17 @@ def test_min_points_scale_with_beam_spacing(step_deg: float, n_hit: int, found: 
     ranges[hit] = 3.0 / np.cos(angles[hit])  # points on the line x = 3
     lines = extract_scan(ranges, angles, params=ExtractParams(min_length=0.0))
     assert len(lines) == found
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.one_of(st.floats(-1.0, 40.0), st.just(np.nan), st.just(np.inf)),
+                min_size=0, max_size=400),
+       st.sampled_from([np.pi, 2 * np.pi, np.deg2rad(270.0)]))
+def test_arbitrary_ranges_give_finite_lines(values, fov: float) -> None:
+    ranges = np.array(values, dtype=float)
+    n = len(ranges)
+    angles = -0.5 * fov + fov * np.arange(n) / max(n, 1)
+    lines = extract_scan(ranges, angles, pose=(1.0, -2.0, 0.3))
+    assert np.all(np.isfinite(lines.starts)) and np.all(np.isfinite(lines.ends))
+    assert np.all(lines.lengths >= ExtractParams().min_length - 1e-9)
+    assert lines.counts.sum() <= np.isfinite(ranges).sum() + len(lines)  # corners shared

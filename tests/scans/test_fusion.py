@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from romap.scans.extract import ExtractParams, ScanLines, extract_lines
 from romap.scans.fusion import FusionParams, fuse_groups, fuse_lines
@@ -144,3 +146,26 @@ def test_one_overlong_scan_line_does_not_stretch_the_end() -> None:
     fused = fuse_lines(few)
     np.testing.assert_allclose(np.sort([fused.starts[0, 0], fused.ends[0, 0]]), [0.0, 4.8],
                                atol=1e-9)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(1, 40))
+def test_random_lines_fuse_consistently(seed: int, n: int) -> None:
+    rng = np.random.default_rng(seed)
+    pieces = []
+    for _ in range(n):
+        a = rng.uniform(-5, 5, 2)
+        # Many near a few shared directions, so that merges happen.
+        ang = rng.choice([0.0, np.pi / 2, 0.3]) + rng.normal(0, 0.02)
+        b = a + rng.uniform(0.2, 4.0) * np.array([np.cos(ang), np.sin(ang)])
+        pts = points_on(a, b, int(rng.integers(10, 40))) + rng.normal(0, 0.005, (1, 2))
+        pieces.append((pts, int(rng.integers(0, 5))))
+    lines = lines_from_points(pieces)
+    fused, assignment = fuse_groups(lines)
+    assert fused.counts.sum() == lines.counts.sum()
+    assert np.all(np.isfinite(fused.starts)) and np.all(np.isfinite(fused.ends))
+    raw = np.concatenate([lines.first, lines.last])
+    lo, hi = raw.min(axis=0) - 0.2, raw.max(axis=0) + 0.2
+    assert np.all((fused.starts >= lo) & (fused.starts <= hi))
+    assert np.all((fused.ends >= lo) & (fused.ends <= hi))
+    assert assignment.min() >= 0 and assignment.max() < len(fused)
