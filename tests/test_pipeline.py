@@ -10,7 +10,14 @@ import pytest
 from romap import pipeline
 from romap.errors import InputError, RomapError
 from romap.labels import UNLABELLED, Label
-from romap.pipeline import extract_map, load_log, map_log, resolve_labeler
+from romap.pipeline import (
+    extract_map,
+    label_hallways,
+    load_log,
+    map_log,
+    resolve_labeler,
+    write_map_json,
+)
 from romap.scans.fusion import FusionParams
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, SegmentMap
 from tests.scans.raycast import corridor_walls, scan_log
@@ -89,6 +96,12 @@ def test_map_log_labels_hallways_and_writes_files(log, tmp_path) -> None:
     assert [h["id"] for h in doc["hallways"]] == [0]
     for seg in doc["segments"]:
         assert (seg["label"] is None) == (seg["hallway"] is None)
+        if seg["hallway"] is None:
+            assert seg["marginals"] == pytest.approx([1 / 3] * 3)
+    formats = pytest.importorskip("romap.io.formats")
+    back = formats.read_map(result.map_path)  # the strict reader accepts what we wrote
+    np.testing.assert_array_equal(back.labels, seg_map.labels)
+    np.testing.assert_array_equal(back.hallways, seg_map.hallways)
 
 
 def test_map_log_without_any_model_writes_unlabelled(log, tmp_path, monkeypatch) -> None:
@@ -135,3 +148,17 @@ def test_default_and_file_models_resolve() -> None:
         pytest.skip("no default model in this installation")
     assert hasattr(resolve_labeler(None), "predict")
     assert hasattr(resolve_labeler(defaults.default_model_path()), "predict")
+
+
+def test_label_hallways_leaves_loose_segments_unlabelled(tmp_path) -> None:
+    seg_map = SegmentMap.from_arrays([[0, 1], [0, -1], [5, 5]], [[4, 1], [1, -1], [6, 5]],
+                                     hallways=[0, 0, NO_HALLWAY], sides=[LEFT, RIGHT, NO_SIDE])
+    out = label_hallways(seg_map, LengthLabeler())
+    np.testing.assert_array_equal(out.labels, [Label.WALL, Label.DOOR, UNLABELLED])
+    np.testing.assert_allclose(out.marginals[2], [1 / 3] * 3)
+    np.testing.assert_allclose(out.marginals[:2], np.eye(3)[[Label.WALL, Label.DOOR]])
+    assert np.all(seg_map.labels == UNLABELLED)  # the input is not changed
+    path = tmp_path / "m.json"
+    write_map_json(out, path)
+    formats = pytest.importorskip("romap.io.formats")
+    np.testing.assert_allclose(formats.read_map(path).marginals, out.marginals)

@@ -108,7 +108,8 @@ def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredi
 
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
                    progress: bool = False) -> SegmentMap:
-    """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled."""
+    """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled
+    (with uniform marginals when the labeller gives marginals)."""
     from tqdm import tqdm  # noqa: PLC0415
 
     out = seg_map.copy()
@@ -122,7 +123,8 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
             marginals[idx] = labelled.marginals
     in_hallway = out.hallways != NO_HALLWAY
     if np.all(np.isfinite(marginals[in_hallway])) and in_hallway.any():
-        out.marginals = np.where(np.isfinite(marginals), marginals, 0.0)
+        # Map files hold marginals for all segments or none: unlabelled ones get 1/3 each.
+        out.marginals = np.where(np.isfinite(marginals), marginals, 1.0 / 3.0)
     return out
 
 
