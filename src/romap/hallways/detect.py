@@ -2,11 +2,13 @@
 
 For every straight run of the robot (:mod:`romap.hallways.trajectory`) the segments near-parallel
 to it (``wall_angle``) are collected on each side within ``max_width``; on each side the wall is
-the offset band (``wall_band`` wide) holding the most segment length. A run is a hallway only when
-both walls cover at least ``min_wall_coverage`` of its length and lie ``min_width`` to
-``max_width`` apart. The hallway's axis is then refined to the length-weighted direction of the two
-walls, its centre line runs midway between them and its width is their distance. Segments inside
-the hallway's box (its extent along the axis plus ``end_margin``, its walls plus ``side_margin``
+the ``wall_band``-wide offset window nearest to the path that holds parallel segments over at
+least ``min_wall_coverage`` of the run's length. A run is a hallway only when both walls exist and
+lie ``min_width`` to ``max_width`` apart. The hallway's axis is then refined to the
+length-squared-weighted direction of the two walls, its centre line runs midway between them and
+its width is their distance; its extent is the run's, grown along the axis while both walls go on
+(gaps up to ``wall_gap``). Hallways found twice are joined (see :func:`_merge_duplicates`).
+Segments inside the hallway's box (its extent plus ``end_margin``, its walls plus ``side_margin``
 for door recesses) are assigned to it with their side; a segment in several boxes goes to the
 hallway it is most parallel to. Segments in no box keep ``NO_HALLWAY``.
 """
