@@ -6,7 +6,9 @@ scan whose last and first runs touch is joined across the wrap-around. Each run 
 recursively at the point farthest from the chord between its ends (iterative end-point fit) until
 every point is within ``split_distance`` of its chord; each piece is then refitted by total least
 squares (TLS), and adjacent pieces that are collinear within ``merge_angle`` / ``merge_offset`` and
-still fit as one line are merged. Lines with too few points or too short are dropped.
+still fit as one line are merged. Lines with too few points (scaled with the beam spacing) or
+too short are dropped, and so are lines running along the beams (``max_incidence``): range jumps
+between a near and a far surface and grazing views, not surfaces.
 
 The whole log is processed by one numba kernel (compiled once, cached on disk), which is what makes
 thousands of scans per second possible. Lines are returned in the world frame with their TLS
