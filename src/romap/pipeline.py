@@ -9,6 +9,7 @@ without the model) and writes the map JSON, one picture per hallway and an overv
 
 from __future__ import annotations
 
+import importlib
 import json
 import sys
 from dataclasses import dataclass, field, replace
@@ -26,6 +27,9 @@ from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
 from romap.segment_map import LEFT, NO_HALLWAY, RIGHT, SegmentMap
+
+#: Modules searched, in order, for a ``default_model()`` when no model is given.
+DEFAULT_MODEL_MODULES = ("romap.learning.defaults", "romap.learning")
 
 
 class SupportsPredict(Protocol):
@@ -92,16 +96,20 @@ def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredi
             msg = "labelling needs romap.labeler, which this installation lacks"
             raise RomapError(msg) from err
         return Labeler.load(model)
-    try:
-        from romap.learning import default_model  # type: ignore[attr-defined]  # noqa: PLC0415
-    except ImportError:
-        return None
-    return default_model()
+    for name in DEFAULT_MODEL_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ImportError:
+            continue
+        if hasattr(module, "default_model"):
+            return module.default_model()
+    return None
 
 
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
                    progress: bool = False) -> SegmentMap:
-    """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled."""
+    """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled
+    (with uniform marginals when the labeller gives marginals)."""
     from tqdm import tqdm  # noqa: PLC0415
 
     out = seg_map.copy()
@@ -115,7 +123,8 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
             marginals[idx] = labelled.marginals
     in_hallway = out.hallways != NO_HALLWAY
     if np.all(np.isfinite(marginals[in_hallway])) and in_hallway.any():
-        out.marginals = np.where(np.isfinite(marginals), marginals, 0.0)
+        # Map files hold marginals for all segments or none: unlabelled ones get 1/3 each.
+        out.marginals = np.where(np.isfinite(marginals), marginals, 1.0 / 3.0)
     return out
 
 

@@ -6,7 +6,9 @@ scan whose last and first runs touch is joined across the wrap-around. Each run 
 recursively at the point farthest from the chord between its ends (iterative end-point fit) until
 every point is within ``split_distance`` of its chord; each piece is then refitted by total least
 squares (TLS), and adjacent pieces that are collinear within ``merge_angle`` / ``merge_offset`` and
-still fit as one line are merged. Lines with too few points or too short are dropped.
+still fit as one line are merged. Lines with too few points (scaled with the beam spacing) or
+too short are dropped, and so are lines running along the beams (``max_incidence``): range jumps
+between a near and a far surface and grazing views, not surfaces.
 
 The whole log is processed by one numba kernel (compiled once, cached on disk), which is what makes
 thousands of scans per second possible. Lines are returned in the world frame with their TLS
@@ -389,6 +391,7 @@ def extract_scan(ranges: np.ndarray, angles: np.ndarray,
     """Lines of one scan given its ranges and beam angles (rad) from a laser at ``pose``."""
     r = np.asarray(ranges, dtype=float).reshape(1, -1)
     a = np.asarray(angles, dtype=float).reshape(1, -1)
-    log = ScanLog(times=[0.0], laser_poses=[pose], robot_poses=[pose], ranges=r, angles=a,
-                  max_ranges=[np.inf])
+    pose_row = np.asarray(pose, dtype=float).reshape(1, 3)
+    log = ScanLog(times=np.zeros(1), laser_poses=pose_row, robot_poses=pose_row.copy(),
+                  ranges=r, angles=a, max_ranges=np.full(1, np.inf))
     return extract_lines(log, params)
