@@ -10,7 +10,6 @@ without the model) and writes the map JSON, one picture per hallway and an overv
 from __future__ import annotations
 
 import importlib
-import json
 import sys
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -21,12 +20,11 @@ import numpy as np
 from romap.errors import InputError, RomapError
 from romap.hallways.detect import HallwayParams, assign_hallways, detect_hallways
 from romap.hallways.trajectory import TrajectoryParams
-from romap.io.atomic import atomic_write_text
-from romap.labels import Label
+from romap.io.formats import write_map
 from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
-from romap.segment_map import LEFT, NO_HALLWAY, RIGHT, SegmentMap
+from romap.segment_map import NO_HALLWAY, SegmentMap
 
 #: Modules searched, in order, for a ``default_model()`` when no model is given.
 DEFAULT_MODEL_MODULES = ("romap.learning.defaults", "romap.learning")
@@ -129,40 +127,8 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
 
 
 def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
-    """Write the map as romap JSON (``romap.io.formats.write_map`` when available)."""
-    try:
-        from romap.io.formats import write_map  # noqa: PLC0415
-    except ImportError:
-        _write_map_json_fallback(seg_map, path)
-    else:
-        write_map(seg_map, path)
-
-
-def _write_map_json_fallback(seg_map: SegmentMap, path: str | Path) -> None:
-    """The romap JSON map document (format "romap-map", version 1), until the I/O module lands."""
-    codes = {int(lab): lab.code for lab in Label}
-    sides = {LEFT: "left", RIGHT: "right"}
-    doc = {
-        "format": "romap-map", "version": 1, "frame": seg_map.frame, "units": seg_map.units,
-        "source": seg_map.source,
-        "hallways": [{"id": int(h), "origin": list(f.origin), "axis": list(f.axis),
-                      "width": f.width} for h, f in sorted(seg_map.frames.items())],
-        "segments": [{
-            "id": seg_map.ids[i],
-            "start": [float(v) for v in seg_map.starts[i]],
-            "end": [float(v) for v in seg_map.ends[i]],
-            "hallway": None if seg_map.hallways[i] == NO_HALLWAY else int(seg_map.hallways[i]),
-            "side": sides.get(int(seg_map.sides[i])),
-            "label": codes.get(int(seg_map.labels[i])),
-            "true_label": codes.get(int(seg_map.true_labels[i])),
-            "marginals": (None if seg_map.marginals is None
-                          else [float(v) for v in seg_map.marginals[i]]),
-            "support": None if seg_map.support is None else int(seg_map.support[i]),
-            "scan_support": (None if seg_map.scan_support is None
-                             else int(seg_map.scan_support[i])),
-        } for i in range(len(seg_map))],
-    }
-    atomic_write_text(path, json.dumps(doc, indent=1, allow_nan=False) + "\n")
+    """Write the map as a romap JSON document (atomically)."""
+    write_map(seg_map, path)
 
 
 def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) -> None:
