@@ -103,3 +103,15 @@ def test_default_model_is_what_the_command_rebuilds(segments_dir: Path, tmp_path
     seg_map = read_paper_map(segments_dir / "l.map")
     agree = np.mean(again.predict(seg_map).labels == shipped.predict(seg_map).labels)
     assert agree >= 0.97, f"stale default model; rerun: {info['command']}"
+
+
+def test_train_from_json_maps(tmp_path: Path) -> None:
+    formats = pytest.importorskip("romap.io.formats")
+    folder = tmp_path / "json"
+    folder.mkdir()
+    for env in synthetic_environments(2, seed=5, hallways=1):
+        formats.write_map(env.hallways[0], folder / f"{env.name}.json")
+    out = tmp_path / "m.json"
+    assert main(["train", str(folder), "--features", "lengths", "--out", str(out),
+                 "--quiet"]) == 0
+    assert read_training_record(out)["files"] == ["e0.json", "e1.json"]
