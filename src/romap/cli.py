@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import pkgutil
 import sys
 from collections.abc import Sequence
@@ -44,6 +45,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RomapError as err:
         print(f"romap {args.verb}: error: {err}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        # The reader of our output went away (``romap evaluate ... | head``): not an error.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
     except KeyboardInterrupt:
         print(f"romap {args.verb}: interrupted", file=sys.stderr)
         return 130

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from romap.errors import InputError
 from romap.io import atomic
 from romap.io.atomic import atomic_write_bytes, atomic_write_text
 
@@ -39,7 +40,18 @@ def test_failure_keeps_old_file_and_removes_temporary(tmp_path: Path,
         raise OSError("disk full")
 
     monkeypatch.setattr(atomic.os, "fsync", boom)
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(InputError, match=r"f.txt: cannot write: disk full"):
         atomic_write_text(target, "new")
     assert target.read_text() == "old"
     assert [p.name for p in tmp_path.iterdir()] == ["f.txt"]
+
+
+def test_unwritable_target_is_an_input_error(tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(InputError, match=r"cannot write"):
+        atomic_write_text(blocker / "sub" / "out.json", "data")
+    (tmp_path / "dir.json").mkdir()
+    with pytest.raises(InputError, match=r"dir.json: cannot write"):
+        atomic_write_text(tmp_path / "dir.json", "data")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dir.json", "file"]

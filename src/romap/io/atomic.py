@@ -10,10 +10,17 @@ from romap.errors import InputError
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` so that readers see either the old file or the whole new one."""
+    """Write ``data`` to ``path`` so that readers see either the old file or the whole new one.
+
+    Failures of the file system (no permission, no space, a directory in the way) raise
+    :class:`InputError` naming the path; no temporary file is left behind.
+    """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    except OSError as err:
+        raise InputError(path, f"cannot write: {err.strerror or err}") from err
     try:
         os.fchmod(fd, _file_mode(target))
         with os.fdopen(fd, "wb") as handle:
@@ -21,6 +28,9 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
             handle.flush()
             os.fsync(handle.fileno())
         Path(tmp).replace(target)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise InputError(path, f"cannot write: {err.strerror or err}") from err
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
