@@ -63,3 +63,11 @@ def test_ten_thousand_segments_structure_is_linear() -> None:
     assert 5 < ratio < 20  # ~10x segments -> ~10x pairs
     nbytes = sum(getattr(big, f).nbytes for f in ("a", "b", "moments", "pairs", "nbr_idx"))
     assert nbytes < 10000 * 400
+
+
+def test_hallway_without_sides_gets_them_from_its_frame() -> None:
+    seg_map = synthetic_map(np.random.default_rng(4), 20)
+    bare = SegmentMap.from_arrays(seg_map.starts, seg_map.ends, hallways=seg_map.hallways)
+    (inst,) = build_instances(bare)
+    (ref,) = build_instances(seg_map)
+    np.testing.assert_array_equal(inst.side, ref.side)

@@ -164,8 +164,21 @@ def _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, m
 
 
 @njit(cache=True)
+def _list_put(s, t, i, li, a, b, phi, lists, pos, lgeo, llab):
+    """Place segment ``i`` (label ``li``) at position ``t`` of side ``s``'s non-Wall list."""
+    lists[s, t] = i
+    pos[i] = t
+    llab[s, t] = li
+    lgeo[s, t, 0] = a[i, 0]
+    lgeo[s, t, 1] = a[i, 1]
+    lgeo[s, t, 2] = b[i, 0]
+    lgeo[s, t, 3] = b[i, 1]
+    lgeo[s, t, 4] = phi[i]
+
+
+@njit(cache=True)
 def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines, has,
-          cache, lists, counts, pos):
+          cache, lists, counts, pos, lgeo, llab):
     """Rebuild statistics, lines, non-Wall lists and energy caches from the labels.
 
     ``cache[s]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²), computed
@@ -182,8 +195,7 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, 
                     stats[s, 1 + q] += moments[i, q]
                 pos[i] = -1
             else:
-                lists[s, counts[s]] = i
-                pos[i] = counts[s]
+                _list_put(s, counts[s], i, labels[i], a, b, phi, lists, pos, lgeo, llab)
                 counts[s] += 1
         has[s] = stats[s, 0] > 0.5
         if has[s]:
@@ -236,6 +248,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     cache = np.zeros((2, 4))
     new_cache = np.zeros((3, 4))
     lists = np.zeros((2, max(n, 1)), dtype=np.int64)
+    lgeo = np.zeros((2, max(n, 1), 5))
+    llab = np.zeros((2, max(n, 1)), dtype=np.int64)
     counts = np.zeros(2, dtype=np.int64)
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
@@ -243,7 +257,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     for sweep in range(uniforms.shape[0]):
         if use_walls:
             _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
-                  has, cache, lists, counts, pos)
+                  has, cache, lists, counts, pos, lgeo, llab)
         for k in range(n):
             cur = labels[k]
             for lab in range(3):
@@ -274,14 +288,14 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                                        aline[0], aline[1], aline[2], p)
                 # Doors and Others other than k under the moved line: one pass
                 nd = s1 = s2 = 0.0
+                skip = pos[k]
                 for t in range(counts[s]):
-                    i = lists[s, t]
-                    if i == k:
+                    if t == skip:
                         continue
-                    li = labels[i]
-                    al, il, ind, dbin, abin = _seg(li, alt_has, a[i, 0], a[i, 1], b[i, 0],
-                                                   b[i, 1], phi[i], aline[0], aline[1],
-                                                   aline[2], aline[3], p)
+                    li = llab[s, t]
+                    g = lgeo[s, t]
+                    al, il, ind, dbin, abin = _seg(li, alt_has, g[0], g[1], g[2], g[3], g[4],
+                                                   aline[0], aline[1], aline[2], aline[3], p)
                     look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
                     ea += _energy(li, al, il, dbin, look, p)
                     if li == 1 and dbin >= 0:
@@ -335,19 +349,20 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                             lines[s, q] = aline[q]
                         if new == 0:  # k leaves the non-Wall list (swap with the last)
                             last = lists[s, counts[s] - 1]
-                            lists[s, pos[k]] = last
-                            pos[last] = pos[k]
+                            _list_put(s, pos[k], last, labels[last], a, b, phi, lists, pos,
+                                      lgeo, llab)
                             pos[k] = -1
                             counts[s] -= 1
                         else:
-                            lists[s, counts[s]] = k
-                            pos[k] = counts[s]
+                            _list_put(s, counts[s], k, new, a, b, phi, lists, pos, lgeo, llab)
                             counts[s] += 1
+                    elif new != 0:
+                        llab[s, pos[k]] = new
                     for q in range(4):
                         cache[s, q] = new_cache[new, q]
         if use_walls:
             _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
-                  has, cache, lists, counts, pos)
+                  has, cache, lists, counts, pos, lgeo, llab)
         for i in range(n):
             trace[sweep, i] = labels[i]
         _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,

@@ -1,12 +1,15 @@
 """The unrolled RO-Map of one hallway: segment geometry, sides, neighbour pairs, moments.
 
 A :class:`HallwayInstance` holds everything about a hallway that does not depend on the labels,
-so that features and the sampler only read arrays. Coordinates are shifted to the hallway's mean
-midpoint (``offset``) to keep the Wall-line sufficient statistics well conditioned.
+so that features and the sampler only read arrays. Coordinates are in the hallway's frame
+(axis along x, left side at y > 0), shifted to the hallway's mean midpoint, which keeps the
+Wall-line sufficient statistics well conditioned.
 
-Segments of a map that belong to no hallway (``NO_HALLWAY``) are grouped into one extra instance
-whose segments have no side: they get local and neighbourhood features only (plus the "no wall"
-indicator), never Wall-object features.
+A hallway whose segments all have ``NO_SIDE`` gets its sides from its frame (given or
+estimated); otherwise the map's sides are used as they are, and segments with ``NO_SIDE`` have no
+Wall object. Segments that belong to no hallway (``NO_HALLWAY``) are grouped into one extra
+instance whose segments have no side: they get local and neighbourhood features only (plus the
+"no wall" indicator), never Wall-object features.
 """
 
 from __future__ import annotations
@@ -16,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from romap.hallways.frames import estimate_frame
-from romap.segment_map import LEFT, NO_HALLWAY, RIGHT, SegmentMap
+from romap.hallways.frames import estimate_frame, sides_in_frame
+from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, SegmentMap
 
 #: Two segments are neighbours when an endpoint of one is within this distance of an endpoint
 #: of the other (metres, the paper's 40 cm).
@@ -140,6 +143,8 @@ def build_instance(seg_map: SegmentMap, index: np.ndarray, hallway: int) -> Hall
         side[raw == RIGHT] = 1
         frame = seg_map.frames.get(hallway) or estimate_frame(starts, ends)
         rotation = np.array([frame.axis, frame.normal], dtype=float)
+        if np.all(raw == NO_SIDE):  # the map gives no sides for this hallway: use the frame
+            side = np.where(sides_in_frame(frame, starts, ends) == LEFT, 0, 1).astype(np.int64)
     # left of the axis is +v: outward is +v on the left side and -v on the right side
     outward = np.array([[0.0, 1.0], [0.0, -1.0]])
     a, b = (starts - offset) @ rotation.T, (ends - offset) @ rotation.T
