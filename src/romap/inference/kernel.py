@@ -6,8 +6,8 @@ side is re-evaluated under the moved line: the Walls' alignment terms in O(1) fr
 form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by one pass
 over the side's current non-Wall segments (kept in per-side lists). Terms under the current
 line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
-acceptance. Statistics, lists and caches are rebuilt from scratch at the start of every sweep
-and the feature vector after it, so no rounding drift accumulates. Compiled with
+acceptance. Statistics, lists and caches are rebuilt from scratch after every sweep, in the
+same pass that computes the state's feature vector, so no rounding drift accumulates. Compiled with
 ``cache=True`` so a second process starts fast.
 """
 
@@ -120,33 +120,9 @@ def _line_psi(st, ox, oy, out):
 
 
 @njit(cache=True)
-def _side_terms(s, labels, has, line, a, b, phi, side_ptr, members, p, dlogp, alogp, out):
-    """Add the features of side ``s`` to the kernel-layout vector ``out``; return door stats."""
-    nd = s1 = s2 = 0.0
-    for t in range(side_ptr[s], side_ptr[s + 1]):
-        i = members[t]
-        li = labels[i]
-        al, il, ind, dbin, abin = _seg(li, has, a[i, 0], a[i, 1], b[i, 0], b[i, 1], phi[i],
-                                       line[0], line[1], line[2], line[3], p)
-        if li == 0:
-            out[12] += al
-        elif dbin == _NO_WALL:
-            out[17 + li] += 1.0
-        else:
-            out[12 + 2 * li] += dlogp[li - 1, dbin]
-            out[13 + 2 * li] += alogp[li - 1, abin]
-            if li == 1:
-                out[13] += il
-                nd += 1.0
-                s1 += ind
-                s2 += ind * ind
-    return nd, s1, s2
-
-
-@njit(cache=True)
-def _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,
-              dlogp, alogp, sv, use_walls, out):
-    """The kernel-layout feature vector of a labelling (Wall lines already synced)."""
+def _local_features(labels, len_table, pairs, side, out):
+    """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
+    sideless segments); :func:`_sync` adds the rest."""
     out[:] = 0.0
     for i in range(labels.shape[0]):
         out[labels[i]] += 1.0
@@ -155,12 +131,6 @@ def _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, m
             out[17 + labels[i]] += 1.0
     for q in range(pairs.shape[0]):
         out[6 + _PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
-    if use_walls:
-        n0, a0, b0 = _side_terms(0, labels, has[0], lines[0], a, b, phi, side_ptr, members, p,
-                                 dlogp, alogp, out)
-        n1, a1, b1 = _side_terms(1, labels, has[1], lines[1], a, b, phi, side_ptr, members, p,
-                                 dlogp, alogp, out)
-        out[20] = _variance(n0 + n1, a0 + a1, b0 + b1, sv)
 
 
 @njit(cache=True)
@@ -177,9 +147,10 @@ def _list_put(s, t, i, li, a, b, phi, lists, pos, lgeo, llab):
 
 
 @njit(cache=True)
-def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines, has,
-          cache, lists, counts, pos, lgeo, llab):
-    """Rebuild statistics, lines, non-Wall lists and energy caches from the labels.
+def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
+          lines, has, cache, lists, counts, pos, lgeo, llab, out):
+    """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
+    wall-dependent features (except the variance) to the kernel-layout vector ``out``.
 
     ``cache[s]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²), computed
     segment by segment (the step uses the O(1) quadratic form only for moved lines).
@@ -209,10 +180,18 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, 
                                            lines[s, 3], p)
             look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
             e += _energy(li, al, il, dbin, look, p)
-            if li == 1 and dbin >= 0:
-                nd += 1.0
-                s1 += ind
-                s2 += ind * ind
+            if li == 0:
+                out[12] += al
+            elif dbin == _NO_WALL:
+                out[17 + li] += 1.0
+            else:
+                out[12 + 2 * li] += dlogp[li - 1, dbin]
+                out[13 + 2 * li] += alogp[li - 1, abin]
+                if li == 1:
+                    out[13] += il
+                    nd += 1.0
+                    s1 += ind
+                    s2 += ind * ind
         cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
 
 
@@ -254,10 +233,11 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
     wv = w[20]
+    scratch = np.zeros(layout.N_KERNEL)
+    if use_walls:
+        _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
+              stats, lines, has, cache, lists, counts, pos, lgeo, llab, scratch)
     for sweep in range(uniforms.shape[0]):
-        if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
-                  has, cache, lists, counts, pos, lgeo, llab)
         for k in range(n):
             cur = labels[k]
             for lab in range(3):
@@ -360,13 +340,16 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         llab[s, pos[k]] = new
                     for q in range(4):
                         cache[s, q] = new_cache[new, q]
-        if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
-                  has, cache, lists, counts, pos, lgeo, llab)
+        # resynchronise (no drift) and record the state's features in the same pass
         for i in range(n):
             trace[sweep, i] = labels[i]
-        _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,
-                  dlogp, alogp, sv, use_walls, feats[sweep])
+        out = feats[sweep]
+        _local_features(labels, len_table, pairs, side, out)
+        if use_walls:
+            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
+                  stats, lines, has, cache, lists, counts, pos, lgeo, llab, out)
+            out[20] = _variance(cache[0, 1] + cache[1, 1], cache[0, 2] + cache[1, 2],
+                                cache[0, 3] + cache[1, 3], sv)
 
 
 class KernelSweeper:
