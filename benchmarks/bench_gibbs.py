@@ -23,17 +23,28 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 
 import numba  # noqa: E402
-from tests.model.factories import fitted_model, synthetic_map  # noqa: E402
+from tests.model.factories import synthetic_map  # noqa: E402
 
 from romap.hallways.frames import assign_hallway_frames  # noqa: E402
 from romap.inference.kernel import KernelSweeper  # noqa: E402
 from romap.inference.reference import reference_sweeps  # noqa: E402
 from romap.io.paper_format import read_paper_map  # noqa: E402
 from romap.labeler import Labeler  # noqa: E402
-from romap.model import build_instances  # noqa: E402
+from romap.learning import fit_pseudo_likelihood  # noqa: E402
+from romap.model import RomapModel, build_instances  # noqa: E402
 from romap.segment_map import SegmentMap  # noqa: E402
 
 SEGMENTS = ROOT.parent / "shared" / "data" / "radish-segments"
+
+
+def pl_model(features: str) -> RomapModel:
+    """Sub-models and pseudo-likelihood weights fitted on three synthetic 100-segment hallways
+    (realistic weights; random weights would make an unrepresentative equilibrium)."""
+    rng = np.random.default_rng(42)
+    train = [synthetic_map(rng, 100) for _ in range(3)]
+    model = RomapModel.from_feature_set(features).fit_submodels(train)
+    model.weights = fit_pseudo_likelihood(model, train)
+    return model
 
 
 def machine() -> dict:
@@ -106,14 +117,14 @@ def main() -> None:
     print("\n1,000 sweeps over one 100-segment hallway (numba kernel)")
     inst100 = build_instances(synthetic_map(rng, 100))[0]
     for features in ("lengths", "lengths+neighbors", "all"):
-        model = fitted_model(features)
+        model = pl_model(features)
         wall, cpu = kernel_time(model, inst100, 1000, repeats)
         print(f"  {features:18s} {wall * 1e3:8.1f} ms wall  {cpu * 1e3:8.1f} ms cpu")
         result[f"ms_per_1000_sweeps_100_segments_{features}"] = round(wall * 1e3, 2)
     result["ms_per_1000_sweeps_100_segments"] = result[
         "ms_per_1000_sweeps_100_segments_all"]
 
-    model = fitted_model("all")
+    model = pl_model("all")
     n_ref = 3 if args.quick else 5
     rng_u = np.random.default_rng(1)
     labels = rng_u.integers(0, 3, inst100.n)

@@ -45,7 +45,7 @@ _NO_WALL = -2
 N_STATS = 12
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _bin(x, lo, inv_width, nb):
     j = math.floor((x - lo) * inv_width)
     if j < 0:
@@ -55,7 +55,7 @@ def _bin(x, lo, inv_width, nb):
     return int(j)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _fold(x):
     d = x - math.pi * math.floor(x * (1.0 / math.pi))
     if d > math.pi / 2:
@@ -63,7 +63,7 @@ def _fold(x):
     return d
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
     distance bin, angle bin); distance bin -1 for Walls, ``_NO_WALL`` without a Wall line.
@@ -92,7 +92,7 @@ def _seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     return 0.0, 0.0, 0.0, dbin, abin
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _energy(li, al, il, dbin, look, p):
     """Weighted wall-dependent energy of one segment's terms (weights in ``p[11:15]``:
     alignment, indentation, no-wall D, no-wall O)."""
@@ -105,21 +105,21 @@ def _energy(li, al, il, dbin, look, p):
     return look
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _variance(n, s1, s2, std):
     if n < 0.5:
         return 0.0
     return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _line_psi(st, ox, oy, out):
     """Line of a statistics row into ``out = [nx, ny, c, psi]`` (psi: direction angle)."""
     nx, ny, c = _line(st[1], st[2], st[3], st[4], st[5], st[6], ox, oy)
     out[0], out[1], out[2], out[3] = nx, ny, c, math.atan2(nx, -ny)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _local_features(labels, len_table, pairs, side, out):
     """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
     sideless segments); :func:`_sync` adds the rest."""
@@ -133,7 +133,7 @@ def _local_features(labels, len_table, pairs, side, out):
         out[6 + _PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _list_put(s, t, i, li, a, b, phi, lists, pos, lgeo, llab):
     """Place segment ``i`` (label ``li``) at position ``t`` of side ``s``'s non-Wall list."""
     lists[s, t] = i
@@ -146,7 +146,7 @@ def _list_put(s, t, i, li, a, b, phi, lists, pos, lgeo, llab):
     lgeo[s, t, 4] = phi[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
           lines, has, cache, lists, counts, pos, lgeo, llab, out):
     """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
@@ -195,7 +195,7 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, 
         cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
     """Alignment energy of ``cnt`` Wall segments with 1/L-weighted moment sums under a line:
     ``Σ msd = n^T Q n - 2 c n·q + c² cnt``."""
@@ -206,7 +206,7 @@ def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
     return p[11] * (-msd / (2.0 * p[0] ** 2) + cnt * p[1])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments, pairs,
                nbr_ptr, nbr_idx, side_ptr, members, p, dlogp, alogp, ew, sv, use_walls,
                trace, feats):
