@@ -74,7 +74,9 @@ def test_save_load_round_trip(fitted: Labeler, tmp_path: Path) -> None:
     (lambda d: d.update(format="romap-map"), "not a romap model file"),
     (lambda d: d["model"]["templates"][0].update(name="colour"), "unknown template 'colour'"),
     (lambda d: d["model"].update(weights=[1.0]), "expected 21 weights"),
-    (lambda d: d["model"]["templates"][1]["params"].pop("log_length"), "malformed model file"),
+    (lambda d: d["model"]["templates"][1]["params"].pop("log_length"),
+     "malformed model file: missing key 'log_length'"),
+    (lambda d: d["params"].update(n_sweeps="many"), "params.n_sweeps must be an integer"),
 ])
 def test_load_refuses_bad_files(fitted: Labeler, tmp_path: Path, edit, message: str) -> None:
     doc = fitted.to_dict()

@@ -133,9 +133,12 @@ class Labeler:
                              f"reads version {FORMAT_VERSION}")
         try:
             params = {k: doc["params"][k] for k in _PARAMS if k in doc["params"]}
+            _check_params(params)
             model = RomapModel.from_dict(doc["model"])
-        except (KeyError, TypeError, ValueError) as err:
-            raise InputError(path, f"malformed model file: {type(err).__name__} {err}") from None
+        except KeyError as err:
+            raise InputError(path, f"malformed model file: missing key {err}") from None
+        except (TypeError, ValueError) as err:
+            raise InputError(path, f"malformed model file: {err}") from None
         except RomapError as err:
             raise InputError(path, f"malformed model file: {err}") from None
         if model.feature_names != list(doc["model"].get("feature_names", model.feature_names)):
@@ -145,3 +148,22 @@ class Labeler:
         labeler = cls(**params)
         labeler._set_model(model)
         return labeler
+
+
+def _check_params(params: dict[str, Any]) -> None:
+    """Raise ValueError unless saved parameters have the types the constructor expects."""
+    for key in ("n_chains", "n_sweeps", "burn_in", "seed"):
+        if key in params and (isinstance(params[key], bool) or not isinstance(params[key], int)):
+            msg = f"params.{key} must be an integer, got {params[key]!r}"
+            raise ValueError(msg)
+    if "sigma" in params and not isinstance(params["sigma"], int | float):
+        msg = f"params.sigma must be a number, got {params['sigma']!r}"
+        raise ValueError(msg)
+    features = params.get("features", "all")
+    if not (isinstance(features, str) or (isinstance(features, list)
+                                          and all(isinstance(f, str) for f in features))):
+        msg = f"params.features must be a name or a list of names, got {features!r}"
+        raise ValueError(msg)
+    if not isinstance(params.get("backend", "auto"), str):
+        msg = f"params.backend must be a string, got {params['backend']!r}"
+        raise ValueError(msg)
