@@ -133,3 +133,21 @@ def test_ten_thousand_segments_run() -> None:
     assert r.marginals.shape == (10000, 3)
     assert np.all(np.isfinite(r.energy))
     assert set(np.unique(r.labels)) <= {0, 1, 2}
+
+
+def test_init_labels_start_every_chain() -> None:
+    model = fitted_model("all", seed=1)
+    seg_map = synthetic_map(np.random.default_rng(8), 10)
+    truth = seg_map.true_labels
+    r = gibbs(model, seg_map, n_chains=2, n_sweeps=1, burn_in=0, seed=0, init=truth)
+    rand = gibbs(model, seg_map, n_chains=2, n_sweeps=1, burn_in=0, seed=0)
+    assert r.counts.sum() == rand.counts.sum() == 20
+    assert not np.array_equal(r.final_labels, rand.final_labels)  # same uniforms, other start
+    with pytest.raises(RomapError, match="init must hold 10 labels"):
+        gibbs(model, seg_map, n_sweeps=1, burn_in=0, init=np.full(10, 3))
+    # the numpy and numba backends stay identical from the same start
+    a = gibbs(model, seg_map, n_chains=1, n_sweeps=3, burn_in=0, seed=5, init=truth,
+              backend="numpy")
+    b = gibbs(model, seg_map, n_chains=1, n_sweeps=3, burn_in=0, seed=5, init=truth,
+              backend="numba")
+    np.testing.assert_array_equal(a.final_labels, b.final_labels)

@@ -87,7 +87,7 @@ def make_sweeper(model: RomapModel, inst: HallwayInstance, backend: str) -> Swee
 
 def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps: int = 1000,
           burn_in: int = 200, seed: int = 0, backend: str = "auto",
-          keep_samples: bool = False) -> GibbsResult:
+          keep_samples: bool = False, init: np.ndarray | None = None) -> GibbsResult:
     """Sample labels of ``seg_map`` under ``model`` (see the module docstring).
 
     Args:
@@ -99,12 +99,20 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
         seed: random seed.
         backend: ``auto`` (numba when possible), ``numba`` or ``numpy``.
         keep_samples: also return the feature vector of every kept sample.
+        init: optional (N,) initial labels for every chain (e.g. the true labels when
+            estimating the likelihood gradient); random initial labels are still drawn so the
+            uniforms are the same with or without it.
     """
     _check(n_chains, n_sweeps, burn_in)
     backend = resolve_backend(model, backend)
     for t in model.templates:
         t.check_fitted()
     n, n_kept = len(seg_map), n_sweeps - burn_in
+    if init is not None:
+        init = np.asarray(init)
+        if init.shape != (n,) or not np.all((init >= 0) & (init < N_LABELS)):
+            msg = f"init must hold {n} labels in 0..2, got shape {init.shape}"
+            raise RomapError(msg)
     counts = np.zeros((n, N_LABELS), dtype=np.int64)
     energy = np.zeros((n_chains, n_sweeps))
     sample_feats = np.zeros((n_chains, n_kept, model.n_features))
@@ -115,6 +123,8 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
         for c in range(n_chains):
             rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(h, c)))
             labels = rng.integers(0, N_LABELS, size=inst.n).astype(np.int64)
+            if init is not None:
+                labels = init[inst.index].astype(np.int64)
             done = 0
             while done < n_sweeps:
                 size = min(block, n_sweeps - done)
