@@ -259,6 +259,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                 alt_has = alt[0] > 0.5
                 if alt_has:
                     _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                 # Walls other than k under the moved line: O(1) quadratic form
                 for q in range(N_STATS):
                     excl[q] = alt[q] if cur == 0 else stats[s, q]
@@ -273,9 +274,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     if t == skip:
                         continue
                     li = llab[s, t]
-                    g = lgeo[s, t]
-                    al, il, ind, dbin, abin = _seg(li, alt_has, g[0], g[1], g[2], g[3], g[4],
-                                                   aline[0], aline[1], aline[2], aline[3], p)
+                    al, il, ind, dbin, abin = _seg(li, alt_has, lgeo[s, t, 0], lgeo[s, t, 1],
+                                                   lgeo[s, t, 2], lgeo[s, t, 3], lgeo[s, t, 4],
+                                                   anx, any_, ac, apsi, p)
                     look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
                     ea += _energy(li, al, il, dbin, look, p)
                     if li == 1 and dbin >= 0:
