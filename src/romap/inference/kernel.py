@@ -6,8 +6,8 @@ side is re-evaluated under the moved line: the Walls' alignment terms in O(1) fr
 form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by one pass
 over the side's current non-Wall segments (kept in per-side lists). Terms under the current
 line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
-acceptance. Statistics, lists and caches are rebuilt from scratch at the start of every sweep
-and the feature vector after it, so no rounding drift accumulates. Compiled with
+acceptance. Statistics, lists and caches are rebuilt from scratch after every sweep, in the
+same pass that computes the state's feature vector, so no rounding drift accumulates. Compiled with
 ``cache=True`` so a second process starts fast.
 """
 
@@ -45,7 +45,7 @@ _NO_WALL = -2
 N_STATS = 12
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _bin(x, lo, inv_width, nb):
     j = math.floor((x - lo) * inv_width)
     if j < 0:
@@ -55,7 +55,7 @@ def _bin(x, lo, inv_width, nb):
     return int(j)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _fold(x):
     d = x - math.pi * math.floor(x * (1.0 / math.pi))
     if d > math.pi / 2:
@@ -63,7 +63,7 @@ def _fold(x):
     return d
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
     distance bin, angle bin); distance bin -1 for Walls, ``_NO_WALL`` without a Wall line.
@@ -92,7 +92,7 @@ def _seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     return 0.0, 0.0, 0.0, dbin, abin
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _energy(li, al, il, dbin, look, p):
     """Weighted wall-dependent energy of one segment's terms (weights in ``p[11:15]``:
     alignment, indentation, no-wall D, no-wall O)."""
@@ -105,48 +105,24 @@ def _energy(li, al, il, dbin, look, p):
     return look
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _variance(n, s1, s2, std):
     if n < 0.5:
         return 0.0
     return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _line_psi(st, ox, oy, out):
     """Line of a statistics row into ``out = [nx, ny, c, psi]`` (psi: direction angle)."""
     nx, ny, c = _line(st[1], st[2], st[3], st[4], st[5], st[6], ox, oy)
     out[0], out[1], out[2], out[3] = nx, ny, c, math.atan2(nx, -ny)
 
 
-@njit(cache=True)
-def _side_terms(s, labels, has, line, a, b, phi, side_ptr, members, p, dlogp, alogp, out):
-    """Add the features of side ``s`` to the kernel-layout vector ``out``; return door stats."""
-    nd = s1 = s2 = 0.0
-    for t in range(side_ptr[s], side_ptr[s + 1]):
-        i = members[t]
-        li = labels[i]
-        al, il, ind, dbin, abin = _seg(li, has, a[i, 0], a[i, 1], b[i, 0], b[i, 1], phi[i],
-                                       line[0], line[1], line[2], line[3], p)
-        if li == 0:
-            out[12] += al
-        elif dbin == _NO_WALL:
-            out[17 + li] += 1.0
-        else:
-            out[12 + 2 * li] += dlogp[li - 1, dbin]
-            out[13 + 2 * li] += alogp[li - 1, abin]
-            if li == 1:
-                out[13] += il
-                nd += 1.0
-                s1 += ind
-                s2 += ind * ind
-    return nd, s1, s2
-
-
-@njit(cache=True)
-def _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,
-              dlogp, alogp, sv, use_walls, out):
-    """The kernel-layout feature vector of a labelling (Wall lines already synced)."""
+@njit(cache=True, error_model="numpy")
+def _local_features(labels, len_table, pairs, side, out):
+    """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
+    sideless segments); :func:`_sync` adds the rest."""
     out[:] = 0.0
     for i in range(labels.shape[0]):
         out[labels[i]] += 1.0
@@ -155,18 +131,26 @@ def _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, m
             out[17 + labels[i]] += 1.0
     for q in range(pairs.shape[0]):
         out[6 + _PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
-    if use_walls:
-        n0, a0, b0 = _side_terms(0, labels, has[0], lines[0], a, b, phi, side_ptr, members, p,
-                                 dlogp, alogp, out)
-        n1, a1, b1 = _side_terms(1, labels, has[1], lines[1], a, b, phi, side_ptr, members, p,
-                                 dlogp, alogp, out)
-        out[20] = _variance(n0 + n1, a0 + a1, b0 + b1, sv)
 
 
-@njit(cache=True)
-def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines, has,
-          cache, lists, counts, pos):
-    """Rebuild statistics, lines, non-Wall lists and energy caches from the labels.
+@njit(cache=True, error_model="numpy")
+def _list_put(s, t, i, li, a, b, phi, lists, pos, lgeo, llab):
+    """Place segment ``i`` (label ``li``) at position ``t`` of side ``s``'s non-Wall list."""
+    lists[s, t] = i
+    pos[i] = t
+    llab[s, t] = li
+    lgeo[s, t, 0] = a[i, 0]
+    lgeo[s, t, 1] = a[i, 1]
+    lgeo[s, t, 2] = b[i, 0]
+    lgeo[s, t, 3] = b[i, 1]
+    lgeo[s, t, 4] = phi[i]
+
+
+@njit(cache=True, error_model="numpy")
+def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
+          lines, has, cache, lists, counts, pos, lgeo, llab, out):
+    """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
+    wall-dependent features (except the variance) to the kernel-layout vector ``out``.
 
     ``cache[s]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²), computed
     segment by segment (the step uses the O(1) quadratic form only for moved lines).
@@ -182,8 +166,7 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, 
                     stats[s, 1 + q] += moments[i, q]
                 pos[i] = -1
             else:
-                lists[s, counts[s]] = i
-                pos[i] = counts[s]
+                _list_put(s, counts[s], i, labels[i], a, b, phi, lists, pos, lgeo, llab)
                 counts[s] += 1
         has[s] = stats[s, 0] > 0.5
         if has[s]:
@@ -197,14 +180,22 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, 
                                            lines[s, 3], p)
             look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
             e += _energy(li, al, il, dbin, look, p)
-            if li == 1 and dbin >= 0:
-                nd += 1.0
-                s1 += ind
-                s2 += ind * ind
+            if li == 0:
+                out[12] += al
+            elif dbin == _NO_WALL:
+                out[17 + li] += 1.0
+            else:
+                out[12 + 2 * li] += dlogp[li - 1, dbin]
+                out[13 + 2 * li] += alogp[li - 1, abin]
+                if li == 1:
+                    out[13] += il
+                    nd += 1.0
+                    s1 += ind
+                    s2 += ind * ind
         cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
     """Alignment energy of ``cnt`` Wall segments with 1/L-weighted moment sums under a line:
     ``Σ msd = n^T Q n - 2 c n·q + c² cnt``."""
@@ -215,7 +206,7 @@ def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
     return p[11] * (-msd / (2.0 * p[0] ** 2) + cnt * p[1])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments, pairs,
                nbr_ptr, nbr_idx, side_ptr, members, p, dlogp, alogp, ew, sv, use_walls,
                trace, feats):
@@ -236,14 +227,17 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     cache = np.zeros((2, 4))
     new_cache = np.zeros((3, 4))
     lists = np.zeros((2, max(n, 1)), dtype=np.int64)
+    lgeo = np.zeros((2, max(n, 1), 5))
+    llab = np.zeros((2, max(n, 1)), dtype=np.int64)
     counts = np.zeros(2, dtype=np.int64)
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
     wv = w[20]
+    scratch = np.zeros(layout.N_KERNEL)
+    if use_walls:
+        _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
+              stats, lines, has, cache, lists, counts, pos, lgeo, llab, scratch)
     for sweep in range(uniforms.shape[0]):
-        if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
-                  has, cache, lists, counts, pos)
         for k in range(n):
             cur = labels[k]
             for lab in range(3):
@@ -265,6 +259,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                 alt_has = alt[0] > 0.5
                 if alt_has:
                     _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                 # Walls other than k under the moved line: O(1) quadratic form
                 for q in range(N_STATS):
                     excl[q] = alt[q] if cur == 0 else stats[s, q]
@@ -274,14 +269,14 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                                        aline[0], aline[1], aline[2], p)
                 # Doors and Others other than k under the moved line: one pass
                 nd = s1 = s2 = 0.0
+                skip = pos[k]
                 for t in range(counts[s]):
-                    i = lists[s, t]
-                    if i == k:
+                    if t == skip:
                         continue
-                    li = labels[i]
-                    al, il, ind, dbin, abin = _seg(li, alt_has, a[i, 0], a[i, 1], b[i, 0],
-                                                   b[i, 1], phi[i], aline[0], aline[1],
-                                                   aline[2], aline[3], p)
+                    li = llab[s, t]
+                    al, il, ind, dbin, abin = _seg(li, alt_has, lgeo[s, t, 0], lgeo[s, t, 1],
+                                                   lgeo[s, t, 2], lgeo[s, t, 3], lgeo[s, t, 4],
+                                                   anx, any_, ac, apsi, p)
                     look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
                     ea += _energy(li, al, il, dbin, look, p)
                     if li == 1 and dbin >= 0:
@@ -335,23 +330,27 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                             lines[s, q] = aline[q]
                         if new == 0:  # k leaves the non-Wall list (swap with the last)
                             last = lists[s, counts[s] - 1]
-                            lists[s, pos[k]] = last
-                            pos[last] = pos[k]
+                            _list_put(s, pos[k], last, labels[last], a, b, phi, lists, pos,
+                                      lgeo, llab)
                             pos[k] = -1
                             counts[s] -= 1
                         else:
-                            lists[s, counts[s]] = k
-                            pos[k] = counts[s]
+                            _list_put(s, counts[s], k, new, a, b, phi, lists, pos, lgeo, llab)
                             counts[s] += 1
+                    elif new != 0:
+                        llab[s, pos[k]] = new
                     for q in range(4):
                         cache[s, q] = new_cache[new, q]
-        if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, stats, lines,
-                  has, cache, lists, counts, pos)
+        # resynchronise (no drift) and record the state's features in the same pass
         for i in range(n):
             trace[sweep, i] = labels[i]
-        _features(labels, len_table, pairs, side, lines, has, a, b, phi, side_ptr, members, p,
-                  dlogp, alogp, sv, use_walls, feats[sweep])
+        out = feats[sweep]
+        _local_features(labels, len_table, pairs, side, out)
+        if use_walls:
+            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
+                  stats, lines, has, cache, lists, counts, pos, lgeo, llab, out)
+            out[20] = _variance(cache[0, 1] + cache[1, 1], cache[0, 2] + cache[1, 2],
+                                cache[0, 3] + cache[1, 3], sv)
 
 
 class KernelSweeper:
