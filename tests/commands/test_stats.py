@@ -79,3 +79,9 @@ def test_help_gives_defaults_and_units(capsys: pytest.CaptureFixture[str]) -> No
         main(["stats", "--help"])
     out = capsys.readouterr().out
     assert "(default: 10.0)" in out and "metres" in out
+
+
+def test_directory_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["stats", str(tmp_path)]) == 1
+    assert capsys.readouterr().err == (f"romap stats: error: {tmp_path}: is a directory, "
+                                       "expected a map file (.map, .json or .csv)\n")

@@ -55,3 +55,9 @@ def test_unwritable_target_is_an_input_error(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r"dir.json: cannot write"):
         atomic_write_text(tmp_path / "dir.json", "data")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["dir.json", "file"]
+
+
+def test_read_text_drops_a_byte_order_mark(tmp_path: Path) -> None:
+    path = tmp_path / "excel.csv"
+    path.write_bytes(b"\xef\xbb\xbfid,x1\n")
+    assert atomic.read_text(path) == "id,x1\n"

@@ -95,3 +95,11 @@ def test_bad_input_messages(text: str, message: str) -> None:
 def test_nul_byte_is_an_input_error() -> None:
     with pytest.raises(InputError, match=r"^m.csv:2: "):
         parse_csv_map(HEADER + "s\x00,0,0,1,0\n", "m.csv")
+
+
+def test_excel_csv_with_byte_order_mark(tmp_path: Path) -> None:
+    path = tmp_path / "excel.csv"
+    path.write_bytes("id,x1,y1,x2,y2,hallway\r\na,0,0,1,0,0\r\n".encode("utf-8-sig"))
+    seg_map = read_csv_map(path)
+    assert seg_map.ids == ["a"]
+    assert list(seg_map.hallways) == [0]

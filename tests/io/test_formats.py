@@ -57,3 +57,16 @@ def test_missing_file(tmp_path: Path) -> None:
     with pytest.raises(InputError) as info:
         read_map(tmp_path / "nope.json")
     assert str(info.value) == f"{tmp_path / 'nope.json'}: no such file"
+
+
+@pytest.mark.parametrize("name", ["maps", "maps.json"])
+def test_directory_is_not_a_map(tmp_path: Path, name: str) -> None:
+    folder = tmp_path / name
+    folder.mkdir()
+    expected = f"{folder}: is a directory, expected a map file (.map, .json or .csv)"
+    with pytest.raises(InputError) as info:
+        read_map(folder)
+    assert str(info.value) == expected
+    with pytest.raises(InputError) as info:
+        write_map(random_map(0, n=2), folder)
+    assert str(info.value) == expected

@@ -52,7 +52,10 @@ def atomic_write_text(path: str | Path, text: str) -> None:
 
 
 def read_text(path: str | Path) -> str:
-    """Read a UTF-8 text file, turning OS and decoding errors into :class:`InputError`."""
+    """Read a UTF-8 text file, turning OS and decoding errors into :class:`InputError`.
+
+    A leading byte-order mark (as Excel and Notepad write) is dropped.
+    """
     try:
         data = Path(path).read_bytes()
     except FileNotFoundError:
@@ -62,7 +65,7 @@ def read_text(path: str | Path) -> str:
     except OSError as err:
         raise InputError(path, f"cannot read: {err.strerror}") from err
     try:
-        return data.decode("utf-8")
+        return data.decode("utf-8-sig")
     except UnicodeDecodeError as err:
         line = data[: err.start].count(b"\n") + 1
         raise InputError(path, "not UTF-8 text", line) from None

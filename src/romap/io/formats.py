@@ -20,7 +20,13 @@ MAP_FORMATS = {
 
 
 def map_format(path: str | Path) -> str:
-    """The extension (``.map``, ``.json`` or ``.csv``) of ``path``, lower-cased; InputError else."""
+    """The extension (``.map``, ``.json`` or ``.csv``) of ``path``, lower-cased; InputError else.
+
+    A directory is an InputError too, whatever its name (checked first: its "extension" means
+    nothing).
+    """
+    if Path(path).is_dir():
+        raise InputError(path, "is a directory, expected a map file (.map, .json or .csv)")
     suffix = Path(path).suffix.lower()
     if suffix not in MAP_FORMATS:
         shown = repr(suffix) if suffix else "no extension"
