@@ -9,15 +9,19 @@ from romap.labels import UNLABELLED
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
 
-def random_map(seed: int, n: int = 20, *, optional: bool = True) -> SegmentMap:
+def random_map(seed: int, n: int = 20, *, optional: bool = True,
+               all_in_hallways: bool = False) -> SegmentMap:
     """``n`` random segments in up to 3 hallways (some in none), labels partly missing.
 
-    With ``optional`` the marginals, support and scan support are filled in too.
+    With ``optional`` the marginals, support and scan support are filled in too; with
+    ``all_in_hallways`` the segments of no hallway go to hallway 0 (as ``.map`` files need).
     """
     rng = np.random.default_rng(seed)
     starts = rng.normal(scale=rng.choice([1e-3, 1.0, 1e4]), size=(n, 2))
     ends = starts + rng.normal(size=(n, 2))
     hallways = rng.integers(NO_HALLWAY, 3, size=n)
+    if all_in_hallways:
+        hallways[hallways == NO_HALLWAY] = 0
     true_labels = rng.integers(UNLABELLED, 3, size=n)
     seg_map = SegmentMap.from_arrays(starts, ends, ids=[f"s{i}-{rng.integers(1000)}" for i in
                                                         range(n)],

@@ -9,6 +9,7 @@ import pytest
 from romap.errors import InputError
 from romap.io.csv_format import format_csv_map, parse_csv_map, read_csv_map, write_csv_map
 from romap.io.paper_format import read_paper_map
+from romap.segment_map import LEFT, NO_SIDE, RIGHT
 from tests.io.random_maps import assert_same_map, random_map
 
 HEADER = "id,x1,y1,x2,y2,hallway,side,length,true_label,label,p_wall,p_door,p_other\n"
@@ -103,3 +104,12 @@ def test_excel_csv_with_byte_order_mark(tmp_path: Path) -> None:
     seg_map = read_csv_map(path)
     assert seg_map.ids == ["a"]
     assert list(seg_map.hallways) == [0]
+
+
+def test_hand_written_table_gets_frames_and_only_missing_sides() -> None:
+    text = ("id,x1,y1,x2,y2,hallway,side\n"
+            "a,0,0,4,0,0,\nb,0,2,4,2,0,\nc,0,0.5,4,0.5,0,left\nd,9,9,9,10,,\n")
+    seg_map = parse_csv_map(text, "m.csv")
+    assert seg_map.frames[0].width == pytest.approx(2.0)
+    # a and b from the frame (centre line y = 1); c keeps the side the file gives; d has none
+    assert list(seg_map.sides) == [RIGHT, LEFT, LEFT, NO_SIDE]

@@ -23,7 +23,7 @@ PARSERS: dict[str, Callable[[str, str], SegmentMap]] = {
     ".csv": parse_csv_map,
 }
 VALID = {
-    ".map": format_paper_map(random_map(0, n=4)),
+    ".map": format_paper_map(random_map(0, n=4, all_in_hallways=True)),
     ".json": format_json_map(random_map(1, n=4)),
     ".csv": format_csv_map(random_map(2, n=4)),
 }

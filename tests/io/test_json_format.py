@@ -16,6 +16,7 @@ from romap.io.json_format import (
     write_json_map,
 )
 from romap.io.paper_format import read_paper_map
+from romap.segment_map import LEFT, NO_SIDE, RIGHT
 from tests.io.random_maps import assert_same_map, random_map
 
 ENVS = ("a", "l", "n", "u")
@@ -46,7 +47,8 @@ def test_missing_frames_are_estimated_and_nulls_default() -> None:
     seg_map = parse_json_map(text, "m.json")
     assert seg_map.frames[0].width == pytest.approx(2.0)
     assert list(seg_map.hallways) == [0, 0, -1]
-    assert list(seg_map.sides) == [0, 0, 0]
+    # null sides of hallway segments come from the frame (centre line y = 1); none stays none
+    assert list(seg_map.sides) == [RIGHT, LEFT, NO_SIDE]
     assert seg_map.marginals is None and seg_map.support is None
     assert not seg_map.has_truth
 

@@ -13,10 +13,15 @@ from pathlib import Path
 from typing import Any
 
 from romap.errors import InputError, RomapError
-from romap.hallways.frames import estimate_frame
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
-from romap.io.records import MapBuilder, check_frame, label_code, side_name
+from romap.io.records import (
+    MapBuilder,
+    check_frame,
+    complete_hallways,
+    label_code,
+    side_name,
+)
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 
 FORMAT_NAME = "romap-map"
@@ -124,12 +129,8 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
         raise InputError(path, f"unsupported units {meta['units']!r}, expected 'm' (metres)",
                          doc.line)
     frames = _read_hallways(path, doc)
-    seg_map = _read_segments(path, doc).build(frames=frames, **meta)
-    for h in seg_map.hallway_ids:  # hallways the file gives no frame for: estimate one
-        if h not in seg_map.frames:
-            idx = seg_map.hallways == h
-            seg_map.frames[h] = estimate_frame(seg_map.starts[idx], seg_map.ends[idx])
-    return seg_map
+    # hallways the file gives no frame for get an estimated one, null sides a computed one
+    return complete_hallways(_read_segments(path, doc).build(frames=frames, **meta))
 
 
 def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, HallwayFrame]:

@@ -15,11 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from romap.errors import InputError
-from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
-from romap.io.records import MAX_COORDINATE, MAX_COUNT
+from romap.io.records import MAX_COORDINATE, MAX_COUNT, complete_hallways
 from romap.labels import UNLABELLED, Label
-from romap.segment_map import NO_SIDE, SegmentMap
+from romap.segment_map import NO_HALLWAY, NO_SIDE, SegmentMap
 
 #: Metres per unit of the paper's files, estimated from door widths (0.085 units ~ 0.85 m).
 PAPER_UNIT_METRES = 10.0
@@ -33,6 +32,7 @@ _LINE = re.compile(
     re.IGNORECASE,
 )
 _EXPECTED = "expected 'L<h>_<i>:  (x1,y1) -- (x2,y2) T'"
+_PREFIX = re.compile(r"^L(\d+)_\S", re.IGNORECASE)  # a name the reader takes hallway <h> from
 
 
 def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PAPER_UNIT_METRES,
@@ -93,7 +93,7 @@ def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PA
         sides=np.full(len(ids), NO_SIDE), true_labels=np.asarray(labels),
         labels=np.full(len(ids), UNLABELLED), source=str(path) if path is not None else "",
     )
-    return assign_hallway_frames(seg_map) if estimate_frames else seg_map
+    return complete_hallways(seg_map) if estimate_frames else seg_map
 
 
 def read_paper_map(path: str | Path, scale: float = PAPER_UNIT_METRES) -> SegmentMap:
@@ -101,25 +101,67 @@ def read_paper_map(path: str | Path, scale: float = PAPER_UNIT_METRES) -> Segmen
     return parse_paper_map(read_text(path), path, scale)
 
 
+def paper_name(seg_id: str, hallway: int) -> str:
+    """The name of a segment in a ``.map`` file: ``L<hallway>_<id>``.
+
+    An id that already starts with its own hallway's prefix (``L2_s0`` in hallway 2, as the
+    reader names segments) is kept as it is, so ``.map`` -> any format -> ``.map`` gives back the
+    same names; any other id gets the prefix (``s0`` in hallway 2 -> ``L2_s0``, ``L0_5`` in
+    hallway 1 -> ``L1_L0_5``).
+    """
+    match = _PREFIX.match(seg_id)
+    if match is not None and int(match[1]) == hallway:
+        return seg_id
+    return f"L{hallway}_{seg_id}"
+
+
 def format_paper_map(seg_map: SegmentMap, scale: float = PAPER_UNIT_METRES,
-                     *, use_predicted: bool = False) -> str:
-    """The paper's text format for a map; labels are the true ones unless ``use_predicted``."""
+                     *, use_predicted: bool = False, path: str | Path | None = None) -> str:
+    """The paper's text format for a map; labels are the true ones unless ``use_predicted``.
+
+    Segment names are :func:`paper_name` of id and hallway, so reading the text back gives the
+    same hallways. Raises :class:`InputError` (naming ``path``) for what the format cannot hold:
+    segments in no hallway, ids that are empty or contain whitespace or ``:``, two segments
+    with the same name, and segments too short to survive 10 significant digits.
+    """
+    if not (math.isfinite(scale) and scale > 0):
+        raise InputError(path, f"scale must be a positive number, got {scale!r}")
+    homeless = int(np.sum(seg_map.hallways == NO_HALLWAY))
+    if homeless:
+        raise InputError(path, f"{homeless} segment{'s' * (homeless != 1)} "
+                         f"{'have' if homeless != 1 else 'has'} no hallway; the .map format "
+                         "needs one (write .json instead)")
     labels = seg_map.labels if use_predicted else seg_map.true_labels
     lines = []
+    first: dict[str, str] = {}
     for i, seg_id in enumerate(seg_map.ids):
+        if not seg_id or re.search(r"[\s:]", seg_id):
+            raise InputError(path, f"segment id {seg_id!r} cannot be written to a .map file: "
+                             "ids there must be non-empty, without whitespace or ':'")
+        hall = int(seg_map.hallways[i])
+        if hall >= MAX_COUNT:
+            raise InputError(path, f"segment {seg_id!r} has hallway number out of range")
+        name = paper_name(seg_id, hall)
+        if name in first:
+            raise InputError(path, f"segments {first[name]!r} and {seg_id!r} would both be "
+                             f"named {name!r} in the .map file")
+        first[name] = seg_id
         x1, y1 = seg_map.starts[i] / scale
         x2, y2 = seg_map.ends[i] / scale
-        hall = max(0, int(seg_map.hallways[i]))
-        name = seg_id if re.match(r"^L\d+_\S+$", seg_id) else f"L{hall}_{seg_id}"
+        start, end = f"({x1:.10g},{y1:.10g})", f"({x2:.10g},{y2:.10g})"
+        if start == end:
+            raise InputError(path, f"segment {seg_id!r} is too short for the .map format "
+                             "(its ends agree to 10 significant digits)")
         code = "" if labels[i] < 0 else " " + Label(int(labels[i])).code
-        lines.append(f"{name}:  ({x1:.10g},{y1:.10g}) -- ({x2:.10g},{y2:.10g}){code}")
+        lines.append(f"{name}:  {start} -- {end}{code}")
     return "\n".join(lines) + "\n"
 
 
 def write_paper_map(seg_map: SegmentMap, path: str | Path, scale: float = PAPER_UNIT_METRES,
                     *, use_predicted: bool = False) -> None:
-    """Write a map in the paper's format, atomically."""
-    atomic_write_text(path, format_paper_map(seg_map, scale, use_predicted=use_predicted))
+    """Write a map in the paper's format, atomically (errors: see :func:`format_paper_map`)."""
+    text = format_paper_map(seg_map, scale, use_predicted=use_predicted, path=path)
+    atomic_write_text(path, text)
 
 
 def _shorten(text: str, limit: int = 60) -> str:

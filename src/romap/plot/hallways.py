@@ -18,7 +18,7 @@ from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from romap.hallways.frames import estimate_frame
+from romap.io.records import complete_hallways
 from romap.labels import UNLABELLED
 from romap.plot import style as S  # noqa: N812
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
@@ -78,14 +78,14 @@ def _panels(seg_map: SegmentMap, *, show_truth: bool, show_prediction: bool,
             confidence_alpha: bool) -> list[_Panel]:
     has_pred = show_prediction and bool(np.any(seg_map.labels >= 0))
     has_true = show_truth and bool(np.any(seg_map.true_labels >= 0))
-    groups: list[tuple[int, str, HallwayFrame | None]] = [
-        (h, f"L{h}", seg_map.frames.get(h)) for h in seg_map.hallway_ids]
+    frames = complete_hallways(seg_map).frames  # estimated where the map has none
+    groups: list[tuple[int, str, HallwayFrame]] = [
+        (h, f"L{h}", frames[h]) for h in seg_map.hallway_ids]
     if np.any(seg_map.hallways == NO_HALLWAY):
         groups.append((NO_HALLWAY, "no hallway (map frame)", _MAP_FRAME))
     panels = []
-    for h, hall_name, known in groups:
+    for h, hall_name, frame in groups:
         idx = np.flatnonzero(seg_map.hallways == h)
-        frame = known or estimate_frame(seg_map.starts[idx], seg_map.ends[idx])
         uv_s, uv_e = frame.to_frame(seg_map.starts[idx]), frame.to_frame(seg_map.ends[idx])
         both = np.vstack([uv_s, uv_e])
         pad = S.PANEL_PADDING
