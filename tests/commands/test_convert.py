@@ -66,3 +66,43 @@ def test_bad_input_exit_1_one_line(tmp_path: Path, capsys: pytest.CaptureFixture
     err = capsys.readouterr().err
     assert err == f"romap convert: error: {reason.format(path=path)}\n"
     assert not (tmp_path / "out.json").exists()
+
+
+def test_note_on_labels_a_map_file_leaves_out(tmp_path: Path,
+                                              capsys: pytest.CaptureFixture[str]) -> None:
+    source = tmp_path / "m.csv"
+    source.write_text("id,x1,y1,x2,y2,hallway,true_label,label\nL0_0,0,0,1,0,0,W,D\n")
+    out = tmp_path / "m.map"
+    assert main(["convert", str(source), str(out)]) == 0
+    assert out.read_text() == "L0_0:  (0,0) -- (0.1,0) W\n"
+    assert capsys.readouterr().err == (f"romap convert: note: {out}: a .map file holds one label "
+                                       "column: wrote the true labels, left out the predicted "
+                                       "ones (--predicted writes those instead)\n")
+    assert main(["convert", "--predicted", str(source), str(out)]) == 0
+    assert capsys.readouterr().err == (f"romap convert: note: {out}: a .map file holds one label "
+                                       "column: wrote the predicted labels, left out the true "
+                                       "ones\n")
+    assert main(["convert", str(out), str(tmp_path / "again.map")]) == 0  # nothing left out
+    assert capsys.readouterr().err == ""
+
+
+def test_predicted_only_for_map_output(tmp_path: Path,
+                                       capsys: pytest.CaptureFixture[str]) -> None:
+    source = tmp_path / "m.map"
+    source.write_text("L0_0:  (0,0) -- (0.5,0) W\n")
+    assert main(["convert", "--predicted", str(source), str(tmp_path / "m.json")]) == 1
+    assert capsys.readouterr().err == ("romap convert: error: --predicted applies only when "
+                                       "writing a .map file, not .json (which keeps both label "
+                                       "columns)\n")
+    assert not (tmp_path / "m.json").exists()
+
+
+def test_segments_without_hallway_are_refused(tmp_path: Path,
+                                              capsys: pytest.CaptureFixture[str]) -> None:
+    source = tmp_path / "m.csv"
+    source.write_text("id,x1,y1,x2,y2,hallway\na,0,0,1,0,0\nb,0,1,1,1,\n")
+    out = tmp_path / "m.map"
+    assert main(["convert", str(source), str(out)]) == 1
+    assert capsys.readouterr().err == (f"romap convert: error: {out}: 1 segment has no hallway; "
+                                       "the .map format needs one (write .json instead)\n")
+    assert not out.exists()

@@ -42,3 +42,18 @@ def test_bad_extension_and_bad_map(tmp_path: Path, capsys: pytest.CaptureFixture
     assert capsys.readouterr().err == (f"romap plot: error: {bad}:1: segment 'L0_0' has a "
                                        "non-finite coordinate\n")
     assert not (tmp_path / "m.png").exists()
+
+
+@pytest.mark.parametrize(
+    ("flag", "reason"),
+    [("--no-truth", "--no-truth leaves nothing to draw: this map has no predicted labels"),
+     ("--confidence", "--confidence needs marginals, and this map has none")],
+)
+def test_flags_the_map_cannot_honour(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                     flag: str, reason: str) -> None:
+    truth_only = tmp_path / "m.map"
+    truth_only.write_text("L0_0:  (0,0) -- (0.5,0) W\nL0_1:  (0,0.2) -- (0.5,0.2) W\n")
+    out = tmp_path / "m.png"
+    assert main(["plot", str(truth_only), "--out", str(out), flag]) == 1
+    assert capsys.readouterr().err == f"romap plot: error: {truth_only}: {reason}\n"
+    assert not out.exists()

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from matplotlib.collections import LineCollection, PathCollection
 
-from romap.errors import InputError
+from romap.errors import InputError, RomapError
 from romap.io.paper_format import parse_paper_map, read_paper_map
 from romap.labels import Label
 from romap.plot import map_figure, plot_map
@@ -119,3 +119,24 @@ def test_tall_panels_shrink_the_scale() -> None:
     fig = map_figure(seg_map)
     width, height = fig.get_size_inches()
     assert 8 < height < 12 and width >= 6
+
+
+def test_options_the_map_cannot_honour() -> None:
+    truth_only = parse_paper_map(TEXT, "t.map")
+    with pytest.raises(RomapError) as info:
+        map_figure(truth_only, show_truth=False)
+    assert str(info.value) == ("the map has only true labels, and they are left out: nothing "
+                               "to draw")
+    with pytest.raises(RomapError) as info:
+        map_figure(truth_only, confidence_alpha=True)
+    assert str(info.value) == "confidence shading needs marginals, and the map has none"
+    pred_only = _predicted(truth_only, wrong=[])
+    pred_only.true_labels[:] = -1
+    with pytest.raises(RomapError) as info:
+        map_figure(pred_only, show_prediction=False)
+    assert str(info.value) == ("the map has only predicted labels, and they are left out: "
+                               "nothing to draw")
+    # unlabelled maps still draw their geometry
+    pred_only.labels[:] = -1
+    assert [ax.get_title(loc="left") for ax in map_figure(pred_only, show_truth=False).axes] == [
+        "hallway L0: unlabelled", "hallway L1: unlabelled"]

@@ -3,9 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import sys
+
+import numpy as np
 
 from romap.commands._common import add_scale, add_verb
-from romap.io.formats import MAP_FORMATS, read_map, write_map
+from romap.errors import RomapError
+from romap.io.formats import MAP_FORMATS, map_format, read_map, write_map
+from romap.segment_map import SegmentMap
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -21,13 +26,33 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_scale(parser)
     parser.add_argument("--predicted", action="store_true",
                         help="when writing a .map file, write the predicted labels instead of "
-                        "the true ones")
+                        "the true ones (only with a .map OUT; a note on stderr says which "
+                        "labels a .map OUT leaves out)")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Read IN, write OUT."""
+    to_paper = map_format(args.output) == ".map"
+    if args.predicted and not to_paper:
+        raise RomapError(f"--predicted applies only when writing a .map file, not "
+                         f"{map_format(args.output)} (which keeps both label columns)")
     seg_map = read_map(args.input, scale=args.scale)
     write_map(seg_map, args.output, scale=args.scale, use_predicted=args.predicted)
     print(f"wrote {len(seg_map)} segments to {args.output}")
+    if to_paper:
+        note = dropped_labels_note(seg_map, use_predicted=args.predicted)
+        if note:
+            print(f"romap convert: note: {args.output}: {note}", file=sys.stderr)
     return 0
+
+
+def dropped_labels_note(seg_map: SegmentMap, *, use_predicted: bool) -> str | None:
+    """What a ``.map`` file (one label column) leaves out of ``seg_map``, or None if nothing."""
+    kept, dropped = ("predicted", "true") if use_predicted else ("true", "predicted")
+    left_out = seg_map.true_labels if use_predicted else seg_map.labels
+    if not np.any(left_out >= 0):
+        return None
+    hint = "" if use_predicted else " (--predicted writes those instead)"
+    return (f"a .map file holds one label column: wrote the {kept} labels, left out the "
+            f"{dropped} ones{hint}")

@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import numpy as np
+
 from romap.commands._common import add_out, add_scale, add_verb
+from romap.errors import InputError
 from romap.io.formats import read_map
 from romap.plot import picture_format, plot_map
 
@@ -23,10 +26,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--title", default=None,
                         help="figure title; None means the name of the MAP file")
     parser.add_argument("--no-truth", action="store_true",
-                        help="leave out the rows of true labels")
+                        help="leave out the rows of true labels (an error if MAP has no "
+                        "predicted labels)")
     parser.add_argument("--confidence", action="store_true",
                         help="draw each predicted segment as opaque as the marginal "
-                        "probability of its label (needs marginals)")
+                        "probability of its label (an error if MAP has no marginals)")
     parser.set_defaults(func=run)
 
 
@@ -34,6 +38,11 @@ def run(args: argparse.Namespace) -> int:
     """Read MAP and write the picture."""
     picture_format(args.out)  # reject a bad extension before reading anything
     seg_map = read_map(args.map, scale=args.scale)
+    if args.confidence and seg_map.marginals is None:
+        raise InputError(args.map, "--confidence needs marginals, and this map has none")
+    if args.no_truth and not np.any(seg_map.labels >= 0):
+        raise InputError(args.map, "--no-truth leaves nothing to draw: this map has no "
+                         "predicted labels")
     title = args.title if args.title is not None else Path(args.map).name
     plot_map(seg_map, args.out, title=title, show_truth=not args.no_truth,
              confidence_alpha=args.confidence)

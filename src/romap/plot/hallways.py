@@ -18,6 +18,7 @@ from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from romap.errors import RomapError
 from romap.io.records import complete_hallways
 from romap.labels import UNLABELLED
 from romap.plot import style as S  # noqa: N812
@@ -61,6 +62,20 @@ def legend_handles(*, mistakes: bool) -> list[Line2D]:
                               markerfacecolor="none", markeredgecolor=S.MISTAKE_COLOR,
                               markeredgewidth=1.6, label="mistake"))
     return handles
+
+
+def check_plot_options(seg_map: SegmentMap, *, show_truth: bool = True,
+                       show_prediction: bool = True, confidence_alpha: bool = False) -> None:
+    """Raise :class:`RomapError` for options :func:`map_figure` cannot honour on ``seg_map``."""
+    has_true = bool(np.any(seg_map.true_labels >= 0))
+    has_pred = bool(np.any(seg_map.labels >= 0))
+    if confidence_alpha and seg_map.marginals is None:
+        raise RomapError("confidence shading needs marginals, and the map has none")
+    if has_true and not has_pred and not show_truth:
+        raise RomapError("the map has only true labels, and they are left out: nothing to draw")
+    if has_pred and not has_true and not show_prediction:
+        raise RomapError("the map has only predicted labels, and they are left out: nothing to "
+                         "draw")
 
 
 @dataclass
@@ -126,9 +141,16 @@ def map_figure(seg_map: SegmentMap, *, title: str | None = None, show_truth: boo
         show_prediction: draw a row of predicted labels (when the map has any).
         confidence_alpha: make each predicted segment as opaque as the marginal of its label
             (from 0.25 at 1/3 to 1.0 at certainty); needs marginals.
+
+    Raises:
+        RomapError: ``confidence_alpha`` on a map without marginals, or the labels the map has
+            are all left out (``show_truth=False`` with only true labels, or
+            ``show_prediction=False`` with only predicted ones), which would draw grey panels.
     """
     if len(seg_map) == 0:
         raise ValueError("cannot plot an empty map")
+    check_plot_options(seg_map, show_truth=show_truth, show_prediction=show_prediction,
+                       confidence_alpha=confidence_alpha)
     name = Path(seg_map.source).name if seg_map.source else ""
     panels = _panels(seg_map, show_truth=show_truth, show_prediction=show_prediction,
                      confidence_alpha=confidence_alpha)
