@@ -242,3 +242,23 @@ def test_truncated_gzip(tmp_path):
     log = read_carmen(path, lenient=True)
     assert 0 < len(log) < 2000
     assert log.skipped["<corrupt end of file>"] == 1
+
+
+def test_rawlaser_outside_odometry_is_skipped_not_frozen(tmp_path):
+    lines = [rawlaser([1.0], t=0.5), odom(0, 0, 0, 1.0), rawlaser([2.0], t=1.5),
+             odom(2, 0, 0, 2.0), rawlaser([3.0], t=2.0), rawlaser([4.0], t=3.0)]
+    log = read_carmen(write(tmp_path, lines))
+    assert log.times.tolist() == [1.5, 2.0]  # on the span's ends still interpolated
+    assert log.robot_poses[:, 0].tolist() == [1.0, 2.0]
+    assert log.ranges[:, 0].tolist() == [2.0, 3.0]
+    assert log.skipped == {"RAWLASER1:outside-odometry": 2}
+
+
+def test_no_rawlaser_within_odometry(tmp_path):
+    path = write(tmp_path, [odom(0, 0, 0, 5.0), odom(1, 0, 0, 6.0), rawlaser([1.0], t=1.0),
+                            rawlaser([1.0], t=2.0)])
+    with pytest.raises(InputError) as info:
+        read_carmen(path)
+    assert str(info.value) == (f"{path}: none of the 2 RAWLASER1 scans (1.000 to 2.000 s) lies "
+                               "within the ODOM time span (5.000 to 6.000 s), so none has a "
+                               "pose")

@@ -81,16 +81,18 @@ def test_beam_rule_aligns_scans_best(logs_dir, name):
 
 def test_rawlaser_poses_match_carmens_robotlaser(logs_dir, tmp_path):
     """csail raw without its ROBOTLASER1/FLASER copies: poses interpolated from ODOM agree
-    with the poses CARMEN's robot module wrote into ROBOTLASER1 (RAWLASER1[i] = scan i+1)."""
+    with the poses CARMEN's robot module wrote into ROBOTLASER1 (RAWLASER1[i] = scan i+1).
+    The last RAWLASER1 comes after the last ODOM: it has no pose and is skipped."""
     source = logs_dir / "raw/csail-oldcarmen.log.gz"
     with gzip.open(source, "rt") as handle:
         kept = [line for line in handle if not line.startswith(("ROBOTLASER1", "FLASER"))]
     (tmp_path / "raw.log").write_text("".join(kept))
     raw = read_carmen(tmp_path / "raw.log")
     ref = read_carmen(source)
-    assert raw.times[:-1] == pytest.approx(ref.times[1:], abs=1e-6)
-    np.testing.assert_array_equal(raw.ranges[:-1], ref.ranges[1:])
-    diff = raw.laser_poses[:-1] - ref.laser_poses[1:]
+    assert raw.skipped["RAWLASER1:outside-odometry"] == 1
+    assert raw.times == pytest.approx(ref.times[1:], abs=1e-6)
+    np.testing.assert_array_equal(raw.ranges, ref.ranges[1:])
+    diff = raw.laser_poses - ref.laser_poses[1:]
     assert np.hypot(diff[:, 0], diff[:, 1]).max() < 1e-3
     heading = np.abs((diff[:, 2] + np.pi) % (2 * np.pi) - np.pi)
     # CARMEN's robot module interpolates the heading with the fraction reversed (it calls

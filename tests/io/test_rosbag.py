@@ -325,3 +325,40 @@ def test_non_finite_odometry_dropped_and_tf_cycle(tmp_path):
     log = read_rosbag(tmp_path / "m.bag")
     assert log.skipped == {"/odom:non-finite": 1}
     assert log.robot_poses[0] == pytest.approx(base(1.0))
+
+
+def test_scans_outside_the_trajectory_are_skipped(tmp_path):
+    """A TUM file covering only part of the run: scans outside it are not given frozen poses."""
+    traj = np.array([[0.5, 5.0, 5.0, 1.0], [1.0, 5.5, 5.0, 1.0]])
+    write_tum(tmp_path / "part.tum", traj)
+    bag = make_bag(tmp_path, 2)
+    log = read_rosbag(bag, trajectory=tmp_path / "part.tum")
+    assert log.times == pytest.approx([0.75])
+    assert log.robot_poses == pytest.approx(np.array([[5.25, 5.0, 1.0]]), abs=1e-9)
+    assert log.skipped == {"/odom": 21, "/scan:outside-poses": 2}
+    write_tum(tmp_path / "other.tum", traj + np.array([100.0, 0, 0, 0]))
+    with pytest.raises(InputError) as info:
+        read_rosbag(bag, trajectory=tmp_path / "other.tum")
+    assert str(info.value) == (f"{bag}: none of the 3 scans on '/scan' "
+                               "(0.250 to 1.250 s) lies within the time span of the trajectory "
+                               "file, so none has a pose")
+
+
+@pytest.mark.parametrize("use_tf", [False, True])
+def test_odometry_or_tf_starting_late(tmp_path, use_tf):
+    bag = Bag(tmp_path / "late.bag", 1)
+    bag.tf("/tf_static", 0.0, [("base_link", "laser", MOUNT)])
+    bag.scan("/scan", 0.2)
+    for k in range(5, 11):
+        t = k / 10
+        bag.odom("/odom", t, base(t))
+        bag.tf("/tf", t, [("odom", "base_link", base(t))])
+        if k == 7:
+            bag.scan("/scan", 0.75)
+    bag.scan("/scan", 1.5)
+    bag.close()
+    log = read_rosbag(tmp_path / "late.bag", **({"use_tf": True} if use_tf
+                                                   else {"odom_topic": "/odom"}))
+    assert log.times == pytest.approx([0.75])
+    assert log.robot_poses == pytest.approx(base(0.75)[None], abs=1e-9)
+    assert log.skipped == {"/scan:outside-poses": 2, **({"/odom": 6} if use_tf else {})}

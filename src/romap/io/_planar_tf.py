@@ -31,6 +31,18 @@ def interpolate_poses(samples: np.ndarray, times: np.ndarray) -> np.ndarray:
     return np.stack([np.interp(times, t, x), np.interp(times, t, y), heading], axis=1)
 
 
+def time_span(samples: np.ndarray) -> tuple[float, float]:
+    """``(first, last)`` time of (T, 4) samples ``t, x, y, theta``."""
+    return float(np.min(samples[:, 0])), float(np.max(samples[:, 0]))
+
+
+def within(span: tuple[float, float], times: np.ndarray) -> np.ndarray:
+    """Mask of ``times`` inside the closed interval ``span`` (where poses are interpolated, not
+    held at the first/last sample)."""
+    times = np.asarray(times, float)
+    return (times >= span[0]) & (times <= span[1])
+
+
 class FrameTree:
     """Transforms between named frames: static ones and time series, each child one parent."""
 
@@ -91,6 +103,15 @@ class FrameTree:
         for child in path[: path.index(ancestor)]:
             pose = compose(self.edge(child, times), pose)
         return pose
+
+    def time_span(self, frames: list[str]) -> tuple[float, float]:
+        """Times at which every moving transform with a child in ``frames`` has samples on
+        both sides: the latest first sample to the earliest last one (all times if none moves)."""
+        spans = [time_span(np.array(self._samples[f], dtype=float)) for f in frames
+                 if f in self._samples and f not in self._static]
+        if not spans:
+            return -np.inf, np.inf
+        return max(lo for lo, _ in spans), min(hi for _, hi in spans)
 
     def has_dynamic(self, frames: list[str]) -> bool:
         """Whether any of ``frames`` (as children) moves over time."""

@@ -30,7 +30,7 @@ from romap.io._carmen_messages import (
 )
 from romap.io._carmen_ranges import no_return_thresholds
 from romap.io._compressed import log_lines
-from romap.io._planar_tf import interpolate_poses, wrap
+from romap.io._planar_tf import interpolate_poses, time_span, within, wrap
 from romap.scan_log import ScanLog
 
 __all__ = ["interpolate_poses", "mount", "read_carmen"]
@@ -148,6 +148,8 @@ def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
     if family == "RAW":
         if len(odom) == 0:
             raise InputError(path, f"RAWLASER{laser} scans have no pose and the log has no ODOM")
+        scans, times = _within_odometry(path, scans, times, odom, laser=laser,
+                                        skipped=skipped)
         robot = interpolate_poses(odom, times)
         laser_poses = mount(robot, params, laser)
     else:
@@ -170,6 +172,25 @@ def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
     return ScanLog(times=times, laser_poses=laser_poses, robot_poses=robot, ranges=ranges,
                    angles=angles, max_ranges=thresholds, odometry=odom, source=str(path),
                    skipped=dict(skipped))
+
+
+def _within_odometry(path: Path, scans: list[LaserRecord], times: np.ndarray, odom: np.ndarray,
+                     *, laser: int, skipped: Counter[str],
+                     ) -> tuple[list[LaserRecord], np.ndarray]:
+    """The RAWLASER scans inside the ODOM time span (poses there are interpolated, outside they
+    would be frozen at the first/last ODOM); the others are counted in ``skipped`` as
+    ``RAWLASER<k>:outside-odometry``. InputError when none is inside."""
+    span = time_span(odom)
+    inside = within(span, times)
+    if not inside.any():
+        msg = (f"none of the {len(times)} RAWLASER{laser} scans ({times.min():.3f} to "
+               f"{times.max():.3f} s) lies within the ODOM time span ({span[0]:.3f} to "
+               f"{span[1]:.3f} s), so none has a pose")
+        raise InputError(path, msg)
+    if inside.all():
+        return scans, times
+    skipped[f"RAWLASER{laser}:outside-odometry"] += int((~inside).sum())
+    return [r for r, keep in zip(scans, inside, strict=True) if keep], times[inside]
 
 
 def mount(robot: np.ndarray, params: dict[str, float], laser: int) -> np.ndarray:

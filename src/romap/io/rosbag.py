@@ -10,7 +10,7 @@ the base comes from tf when the bag has it (identity otherwise). Everything is p
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -18,7 +18,7 @@ import numpy as np
 
 from romap.errors import InputError, RomapError
 from romap.io import _rosbag_source as src
-from romap.io._planar_tf import FrameTree, compose, interpolate_poses
+from romap.io._planar_tf import FrameTree, compose, interpolate_poses, time_span, within
 from romap.io.trajectory import read_tum
 from romap.scan_log import ScanLog
 
@@ -143,6 +143,16 @@ def _collect(path: Path, out: _Collected, topic: str, stamp: float, msg: Any, *,
 
 def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> ScanLog:
     """The ScanLog: NaN-padded scans and laser/robot poses from the chosen source."""
+    odometry = None
+    if not p.use_tf:
+        if p.trajectory is not None:
+            odometry = read_tum(p.trajectory)
+        elif c.odometry:
+            odometry = np.array(c.odometry, dtype=float)
+        else:
+            raise InputError(path, f"odometry topic {p.odom_topic!r} has no messages")
+    skipped = {**skipped, **c.bad}
+    c = _within_poses(path, c, p, odometry, skipped)
     times = np.array(c.times)
     width = max(len(r) for r in c.ranges)
     ranges = np.full((len(times), width), np.nan)
@@ -153,18 +163,12 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
     frames = np.array(c.frames)
     laser = np.zeros((len(times), 3))
     robot = np.zeros((len(times), 3))
-    if p.use_tf:
+    if odometry is None:
         for frame in laser_frames:
             sel = frames == frame
             laser[sel], robot[sel] = _tf_poses(path, c, frame, p.base_frame, times[sel])
         odometry = np.column_stack([times, robot])
     else:
-        if p.trajectory is not None:
-            odometry = read_tum(p.trajectory)
-        elif c.odometry:
-            odometry = np.array(c.odometry, dtype=float)
-        else:
-            raise InputError(path, f"odometry topic {p.odom_topic!r} has no messages")
         base = p.base_frame or c.odom_child or BASE_FRAMES[0]
         robot = interpolate_poses(odometry, times)
         for frame in laser_frames:
@@ -175,7 +179,44 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
                 raise InputError(path, f"tf: {err}") from None
     return ScanLog(times=times, laser_poses=laser, robot_poses=robot, ranges=ranges,
                    angles=angles, max_ranges=np.array(c.max_ranges), odometry=odometry,
-                   source=f"{path}:{c.scan_topic}", skipped={**skipped, **c.bad})
+                   source=f"{path}:{c.scan_topic}", skipped=skipped)
+
+
+def _within_poses(path: Path, c: _Collected, p: _Poses, odometry: np.ndarray | None,
+                  skipped: dict[str, int]) -> _Collected:
+    """``c`` with only the scans inside the time span of the pose source: the odometry or
+    trajectory samples, or (tf) every moving transform above the scan's frame. Outside it the
+    pose would be frozen at the first/last sample; those scans are counted in ``skipped`` as
+    ``TOPIC:outside-poses``. InputError when no scan is inside."""
+    times = np.array(c.times)
+    if odometry is not None:
+        inside = within(time_span(odometry), times)
+        source = ("the trajectory file" if p.trajectory is not None
+                  else f"odometry topic {p.odom_topic!r}")
+    else:
+        inside = np.ones(len(times), dtype=bool)
+        frames = np.array(c.frames)
+        for frame in set(c.frames):
+            try:  # a frame missing from tf or a cycle is reported by _tf_poses
+                span = c.tree.time_span(c.tree.chain(frame)) if frame in c.tree else None
+            except ValueError:
+                span = None
+            if span is not None:
+                sel = frames == frame
+                inside[sel] = within(span, times[sel])
+        source = "the moving tf transforms above the scan frame"
+    if inside.all():
+        return c
+    if not inside.any():
+        raise InputError(path, f"none of the {len(times)} scans on {c.scan_topic!r} "
+                         f"({times.min():.3f} to {times.max():.3f} s) lies within the time "
+                         f"span of {source}, so none has a pose")
+    key = f"{c.scan_topic}:outside-poses"
+    skipped[key] = skipped.get(key, 0) + int((~inside).sum())
+    keep = np.flatnonzero(inside)
+    return replace(c, times=[c.times[i] for i in keep], frames=[c.frames[i] for i in keep],
+                   ranges=[c.ranges[i] for i in keep], angles=[c.angles[i] for i in keep],
+                   max_ranges=[c.max_ranges[i] for i in keep])
 
 
 def _tf_poses(path: Path, c: _Collected, frame: str, base_frame: str | None,
