@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from romap.errors import InputError
+from romap.errors import InputError, RomapError
 from romap.io.json_format import (
     format_json_map,
     parse_json_map,
@@ -16,6 +16,7 @@ from romap.io.json_format import (
     write_json_map,
 )
 from romap.io.paper_format import read_paper_map
+from romap.segment_map import LEFT, NO_SIDE, RIGHT
 from tests.io.random_maps import assert_same_map, random_map
 
 ENVS = ("a", "l", "n", "u")
@@ -46,7 +47,8 @@ def test_missing_frames_are_estimated_and_nulls_default() -> None:
     seg_map = parse_json_map(text, "m.json")
     assert seg_map.frames[0].width == pytest.approx(2.0)
     assert list(seg_map.hallways) == [0, 0, -1]
-    assert list(seg_map.sides) == [0, 0, 0]
+    # null sides of hallway segments come from the frame (centre line y = 1); none stays none
+    assert list(seg_map.sides) == [RIGHT, LEFT, NO_SIDE]
     assert seg_map.marginals is None and seg_map.support is None
     assert not seg_map.has_truth
 
@@ -178,7 +180,9 @@ def test_failed_write_leaves_old_file(tmp_path: Path) -> None:
     write_json_map(seg_map, target)
     before = target.read_bytes()
     seg_map.starts[0, 0] = np.nan
-    with pytest.raises(Exception, match="non-finite"):
+    with pytest.raises(RomapError) as info:
         write_json_map(seg_map, target)
+    assert str(info.value) == (f"{target}: cannot write map with non-finite numbers as JSON "
+                               "(Out of range float values are not JSON compliant)")
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]

@@ -18,7 +18,8 @@ from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from romap.hallways.frames import estimate_frame
+from romap.errors import RomapError
+from romap.io.records import complete_hallways
 from romap.labels import UNLABELLED
 from romap.plot import style as S  # noqa: N812
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
@@ -63,6 +64,20 @@ def legend_handles(*, mistakes: bool) -> list[Line2D]:
     return handles
 
 
+def check_plot_options(seg_map: SegmentMap, *, show_truth: bool = True,
+                       show_prediction: bool = True, confidence_alpha: bool = False) -> None:
+    """Raise :class:`RomapError` for options :func:`map_figure` cannot honour on ``seg_map``."""
+    has_true = bool(np.any(seg_map.true_labels >= 0))
+    has_pred = bool(np.any(seg_map.labels >= 0))
+    if confidence_alpha and seg_map.marginals is None:
+        raise RomapError("confidence shading needs marginals, and the map has none")
+    if has_true and not has_pred and not show_truth:
+        raise RomapError("the map has only true labels, and they are left out: nothing to draw")
+    if has_pred and not has_true and not show_prediction:
+        raise RomapError("the map has only predicted labels, and they are left out: nothing to "
+                         "draw")
+
+
 @dataclass
 class _Panel:
     title: str
@@ -78,14 +93,14 @@ def _panels(seg_map: SegmentMap, *, show_truth: bool, show_prediction: bool,
             confidence_alpha: bool) -> list[_Panel]:
     has_pred = show_prediction and bool(np.any(seg_map.labels >= 0))
     has_true = show_truth and bool(np.any(seg_map.true_labels >= 0))
-    groups: list[tuple[int, str, HallwayFrame | None]] = [
-        (h, f"L{h}", seg_map.frames.get(h)) for h in seg_map.hallway_ids]
+    frames = complete_hallways(seg_map).frames  # estimated where the map has none
+    groups: list[tuple[int, str, HallwayFrame]] = [
+        (h, f"L{h}", frames[h]) for h in seg_map.hallway_ids]
     if np.any(seg_map.hallways == NO_HALLWAY):
         groups.append((NO_HALLWAY, "no hallway (map frame)", _MAP_FRAME))
     panels = []
-    for h, hall_name, known in groups:
+    for h, hall_name, frame in groups:
         idx = np.flatnonzero(seg_map.hallways == h)
-        frame = known or estimate_frame(seg_map.starts[idx], seg_map.ends[idx])
         uv_s, uv_e = frame.to_frame(seg_map.starts[idx]), frame.to_frame(seg_map.ends[idx])
         both = np.vstack([uv_s, uv_e])
         pad = S.PANEL_PADDING
@@ -126,9 +141,16 @@ def map_figure(seg_map: SegmentMap, *, title: str | None = None, show_truth: boo
         show_prediction: draw a row of predicted labels (when the map has any).
         confidence_alpha: make each predicted segment as opaque as the marginal of its label
             (from 0.25 at 1/3 to 1.0 at certainty); needs marginals.
+
+    Raises:
+        RomapError: ``confidence_alpha`` on a map without marginals, or the labels the map has
+            are all left out (``show_truth=False`` with only true labels, or
+            ``show_prediction=False`` with only predicted ones), which would draw grey panels.
     """
     if len(seg_map) == 0:
         raise ValueError("cannot plot an empty map")
+    check_plot_options(seg_map, show_truth=show_truth, show_prediction=show_prediction,
+                       confidence_alpha=confidence_alpha)
     name = Path(seg_map.source).name if seg_map.source else ""
     panels = _panels(seg_map, show_truth=show_truth, show_prediction=show_prediction,
                      confidence_alpha=confidence_alpha)
