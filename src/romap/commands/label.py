@@ -27,11 +27,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_seed(parser)
     add_scale(parser)
     parser.add_argument("--chains", type=int, default=None,
-                        help="Gibbs chains per hallway (default: the model's setting)")
+                        help="Gibbs chains per hallway; None: the model's setting")
     parser.add_argument("--sweeps", type=int, default=None,
-                        help="sweeps per chain including burn-in (default: the model's)")
+                        help="sweeps per chain including burn-in; None: the model's")
     parser.add_argument("--burn-in", type=int, default=None,
-                        help="sweeps discarded per chain (default: the model's)")
+                        help="sweeps discarded per chain; None: the model's")
     parser.set_defaults(func=run)
 
 
