@@ -219,7 +219,6 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     """
     n = labels.shape[0]
     stats = np.zeros((2, N_STATS))
-    excl = np.zeros(N_STATS)
     alt = np.zeros(N_STATS)
     lines = np.zeros((2, 4))
     aline = np.zeros(4)
@@ -233,6 +232,15 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
     wv = w[20]
+    # bias + length energies per segment and label, pair weights by label pair
+    local_e = np.empty((n, 3))
+    for k in range(n):
+        for lab in range(3):
+            local_e[k, lab] = w[lab] + w[3 + lab] * len_table[k, lab]
+    wpair = np.empty((3, 3))
+    for l1 in range(3):
+        for l2 in range(3):
+            wpair[l1, l2] = w[6 + _PAIR[l1, l2]]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
         _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
@@ -240,12 +248,13 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     for sweep in range(uniforms.shape[0]):
         for k in range(n):
             cur = labels[k]
-            for lab in range(3):
-                e[lab] = w[lab] + w[3 + lab] * len_table[k, lab]
+            e0, e1, e2 = local_e[k, 0], local_e[k, 1], local_e[k, 2]
             for t in range(nbr_ptr[k], nbr_ptr[k + 1]):
                 yj = labels[nbr_idx[t]]
-                for lab in range(3):
-                    e[lab] += w[6 + _PAIR[lab, yj]]
+                e0 += wpair[0, yj]
+                e1 += wpair[1, yj]
+                e2 += wpair[2, yj]
+            e[0], e[1], e[2] = e0, e1, e2
             s = side[k]
             alt_has = False
             if use_walls and s < 0:
@@ -261,12 +270,11 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     _line_psi(alt, outward[s, 0], outward[s, 1], aline)
                 anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                 # Walls other than k under the moved line: O(1) quadratic form
-                for q in range(N_STATS):
-                    excl[q] = alt[q] if cur == 0 else stats[s, q]
+                excl = alt if cur == 0 else stats[s]
                 ea = 0.0
                 if alt_has:
                     ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
-                                       aline[0], aline[1], aline[2], p)
+                                       anx, any_, ac, p)
                 # Doors and Others other than k under the moved line: one pass
                 nd = s1 = s2 = 0.0
                 skip = pos[k]
