@@ -134,21 +134,37 @@ def _local_features(labels, len_table, pairs, side, out):
 
 
 @njit(cache=True, error_model="numpy")
-def _list_put(s, t, i, li, a, b, phi, lists, pos, lgeo, llab):
-    """Place segment ``i`` (label ``li``) at position ``t`` of side ``s``'s non-Wall list."""
-    lists[s, t] = i
+def _list_add(s, j, i, a, b, phi, lists, counts, pos, lgeo):
+    """Append segment ``i`` to side ``s``'s list of kind ``j`` (0 Doors, 1 Others); the list
+    carries the geometry in columns ``lgeo[s, j, :, t]`` = (ax, ay, bx, by, phi)."""
+    t = counts[s, j]
+    lists[s, j, t] = i
     pos[i] = t
-    llab[s, t] = li
-    lgeo[s, t, 0] = a[i, 0]
-    lgeo[s, t, 1] = a[i, 1]
-    lgeo[s, t, 2] = b[i, 0]
-    lgeo[s, t, 3] = b[i, 1]
-    lgeo[s, t, 4] = phi[i]
+    lgeo[s, j, 0, t] = a[i, 0]
+    lgeo[s, j, 1, t] = a[i, 1]
+    lgeo[s, j, 2, t] = b[i, 0]
+    lgeo[s, j, 3, t] = b[i, 1]
+    lgeo[s, j, 4, t] = phi[i]
+    counts[s, j] = t + 1
+
+
+@njit(cache=True, error_model="numpy")
+def _list_remove(s, j, i, lists, counts, pos, lgeo):
+    """Remove segment ``i`` from its list (the last entry takes its place)."""
+    t = pos[i]
+    last = counts[s, j] - 1
+    moved = lists[s, j, last]
+    lists[s, j, t] = moved
+    for q in range(5):
+        lgeo[s, j, q, t] = lgeo[s, j, q, last]
+    pos[moved] = t
+    pos[i] = -1
+    counts[s, j] = last
 
 
 @njit(cache=True, error_model="numpy")
 def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
-          lines, has, cache, lists, counts, pos, lgeo, llab, out):
+          lines, has, cache, lists, counts, pos, lgeo, out):
     """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
     wall-dependent features (except the variance) to the kernel-layout vector ``out``.
 
@@ -157,7 +173,8 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, 
     """
     for s in range(2):
         stats[s, :] = 0.0
-        counts[s] = 0
+        counts[s, 0] = 0
+        counts[s, 1] = 0
         for t in range(side_ptr[s], side_ptr[s + 1]):
             i = members[t]
             if labels[i] == 0:
@@ -166,8 +183,7 @@ def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, 
                     stats[s, 1 + q] += moments[i, q]
                 pos[i] = -1
             else:
-                _list_put(s, counts[s], i, labels[i], a, b, phi, lists, pos, lgeo, llab)
-                counts[s] += 1
+                _list_add(s, labels[i] - 1, i, a, b, phi, lists, counts, pos, lgeo)
         has[s] = stats[s, 0] > 0.5
         if has[s]:
             _line_psi(stats[s], outward[s, 0], outward[s, 1], lines[s])
@@ -219,42 +235,32 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     """
     n = labels.shape[0]
     stats = np.zeros((2, N_STATS))
+    excl = np.zeros(N_STATS)
     alt = np.zeros(N_STATS)
     lines = np.zeros((2, 4))
     aline = np.zeros(4)
     has = np.zeros(2, dtype=np.bool_)
     cache = np.zeros((2, 4))
     new_cache = np.zeros((3, 4))
-    lists = np.zeros((2, max(n, 1)), dtype=np.int64)
-    lgeo = np.zeros((2, max(n, 1), 5))
-    llab = np.zeros((2, max(n, 1)), dtype=np.int64)
-    counts = np.zeros(2, dtype=np.int64)
+    lists = np.zeros((2, 2, max(n, 1)), dtype=np.int64)
+    lgeo = np.zeros((2, 2, 5, max(n, 1)))
+    counts = np.zeros((2, 2), dtype=np.int64)
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
     wv = w[20]
-    # bias + length energies per segment and label, pair weights by label pair
-    local_e = np.empty((n, 3))
-    for k in range(n):
-        for lab in range(3):
-            local_e[k, lab] = w[lab] + w[3 + lab] * len_table[k, lab]
-    wpair = np.empty((3, 3))
-    for l1 in range(3):
-        for l2 in range(3):
-            wpair[l1, l2] = w[6 + _PAIR[l1, l2]]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
         _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
-              stats, lines, has, cache, lists, counts, pos, lgeo, llab, scratch)
+              stats, lines, has, cache, lists, counts, pos, lgeo, scratch)
     for sweep in range(uniforms.shape[0]):
         for k in range(n):
             cur = labels[k]
-            e0, e1, e2 = local_e[k, 0], local_e[k, 1], local_e[k, 2]
+            for lab in range(3):
+                e[lab] = w[lab] + w[3 + lab] * len_table[k, lab]
             for t in range(nbr_ptr[k], nbr_ptr[k + 1]):
                 yj = labels[nbr_idx[t]]
-                e0 += wpair[0, yj]
-                e1 += wpair[1, yj]
-                e2 += wpair[2, yj]
-            e[0], e[1], e[2] = e0, e1, e2
+                for lab in range(3):
+                    e[lab] += w[6 + _PAIR[lab, yj]]
             s = side[k]
             alt_has = False
             if use_walls and s < 0:
@@ -268,29 +274,45 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                 alt_has = alt[0] > 0.5
                 if alt_has:
                     _line_psi(alt, outward[s, 0], outward[s, 1], aline)
-                anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                 # Walls other than k under the moved line: O(1) quadratic form
-                excl = alt if cur == 0 else stats[s]
+                for q in range(N_STATS):
+                    excl[q] = alt[q] if cur == 0 else stats[s, q]
                 ea = 0.0
                 if alt_has:
                     ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
-                                       anx, any_, ac, p)
+                                       aline[0], aline[1], aline[2], p)
                 # Doors and Others other than k under the moved line: one pass
                 nd = s1 = s2 = 0.0
-                skip = pos[k]
-                for t in range(counts[s]):
-                    if t == skip:
-                        continue
-                    li = llab[s, t]
-                    al, il, ind, dbin, abin = _seg(li, alt_has, lgeo[s, t, 0], lgeo[s, t, 1],
-                                                   lgeo[s, t, 2], lgeo[s, t, 3], lgeo[s, t, 4],
-                                                   anx, any_, ac, apsi, p)
-                    look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
-                    ea += _energy(li, al, il, dbin, look, p)
-                    if li == 1 and dbin >= 0:
+                if alt_has:
+                    anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
+                    dlo, dinv, dnb = p[5], p[6], int(p[7])
+                    alo, ainv, anb = p[8], p[9], int(p[10])
+                    skip = pos[k] if cur == 1 else -1
+                    for t in range(counts[s, 0]):  # Doors
+                        if t == skip:
+                            continue
+                        da = anx * lgeo[s, 0, 0, t] + any_ * lgeo[s, 0, 1, t] - ac
+                        db = anx * lgeo[s, 0, 2, t] + any_ * lgeo[s, 0, 3, t] - ac
+                        ind = min(abs(da), abs(db))
+                        z = (ind - p[2]) * p[3]
+                        ea += (ew[0, _bin(0.5 * (da + db), dlo, dinv, dnb)]
+                               + ew[1, _bin(_fold(lgeo[s, 0, 4, t] - apsi), alo, ainv, anb)]
+                               + p[12] * (-0.5 * z * z + p[4]))
                         nd += 1.0
                         s1 += ind
                         s2 += ind * ind
+                    skip = pos[k] if cur == 2 else -1
+                    for t in range(counts[s, 1]):  # Others
+                        if t == skip:
+                            continue
+                        da = anx * lgeo[s, 1, 0, t] + any_ * lgeo[s, 1, 1, t] - ac
+                        db = anx * lgeo[s, 1, 2, t] + any_ * lgeo[s, 1, 3, t] - ac
+                        ea += (ew[2, _bin(0.5 * (da + db), dlo, dinv, dnb)]
+                               + ew[3, _bin(_fold(lgeo[s, 1, 4, t] - apsi), alo, ainv, anb)])
+                else:
+                    for j in range(2):
+                        others = counts[s, j] - (1 if cur == j + 1 else 0)
+                        ea += others * p[13 + j]
                 # the other segments under the current line: the cache minus k's own terms
                 al, il, ind, dbin, abin = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
                                                phi[k], lines[s, 0], lines[s, 1], lines[s, 2],
@@ -336,17 +358,10 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         has[s] = alt_has
                         for q in range(4):
                             lines[s, q] = aline[q]
-                        if new == 0:  # k leaves the non-Wall list (swap with the last)
-                            last = lists[s, counts[s] - 1]
-                            _list_put(s, pos[k], last, labels[last], a, b, phi, lists, pos,
-                                      lgeo, llab)
-                            pos[k] = -1
-                            counts[s] -= 1
-                        else:
-                            _list_put(s, counts[s], k, new, a, b, phi, lists, pos, lgeo, llab)
-                            counts[s] += 1
-                    elif new != 0:
-                        llab[s, pos[k]] = new
+                    if cur != 0:
+                        _list_remove(s, cur - 1, k, lists, counts, pos, lgeo)
+                    if new != 0:
+                        _list_add(s, new - 1, k, a, b, phi, lists, counts, pos, lgeo)
                     for q in range(4):
                         cache[s, q] = new_cache[new, q]
         # resynchronise (no drift) and record the state's features in the same pass
@@ -356,7 +371,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
         _local_features(labels, len_table, pairs, side, out)
         if use_walls:
             _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
-                  stats, lines, has, cache, lists, counts, pos, lgeo, llab, out)
+                  stats, lines, has, cache, lists, counts, pos, lgeo, out)
             out[20] = _variance(cache[0, 1] + cache[1, 1], cache[0, 2] + cache[1, 2],
                                 cache[0, 3] + cache[1, 3], sv)
 
