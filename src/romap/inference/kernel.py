@@ -4,7 +4,7 @@ A step at segment ``k`` on side ``s`` evaluates ``p(y_k | y_-k)`` for W, D, O. T
 that flip ``k``'s Wall membership move the side's Wall line, so every wall-dependent term of the
 side is re-evaluated under the moved line: the Walls' alignment terms in O(1) from a quadratic
 form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by one pass
-over the side's current non-Wall segments (kept in per-side lists). Terms under the current
+over the side's current Doors and Others (kept in per-side lists). Terms under the current
 line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
 acceptance. Statistics, lists and caches are rebuilt from scratch after every sweep, in the
 same pass that computes the state's feature vector, so no rounding drift accumulates. Compiled with
