@@ -138,3 +138,28 @@ def test_cli_label_shared_maps(segments_dir: Path, tmp_path: Path) -> None:
     truth = [s["true_label"] for s in doc["segments"]]
     pred = [s["label"] for s in doc["segments"]]
     assert np.mean(np.array(truth) == np.array(pred)) > 0.85
+
+
+def test_cli_label_without_model_uses_the_shipped_one(segments_dir: Path, tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture) -> None:
+    """The shipped model was trained on all four maps, so this checks wiring, not generalisation."""
+    out, picture = tmp_path / "a.json", tmp_path / "a.png"
+    assert main(["label", str(segments_dir / "a.map"), "--out", str(out), "--plot",
+                 str(picture)]) == 0
+    assert "accuracy" in capsys.readouterr().out
+    doc = json.loads(out.read_text())
+    assert all(s["label"] in {"W", "D", "O"} for s in doc["segments"])
+    assert picture.stat().st_size > 0
+
+
+def test_cli_label_checks_outputs_before_work(segments_dir: Path, tmp_path: Path,
+                                              capsys: pytest.CaptureFixture) -> None:
+    code = main(["label", str(segments_dir / "a.map"), "--out", str(tmp_path / "a.csv")])
+    assert code == 1
+    assert capsys.readouterr().err.strip() == (
+        f"romap label: error: {tmp_path / 'a.csv'}: --out must be a .json file "
+        "(a romap map document)")
+    code = main(["label", str(segments_dir / "a.map"), "--out", str(tmp_path / "a.json"),
+                 "--plot", str(tmp_path / "a.jpg")])
+    assert code == 1
+    assert not (tmp_path / "a.json").exists()

@@ -7,7 +7,6 @@ import json
 import numpy as np
 import pytest
 
-from romap import pipeline
 from romap.errors import InputError, RomapError
 from romap.labels import UNLABELLED, Label
 from romap.pipeline import (
@@ -80,7 +79,7 @@ def test_stage_parameters_reach_the_stages(log) -> None:
 def test_map_log_labels_hallways_and_writes_files(log, tmp_path) -> None:
     labeler = LengthLabeler()
     result = map_log(log, tmp_path / "out", labeler)
-    assert result.labelled
+    assert np.all(result.seg_map.labels[result.seg_map.hallways >= 0] >= 0)
     assert result.map_path.is_file()
     assert result.overview_path.is_file()
     assert [p.name for p in result.hallway_paths] == ["hallway_0.png"]
@@ -104,13 +103,15 @@ def test_map_log_labels_hallways_and_writes_files(log, tmp_path) -> None:
     np.testing.assert_array_equal(back.hallways, seg_map.hallways)
 
 
-def test_map_log_without_any_model_writes_unlabelled(log, tmp_path, monkeypatch) -> None:
-    monkeypatch.setattr(pipeline, "DEFAULT_MODEL_MODULES", ())  # no default model installed
-    assert resolve_labeler(None) is None
-    result = map_log(log, tmp_path, None, image_format="svg")
-    assert not result.labelled
-    assert np.all(result.seg_map.labels == UNLABELLED)
-    assert result.overview_path.suffix == ".svg"
+def test_resolve_labeler_defaults_to_the_shipped_model(tmp_path) -> None:
+    from romap.labeler import Labeler  # noqa: PLC0415
+
+    shipped = resolve_labeler(None)
+    assert isinstance(shipped, Labeler)
+    assert shipped.weights_ is not None
+    shipped.save(tmp_path / "model.json")
+    again = resolve_labeler(tmp_path / "model.json")
+    np.testing.assert_array_equal(again.weights_, shipped.weights_)
 
 
 def test_resolve_labeler_passes_objects_through() -> None:

@@ -9,7 +9,6 @@ without the model) and writes the map JSON, one picture per hallway and an overv
 
 from __future__ import annotations
 
-import importlib
 import sys
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -17,7 +16,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from romap.errors import InputError, RomapError
+from romap.errors import InputError
 from romap.hallways.detect import HallwayParams, assign_hallways, detect_hallways
 from romap.hallways.trajectory import TrajectoryParams
 from romap.io.formats import write_map
@@ -25,9 +24,6 @@ from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
 from romap.segment_map import NO_HALLWAY, SegmentMap
-
-#: Modules searched, in order, for a ``default_model()`` when no model is given.
-DEFAULT_MODEL_MODULES = ("romap.learning.defaults", "romap.learning")
 
 
 class SupportsPredict(Protocol):
@@ -83,25 +79,16 @@ def extract_map(log: str | Path | ScanLog, params: PipelineParams | None = None,
     return assign_hallways(seg_map, hallways, p.hallways)
 
 
-def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredict | None:
-    """The labeller to use: a given object, a model file, or the default model (None if absent)."""
-    if model is not None and not isinstance(model, str | Path):
-        return model
-    if model is not None:
-        try:
-            from romap.labeler import Labeler  # noqa: PLC0415
-        except ImportError as err:
-            msg = "labelling needs romap.labeler, which this installation lacks"
-            raise RomapError(msg) from err
+def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredict:
+    """The labeller to use: a given object, a model file, or (None) the shipped default model."""
+    from romap.labeler import Labeler  # noqa: PLC0415  (the model is heavy; extraction needs none)
+    from romap.learning.defaults import default_model  # noqa: PLC0415
+
+    if model is None:
+        return default_model()
+    if isinstance(model, str | Path):
         return Labeler.load(model)
-    for name in DEFAULT_MODEL_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ImportError:
-            continue
-        if hasattr(module, "default_model"):
-            return module.default_model()
-    return None
+    return model
 
 
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
@@ -155,7 +142,6 @@ class MapResult:
     map_path: Path
     overview_path: Path
     hallway_paths: list[Path]
-    labelled: bool
 
 
 def map_log(log: str | Path | ScanLog, out_dir: str | Path,
@@ -165,16 +151,14 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model;
-    when no model is available the map is written unlabelled (``MapResult.labelled`` False).
+    without a model the default model shipped with romap labels it.
     ``log_options`` go to the log reader (:func:`load_log`).
     """
     from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
 
     scan_log = load_log(log, progress=progress, **(log_options or {}))
     seg_map = extract_map(scan_log, params)
-    labeler = resolve_labeler(model)
-    if labeler is not None:
-        seg_map = label_hallways(seg_map, labeler, progress=progress)
+    seg_map = label_hallways(seg_map, resolve_labeler(model), progress=progress)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     map_path = out / "map.json"
@@ -188,4 +172,4 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)
-    return MapResult(seg_map, map_path, overview, hallway_paths, labeler is not None)
+    return MapResult(seg_map, map_path, overview, hallway_paths)

@@ -11,22 +11,20 @@ from romap.cli import main
 from tests.commands.test_extract import carmen_log  # noqa: F401  (fixture)
 
 
-def test_map_without_model_writes_unlabelled(carmen_log, tmp_path, capsys,  # noqa: F811
-                                             monkeypatch) -> None:
-    monkeypatch.setattr(pipeline, "DEFAULT_MODEL_MODULES", ())  # no default model installed
+def test_map_without_model_uses_the_shipped_model(carmen_log, tmp_path,  # noqa: F811
+                                                  capsys) -> None:
     out = tmp_path / "out"
     assert main(["map", str(carmen_log), "--out", str(out)]) == 0
     names = sorted(p.name for p in out.iterdir())
     assert names == ["hallway_0.png", "map.json", "overview.png"]
     doc = json.loads((out / "map.json").read_text())
-    assert all(seg["label"] is None for seg in doc["segments"])
+    hallway_labels = [seg["label"] for seg in doc["segments"] if seg["hallway"] is not None]
+    assert hallway_labels and all(code in {"W", "D", "O"} for code in hallway_labels)
     captured = capsys.readouterr()
-    assert "unlabelled" in captured.err
-    assert "1 hallways" in captured.out
+    assert "1 hallways, labels:" in captured.out
 
 
 def test_map_with_model_labels_hallways(carmen_log, tmp_path, monkeypatch) -> None:  # noqa: F811
-    from romap import pipeline  # noqa: PLC0415
     from tests.test_pipeline import LengthLabeler  # noqa: PLC0415
 
     model_file = tmp_path / "model.json"

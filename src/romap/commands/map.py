@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 import numpy as np
 
@@ -35,13 +34,7 @@ def run(args: argparse.Namespace) -> int:
                      image_format=args.format, log_options=log_options(args))
     if not args.quiet:
         seg_map = result.seg_map
-        summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways"
-        if result.labelled:
-            counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}"
-                               for lab in Label)
-            summary += f", labels: {counts}"
-        else:
-            print("romap map: no model available, the map is unlabelled (give --model)",
-                  file=sys.stderr)
+        counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}" for lab in Label)
+        summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, labels: {counts}"
         print(f"{summary} -> {result.map_path.parent}/")
     return 0
