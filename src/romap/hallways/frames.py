@@ -13,7 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from romap.segment_map import LEFT, RIGHT, HallwayFrame, SegmentMap
+from romap.segment_map import LEFT, NO_SIDE, RIGHT, HallwayFrame, SegmentMap
 
 #: Segments within this angle of the axis count as parallel (radians).
 PARALLEL_TOLERANCE = np.deg2rad(20.0)
@@ -118,14 +118,21 @@ def sides_in_frame(frame: HallwayFrame, starts: np.ndarray, ends: np.ndarray) ->
     return np.where(v >= 0.0, LEFT, RIGHT).astype(np.int8)
 
 
-def assign_hallway_frames(seg_map: SegmentMap, *, overwrite_sides: bool = True) -> SegmentMap:
-    """A copy of ``seg_map`` with a frame per hallway and every hallway segment's side set."""
+def assign_hallway_frames(seg_map: SegmentMap, *, overwrite_sides: bool = False) -> SegmentMap:
+    """A copy of ``seg_map`` with a frame for every hallway and a side for every hallway segment.
+
+    Frames the map already has are kept; missing ones are estimated from the hallway's segments.
+    Only segments whose side is ``NO_SIDE`` get one from their hallway's frame, unless
+    ``overwrite_sides`` recomputes them all. Used by every map reader (a hand-written CSV may give
+    only ``id,x1,y1,x2,y2,hallway``) and by the plots.
+    """
     frames = dict(seg_map.frames)
     sides = seg_map.sides.copy()
     for h in seg_map.hallway_ids:
         idx = np.flatnonzero(seg_map.hallways == h)
         frame = frames.get(h) or estimate_frame(seg_map.starts[idx], seg_map.ends[idx])
         frames[h] = frame
-        if overwrite_sides:
-            sides[idx] = sides_in_frame(frame, seg_map.starts[idx], seg_map.ends[idx])
+        todo = idx if overwrite_sides else idx[sides[idx] == NO_SIDE]
+        if len(todo):
+            sides[todo] = sides_in_frame(frame, seg_map.starts[todo], seg_map.ends[todo])
     return replace(seg_map, frames=frames, sides=sides)

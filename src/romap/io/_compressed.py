@@ -16,6 +16,7 @@ from typing import BinaryIO
 from tqdm import tqdm
 
 from romap.errors import InputError
+from romap.io.atomic import open_for_reading
 
 _PROGRESS_EVERY = 4096  # lines between progress-bar updates
 _COMPRESSED = ((b"\x1f\x8b", gzip.open), (b"BZh", bz2.open), (b"\xfd7zXZ", lzma.open))
@@ -25,15 +26,7 @@ _STREAM_ERRORS = (OSError, EOFError, zlib.error, lzma.LZMAError, ValueError)
 @contextmanager
 def _open_stream(path: Path) -> Iterator[tuple[BinaryIO, Iterable[bytes]]]:
     """``(raw file, decompressed stream)``; compression detected from the magic bytes."""
-    try:
-        raw = path.open("rb")
-    except FileNotFoundError:
-        raise InputError(path, "no such file") from None
-    except IsADirectoryError:
-        raise InputError(path, "is a directory, expected a file") from None
-    except OSError as err:
-        raise InputError(path, f"cannot read: {err.strerror}") from err
-    with raw:
+    with open_for_reading(path) as raw:
         magic = raw.read(6)
         raw.seek(0)
         for prefix, opener in _COMPRESSED:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+from typing import BinaryIO
 
 from romap.errors import InputError
 
@@ -51,19 +52,28 @@ def atomic_write_text(path: str | Path, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
-def read_text(path: str | Path) -> str:
-    """Read a UTF-8 text file, turning OS and decoding errors into :class:`InputError`.
-
-    A leading byte-order mark (as Excel and Notepad write) is dropped.
-    """
+def open_for_reading(path: str | Path) -> BinaryIO:
+    """Open a file in binary mode, turning OS errors into one-line :class:`InputError`."""
     try:
-        data = Path(path).read_bytes()
+        return Path(path).open("rb")
     except FileNotFoundError:
         raise InputError(path, "no such file") from None
     except IsADirectoryError:
         raise InputError(path, "is a directory, expected a file") from None
     except OSError as err:
         raise InputError(path, f"cannot read: {err.strerror}") from err
+
+
+def read_text(path: str | Path) -> str:
+    """Read a UTF-8 text file, turning OS and decoding errors into :class:`InputError`.
+
+    A leading byte-order mark (as Excel and Notepad write) is dropped.
+    """
+    with open_for_reading(path) as handle:
+        try:
+            data = handle.read()
+        except OSError as err:
+            raise InputError(path, f"cannot read: {err.strerror}") from err
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as err:

@@ -7,7 +7,8 @@ Columns (header row required, in any order; only ``id,x1,y1,x2,y2`` are required
 Coordinates and length in metres, floats in ``repr`` form (exact round trip); empty cells mean
 "none". ``length`` is derived and, when present, must match the endpoints. CSV holds no hallway
 frames: the reader estimates them from the segments, and gives hallway segments with an empty
-``side`` the side of their hallway's frame (:func:`romap.io.records.complete_hallways`).
+``side`` the side of their hallway's frame
+(:func:`romap.hallways.frames.assign_hallway_frames`).
 """
 
 from __future__ import annotations
@@ -19,8 +20,9 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from romap.errors import InputError
+from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
-from romap.io.records import MapBuilder, complete_hallways, label_code, side_name
+from romap.io.records import MapBuilder, label_code, side_name
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
 COLUMNS = ("id", "x1", "y1", "x2", "y2", "hallway", "side", "length", "true_label", "label",
@@ -82,7 +84,7 @@ def parse_csv_map(text: str, path: str | Path | None = None) -> SegmentMap:
             _add_row(builder, dict(zip(header, row, strict=True)), line)
     except csv.Error as err:
         raise InputError(path, f"malformed CSV: {err}", reader.line_num) from None
-    return complete_hallways(builder.build(source=str(path) if path is not None else ""))
+    return assign_hallway_frames(builder.build(source=str(path) if path is not None else ""))
 
 
 def _header(reader: Iterator[list[str]], path: str | Path | None) -> list[str]:

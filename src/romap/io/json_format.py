@@ -13,12 +13,12 @@ from pathlib import Path
 from typing import Any
 
 from romap.errors import InputError, RomapError
+from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
 from romap.io.records import (
     MapBuilder,
     check_frame,
-    complete_hallways,
     label_code,
     side_name,
 )
@@ -130,7 +130,7 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
                          doc.line)
     frames = _read_hallways(path, doc)
     # hallways the file gives no frame for get an estimated one, null sides a computed one
-    return complete_hallways(_read_segments(path, doc).build(frames=frames, **meta))
+    return assign_hallway_frames(_read_segments(path, doc).build(frames=frames, **meta))
 
 
 def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, HallwayFrame]:

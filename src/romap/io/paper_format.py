@@ -15,8 +15,9 @@ from pathlib import Path
 import numpy as np
 
 from romap.errors import InputError
+from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
-from romap.io.records import MAX_COORDINATE, MAX_COUNT, complete_hallways
+from romap.io.records import MAX_COORDINATE, MAX_COUNT
 from romap.labels import UNLABELLED, Label
 from romap.segment_map import NO_HALLWAY, NO_SIDE, SegmentMap
 
@@ -93,7 +94,7 @@ def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PA
         sides=np.full(len(ids), NO_SIDE), true_labels=np.asarray(labels),
         labels=np.full(len(ids), UNLABELLED), source=str(path) if path is not None else "",
     )
-    return complete_hallways(seg_map) if estimate_frames else seg_map
+    return assign_hallway_frames(seg_map) if estimate_frames else seg_map
 
 
 def read_paper_map(path: str | Path, scale: float = PAPER_UNIT_METRES) -> SegmentMap:

@@ -11,13 +11,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from romap.errors import InputError
-from romap.hallways.frames import estimate_frame, sides_in_frame
 from romap.labels import LABEL_CODES, N_LABELS, UNLABELLED
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, HallwayFrame, SegmentMap
 
@@ -51,26 +49,6 @@ def to_float(value: float | int) -> float:
         return float(value)
     except OverflowError:
         return math.inf if value > 0 else -math.inf
-
-
-def complete_hallways(seg_map: SegmentMap) -> SegmentMap:
-    """A copy of ``seg_map`` with a frame for every hallway and a side for every hallway segment.
-
-    Frames the map already has are kept; missing ones are estimated from the hallway's segments
-    (:func:`romap.hallways.frames.estimate_frame`). Only segments whose side is ``NO_SIDE`` get
-    one (from their hallway's frame); sides given in the file are kept. Used by every reader (a
-    hand-written CSV may give only ``id,x1,y1,x2,y2,hallway``) and by the plots.
-    """
-    frames = dict(seg_map.frames)
-    sides = seg_map.sides.copy()
-    for h in seg_map.hallway_ids:
-        idx = np.flatnonzero(seg_map.hallways == h)
-        frame = frames.get(h) or estimate_frame(seg_map.starts[idx], seg_map.ends[idx])
-        frames[h] = frame
-        missing = idx[sides[idx] == NO_SIDE]
-        if len(missing):
-            sides[missing] = sides_in_frame(frame, seg_map.starts[missing], seg_map.ends[missing])
-    return replace(seg_map, frames=frames, sides=sides)
 
 
 class MapBuilder:

@@ -19,7 +19,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from romap.errors import RomapError
-from romap.io.records import complete_hallways
+from romap.hallways.frames import assign_hallway_frames
 from romap.labels import UNLABELLED
 from romap.plot import style as S  # noqa: N812
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
@@ -93,7 +93,7 @@ def _panels(seg_map: SegmentMap, *, show_truth: bool, show_prediction: bool,
             confidence_alpha: bool) -> list[_Panel]:
     has_pred = show_prediction and bool(np.any(seg_map.labels >= 0))
     has_true = show_truth and bool(np.any(seg_map.true_labels >= 0))
-    frames = complete_hallways(seg_map).frames  # estimated where the map has none
+    frames = assign_hallway_frames(seg_map).frames  # estimated where the map has none
     groups: list[tuple[int, str, HallwayFrame]] = [
         (h, f"L{h}", frames[h]) for h in seg_map.hallway_ids]
     if np.any(seg_map.hallways == NO_HALLWAY):
