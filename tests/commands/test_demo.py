@@ -2,29 +2,22 @@
 
 from __future__ import annotations
 
-import importlib.util
+import re
 from pathlib import Path
 
 import pytest
 
+from romap import pipeline
 from romap.cli import main
+from romap.sim.demo import format_report, run_demo
 
-HAVE_PIPELINE = importlib.util.find_spec("romap.pipeline") is not None
-
-
-def _default_model_or_skip() -> None:
-    if not HAVE_PIPELINE:
-        pytest.skip("romap.pipeline (extraction) not merged yet")
-    from romap.sim.demo import resolve_model  # noqa: PLC0415
-
-    if resolve_model(None) is None:
-        pytest.skip("no default model yet (romap.learning.default_model missing)")
+#: Accuracy floor of ``romap demo`` with its defaults (office, seed 0, 30 m, shipped model).
+#: Measured: 100.0% of 33 segments; the floor leaves room for model and extraction changes but
+#: fails if labelling breaks (all-Wall would score about 58%).
+MIN_DEMO_ACCURACY = 0.87
 
 
-@pytest.mark.skipif(not HAVE_PIPELINE, reason="romap.pipeline (extraction) not merged yet")
 def test_demo_without_a_model_writes_the_extracted_map(tmp_path: Path) -> None:
-    from romap.sim.demo import format_report, run_demo  # noqa: PLC0415
-
     result = run_demo(tmp_path, style="office", seed=0, length=12.0, label=False)
     assert result.labelling is None
     assert (tmp_path / "map.json").is_file() and (tmp_path / "demo.png").is_file()
@@ -34,19 +27,42 @@ def test_demo_without_a_model_writes_the_extracted_map(tmp_path: Path) -> None:
     assert report[-2] == "labelling: skipped (no model)"
 
 
-def test_a_bad_model_is_a_one_line_error(tmp_path: Path,
-                                         capsys: pytest.CaptureFixture[str]) -> None:
-    if not HAVE_PIPELINE:
-        pytest.skip("romap.pipeline (extraction) not merged yet")
-    code = main(["demo", "--out", str(tmp_path), "--length", "8",
-                 "--model", str(tmp_path / "missing.json")])
+@pytest.mark.parametrize(("argv", "message"), [
+    (["--length", "8", "--model", "missing.json"], "missing.json"),
+    (["--length", "1e9"], "--length must be between 5 and 500 metres, got 1000000000.0"),
+    (["--length", "inf"], "--length must be between 5 and 500 metres, got inf"),
+    (["--length", "3"], "--length must be between 5 and 500 metres, got 3.0"),
+])
+def test_errors_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                             monkeypatch: pytest.MonkeyPatch, argv: list[str],
+                             message: str) -> None:
+    monkeypatch.chdir(tmp_path)
+    code = main(["demo", "--out", "d", *argv])
     err = capsys.readouterr().err
     assert code == 1 and err.startswith("romap demo: error: ") and err.count("\n") == 1
+    assert message in err
+    assert not (tmp_path / "d").exists()
 
 
-def test_demo_prints_the_accuracy(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    _default_model_or_skip()
+def test_the_model_is_resolved_by_the_pipeline(tmp_path: Path,
+                                               monkeypatch: pytest.MonkeyPatch) -> None:
+    seen = []
+
+    def resolve(model: object) -> object:
+        seen.append(model)
+        return real(None)
+
+    real = pipeline.resolve_labeler
+    monkeypatch.setattr(pipeline, "resolve_labeler", resolve)
+    result = run_demo(tmp_path, seed=0, length=8.0)  # None: the default model, found by pipeline
+    assert seen == [None] and result.labelling is not None
+
+
+def test_demo_prints_an_accuracy_above_the_floor(tmp_path: Path,
+                                                 capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["demo", "--out", str(tmp_path), "--seed", "0"]) == 0
     out = capsys.readouterr().out
-    assert "labelling accuracy against the truth: " in out
+    match = re.search(r"labelling accuracy against the truth: ([0-9.]+)% of (\d+) segments", out)
+    assert match, out
+    assert float(match[1]) / 100 >= MIN_DEMO_ACCURACY and int(match[2]) >= 20, out
     assert (tmp_path / "demo.png").read_bytes()[:4] == b"\x89PNG"

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from romap.cli import main
-from romap.sim import read_world
+from romap.io.carmen import read_carmen
+from romap.sim import generate_world, read_world
+from romap.sim.world_io import world_to_dict
 
 
 def test_simulate_writes_world_log_truth_and_picture(
@@ -24,8 +27,7 @@ def test_simulate_writes_world_log_truth_and_picture(
     assert truth["hits"].shape[1] == 361
     assert list(truth["surface_ids"]) == world.surfaces().ids
     assert (out / "world.png").read_bytes()[:4] == b"\x89PNG"
-    carmen = pytest.importorskip("romap.io.carmen", reason="CARMEN reader not merged yet")
-    log = carmen.read_carmen(out / "scans.log.gz")
+    log = read_carmen(out / "scans.log.gz")
     assert len(log) == truth["hits"].shape[0]
     assert np.all(truth["hits"][np.isfinite(log.ranges)] >= 0)  # every return hit a surface
 
@@ -46,12 +48,69 @@ def test_simulate_a_given_world_with_another_scanner(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("argv", "message"), [
     (["--world", "missing.json"], "missing.json: no such file"),
-    (["--dropout", "1.5"], "scanner: dropout must be in [0, 1)"),
-    (["--length", "2"], "--length must be at least 5 metres, got 2.0"),
+    (["--dropout", "1.5"], "scanner: dropout must be in [0, 1), got 1.5"),
+    (["--length", "2"], "--length must be between 5 and 500 metres, got 2.0"),
+    (["--length", "inf"], "--length must be between 5 and 500 metres, got inf"),
+    (["--length", "nan"], "--length must be between 5 and 500 metres, got nan"),
+    (["--length", "1e7"], "--length must be between 5 and 500 metres, got 10000000.0"),
+    (["--scan-spacing", "1e-9"], "scanner: scan_spacing must be at least 0.01 m, got 1e-09"),
+    (["--max-range", "inf"], "scanner: max_range must be a finite number, got inf"),
+    (["--plot", "x.jpg"], "x.jpg: unknown picture extension '.jpg', expected one of .png, .svg"),
 ])
-def test_errors_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str],
-                             argv: list[str], message: str) -> None:
-    assert main(["simulate", "--out", str(tmp_path / "x"), *argv]) == 1
+def test_errors_are_one_line_and_leave_nothing_behind(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch,
+        argv: list[str], message: str) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert main(["simulate", "--out", "x", *argv]) == 1
     err = capsys.readouterr().err
     assert err.startswith("romap simulate: error: ") and message in err
+    assert err.count("\n") == 1
+    assert not list(tmp_path.iterdir()), "no half-written output"
+
+
+def test_plot_is_relative_to_the_working_directory(tmp_path: Path,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert main(["simulate", "--out", "o", "--length", "6", "--scan-spacing", "1",
+                 "--plot", "pics/w.png"]) == 0
+    assert (tmp_path / "pics" / "w.png").is_file() and not (tmp_path / "o" / "pics").exists()
+    assert main(["simulate", "--out", "o", "--length", "6", "--scan-spacing", "1",
+                 "--plot", "w.svg"]) == 0
+    assert (tmp_path / "w.svg").is_file() and not (tmp_path / "o" / "w.svg").exists()
+
+
+def _world_file(tmp_path: Path, change: object = None) -> Path:
+    doc = world_to_dict(generate_world("office", seed=0, hallway_length=(6.0, 6.0)))
+    if change is not None:
+        change(doc)  # type: ignore[operator]
+    path = tmp_path / "w.json"
+    path.write_text(json.dumps(doc, indent=1))
+    return path
+
+
+@pytest.mark.parametrize(("flags", "message"), [
+    (["--style", "lab"], "--style describes a generated hallway and cannot be used with --world"),
+    (["--length", "10"], "--length describes a generated hallway"),
+    (["--style", "lab", "--length", "10"], "--style and --length describe a generated hallway"),
+])
+def test_flags_of_generated_worlds_are_refused_with_world(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], flags: list[str],
+        message: str) -> None:
+    path = _world_file(tmp_path)
+    assert main(["simulate", "--world", str(path), "--out", str(tmp_path / "o"), *flags]) == 1
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda d: d["walls"][0]["points"][0].__setitem__(0, 10**400),
+     "expected a finite number, got an integer of 401 digits"),
+    (lambda d: d.__setitem__("door", d.pop("doors")), "unknown key 'door' in the world object"),
+])
+def test_bad_world_files_are_one_line_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                             change: object, message: str) -> None:
+    path = _world_file(tmp_path, change)
+    assert main(["simulate", "--world", str(path), "--out", str(tmp_path / "o")]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"romap simulate: error: {path}:") and message in err
     assert err.count("\n") == 1

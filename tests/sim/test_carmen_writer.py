@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from romap.errors import RomapError
+from romap.io.carmen import read_carmen
 from romap.sim import (
     Scanner,
     SimulatedLog,
@@ -60,11 +61,10 @@ def test_other_scanners_are_written_as_robotlaser1() -> None:
 @pytest.mark.parametrize(("beams", "fov"), [(181, 180.0), (361, 180.0), (271, 270.0),
                                             (360, 360.0)])
 def test_read_carmen_reads_what_we_write(tmp_path: Path, beams: int, fov: float) -> None:
-    carmen = pytest.importorskip("romap.io.carmen", reason="CARMEN reader not merged yet")
     sim = _sim(Scanner(beams=beams, fov_deg=fov, max_range=50.0, scan_spacing=1.0))
     path = tmp_path / "sim.log"
     write_carmen(sim.log, path)
-    log = carmen.read_carmen(path)
+    log = read_carmen(path)
     assert len(log) == len(sim.log)
     np.testing.assert_allclose(log.laser_poses, sim.log.laser_poses, atol=5e-7)
     np.testing.assert_allclose(log.times, sim.log.times, atol=5e-7)

@@ -18,17 +18,17 @@ Tolerances (seeded, 20 m hallways, default scanner) are stated here and asserted
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
 
+from romap.pipeline import label_hallways, resolve_labeler
 from romap.sim import STYLES, generate_world
-
-pytestmark = pytest.mark.skipif(importlib.util.find_spec("romap.pipeline") is None,
-                                reason="romap.pipeline (extraction) not merged yet")
+from romap.sim.demo import extract_with_truth, object_detection
+from romap.sim.run import simulate_to_dir
+from romap.sim.truth import labelling_scores
 
 #: Pooled accuracy floor of the default model on the two simulated hallways (seeds 0 and 1,
 #: 20 m) of each style. Measured: office 92.5% (40 segments), university 78.9% (38; the wide,
@@ -39,9 +39,6 @@ SEEDS = (0, 1)
 
 @pytest.fixture(scope="module")
 def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, int], Any]:
-    from romap.sim.demo import extract_with_truth  # noqa: PLC0415
-    from romap.sim.run import simulate_to_dir  # noqa: PLC0415
-
     results = {}
     for style in STYLES:
         for seed in SEEDS:
@@ -82,13 +79,8 @@ def test_walls_and_doors_are_kept_apart(extracted: dict[tuple[str, int], Any],
 @pytest.mark.parametrize("style", sorted(STYLES))
 def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int], Any],
                                                  style: str) -> None:
-    from romap.pipeline import label_hallways  # noqa: PLC0415
-    from romap.sim.demo import resolve_model  # noqa: PLC0415
-    from romap.sim.truth import labelling_scores  # noqa: PLC0415
-
-    labeler = resolve_model(None)
-    if labeler is None:
-        pytest.skip("no default model yet (romap.learning.default_model missing)")
+    labeler = resolve_labeler(None)
+    assert labeler is not None, "romap ships a default model"
     confusion = np.zeros((3, 3), dtype=int)
     for seed in SEEDS:
         _, seg_map, _, _ = extracted[style, seed]
@@ -103,12 +95,8 @@ def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int]
 @pytest.mark.parametrize("style", sorted(STYLES))
 def test_default_model_finds_walls_and_doors(extracted: dict[tuple[str, int], Any],
                                              style: str) -> None:
-    from romap.pipeline import label_hallways  # noqa: PLC0415
-    from romap.sim.demo import object_detection, resolve_model  # noqa: PLC0415
-
-    labeler = resolve_model(None)
-    if labeler is None:
-        pytest.skip("no default model yet (romap.learning.default_model missing)")
+    labeler = resolve_labeler(None)
+    assert labeler is not None, "romap ships a default model"
     found = {"W": [0, 0], "D": [0, 0]}
     for seed in SEEDS:
         world, seg_map, _, files = extracted[style, seed]

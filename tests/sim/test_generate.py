@@ -61,3 +61,18 @@ def test_unknown_style_and_parameter() -> None:
         generate_world("office", door_colour=(1, 2))
     short = generate_world("office", seed=0, hallway_length=(12.0, 12.0))
     assert short.hallways[0].length == 12.0
+
+
+@pytest.mark.parametrize("length", [float("inf"), float("nan"), 1e7, 600.0, 0.0])
+def test_hallway_lengths_that_cannot_finish_are_refused(length: float) -> None:
+    with pytest.raises(RomapError, match="hallway_length must be a range within"):
+        generate_world("office", seed=0, hallway_length=(length, length))
+
+
+def test_check_hallway_length() -> None:
+    from romap.sim.generate import check_hallway_length  # noqa: PLC0415
+
+    assert check_hallway_length(500) == 500.0 and check_hallway_length(5.0) == 5.0
+    for bad in (4.9, 500.5, float("inf"), float("nan")):
+        with pytest.raises(RomapError, match=r"^--length must be between 5 and 500 metres"):
+            check_hallway_length(bad, "--length")

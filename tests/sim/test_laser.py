@@ -133,3 +133,28 @@ def test_scan_poses_follow_the_trajectory() -> None:
     np.testing.assert_allclose(poses[:, 1:3], [[0, 0], [0.5, 0], [1, 0], [1, 0.5], [1, 1]])
     with pytest.raises(RomapError, match="no trajectory"):
         scan_poses(World(), 0.5)
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"scan_spacing": 1e-9}, "scanner: scan_spacing must be at least 0.01 m, got 1e-09"),
+    ({"scan_spacing": float("inf")}, "scanner: scan_spacing must be a finite number, got inf"),
+    ({"max_range": float("inf")}, "scanner: max_range must be a finite number"),
+    ({"range_sigma": float("nan")}, "scanner: range_sigma must be a finite number"),
+    ({"beams": 10**6}, "scanner: beams must be a whole number from 2 to 3600"),
+    ({"beams": 2.5}, "scanner: beams must be a whole number"),
+    ({"pose_correlation": float("inf")}, "pose_correlation must be a finite number"),
+])
+def test_scanner_refuses_values_that_cannot_finish(kwargs: dict, message: str) -> None:
+    with pytest.raises(RomapError) as info:
+        Scanner(**kwargs)
+    assert message in str(info.value)
+
+
+def test_a_trajectory_needing_too_many_scans_is_refused_before_casting() -> None:
+    from romap.sim.laser import MAX_SCANS  # noqa: PLC0415
+
+    traj = np.array([[0.0, 0.0, 0.0, 0.0], [1.0, 0.011 * MAX_SCANS, 0.0, 0.0]])
+    world = World(walls=[Wall("w", np.array([[0.0, 1.0], [1.0, 1.0]]))], trajectory=traj)
+    with pytest.raises(RomapError, match=r"more than 50000; use a shorter trajectory"):
+        scan_poses(world, 0.01)
+    assert len(scan_poses(world, 0.02)) == int(0.011 * MAX_SCANS / 0.02) + 1

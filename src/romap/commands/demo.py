@@ -27,20 +27,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--style", default="office", choices=sorted(STYLES),
                         help="building style of the simulated hallway")
     parser.add_argument("--length", type=float, default=30.0,
-                        help="hallway length, metres")
+                        help="hallway length, metres (5 to 500)")
     parser.add_argument("--model", default=None, metavar="MODEL",
                         help="labelling model file; None uses the model shipped with romap")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from romap.errors import RomapError  # noqa: PLC0415
     from romap.sim.demo import format_report, run_demo  # noqa: PLC0415
+    from romap.sim.generate import check_hallway_length  # noqa: PLC0415
 
-    if not args.length >= 5.0:
-        raise RomapError(f"--length must be at least 5 metres, got {args.length}")
+    length = check_hallway_length(args.length, "--length")
     result = run_demo(args.out, style=args.style, seed=args.seed, model=args.model,
-                      length=args.length)
+                      length=length)
     for line in format_report(result):
         print(line)
     return 0

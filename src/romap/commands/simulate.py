@@ -3,7 +3,8 @@
 Writes ``world.json`` (the labelled geometry), ``scans.log.gz`` (a CARMEN log, readable by
 ``romap extract`` and ``romap map``), ``truth.npz`` (the surface each beam hit) and a picture of
 the world with its trajectory and a few scans. ``--world FILE`` simulates a given world instead
-of generating one.
+of generating one (``--style`` and ``--length`` describe a generated world and are refused with
+it, rather than silently ignored).
 """
 
 from __future__ import annotations
@@ -11,6 +12,9 @@ from __future__ import annotations
 import argparse
 
 from romap.commands._common import add_out, add_plot, add_seed, add_verb
+
+#: Style of the generated hallway when ``--style`` is not given.
+DEFAULT_STYLE = "office"
 
 
 def add_scanner_flags(parser: argparse.ArgumentParser) -> None:
@@ -52,37 +56,46 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       description=f"Generate a random hallway of a building style, simulate a "
                       f"laser scanner driven along it and write world.json, scans.log.gz "
                       f"(CARMEN), truth.npz and a picture into --out. Styles: {styles}.")
-    parser.add_argument("--style", default="office", choices=sorted(STYLES),
-                        help="building style of the generated hallway")
+    parser.add_argument("--style", default=None, choices=sorted(STYLES),
+                        help=f"building style of the generated hallway; None means "
+                        f"{DEFAULT_STYLE} (not with --world)")
     parser.add_argument("--world", default=None, metavar="FILE",
                         help="simulate this world JSON instead of generating one")
     parser.add_argument("--length", type=float, default=None,
-                        help="hallway length in metres; None draws it from the style")
+                        help="hallway length in metres (5 to 500); None draws it from the style "
+                        "(not with --world)")
     add_seed(parser)
     add_out(parser, "output folder (created if missing)")
-    add_plot(parser, "picture of the world, trajectory and a few scans (.png or .svg); "
-             "None writes OUT/world.png")
+    add_plot(parser, "picture of the world, trajectory and a few scans (.png or .svg), "
+             "relative to the working directory; None writes OUT/world.png")
     add_scanner_flags(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from romap.errors import RomapError  # noqa: PLC0415
-    from romap.sim.generate import generate_world  # noqa: PLC0415
-    from romap.sim.run import simulate_to_dir  # noqa: PLC0415
+    from romap.sim.generate import check_hallway_length, generate_world  # noqa: PLC0415
+    from romap.sim.run import picture_path_of, simulate_to_dir  # noqa: PLC0415
     from romap.sim.world_io import read_world  # noqa: PLC0415
 
+    scanner = scanner_from_args(args)  # bad flags fail before any reading or writing
+    picture = True if args.plot is None else args.plot
+    picture_path_of(args.out, picture)
     if args.world is not None:
+        given = [flag for flag, value in (("--style", args.style), ("--length", args.length))
+                 if value is not None]
+        if given:
+            msg = (f"{' and '.join(given)} describe{'s' * (len(given) == 1)} a generated "
+                   f"hallway and cannot be used with --world (the world file fixes the geometry)")
+            raise RomapError(msg)
         world = read_world(args.world)
     else:
         overrides = {}
         if args.length is not None:
-            if not args.length >= 5.0:
-                raise RomapError(f"--length must be at least 5 metres, got {args.length}")
-            overrides["hallway_length"] = (args.length, args.length)
-        world = generate_world(args.style, seed=args.seed, **overrides)
-    files = simulate_to_dir(world, args.out, scanner=scanner_from_args(args), seed=args.seed,
-                            picture=args.plot or "world.png")
+            length = check_hallway_length(args.length, "--length")
+            overrides["hallway_length"] = (length, length)
+        world = generate_world(args.style or DEFAULT_STYLE, seed=args.seed, **overrides)
+    files = simulate_to_dir(world, args.out, scanner=scanner, seed=args.seed, picture=picture)
     log = files.simulated.log
     print(f"world {world.name}: {len(world.walls)} walls, {len(world.doors)} doors "
           f"({sum(d.leaves == 2 for d in world.doors)} double, "

@@ -9,13 +9,13 @@ from the world by :func:`romap.sim.truth.assign_truth`, restricted to surfaces t
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from romap import pipeline
 from romap.errors import RomapError
 from romap.segment_map import NO_HALLWAY, SegmentMap
 from romap.sim.generate import generate_world
@@ -50,33 +50,8 @@ class DemoResult:
     picture_path: Path
 
 
-def _pipeline() -> Any:
-    try:
-        from romap import pipeline  # noqa: PLC0415
-    except ImportError as err:
-        msg = f"the demo needs romap.pipeline (extraction), which this installation lacks: {err}"
-        raise RomapError(msg) from err
-    return pipeline
-
-
-def resolve_model(model: str | Path | Any | None) -> Any | None:
-    """The labeller: ``model`` (a file or an object with ``predict``) or the shipped default
-    model, None when this installation has none."""
-    if model is not None:
-        return _pipeline().resolve_labeler(model)
-    for name in ("romap.learning.defaults", "romap.learning"):
-        try:
-            module = importlib.import_module(name)
-        except ImportError:
-            continue
-        if hasattr(module, "default_model"):
-            return module.default_model()
-    return None
-
-
 def extract_with_truth(world: World, files: SimulationFiles) -> tuple[SegmentMap, dict[str, Any]]:
     """Read the written log back, extract the map, attach true labels, score the extraction."""
-    pipeline = _pipeline()
     log = pipeline.load_log(files.log_path)
     seg_map = pipeline.extract_map(log)
     sim = files.simulated
@@ -96,9 +71,10 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
              scanner: Scanner | None = None, label: bool = True) -> DemoResult:
     """Simulate, extract, label and score; writes the simulation files, ``map.json`` and
     ``demo.png`` into ``out_dir``. With ``label=False`` the map is written unlabelled and
-    ``labelling`` is None; otherwise a missing model raises :class:`RomapError`."""
-    pipeline = _pipeline()
-    labeler = resolve_model(model) if label else None  # first: a bad model fails at once
+    ``labelling`` is None; otherwise a missing model raises :class:`RomapError`. ``model`` is
+    resolved by :func:`romap.pipeline.resolve_labeler` (a file, an object with ``predict`` or
+    None for the shipped default model)."""
+    labeler = pipeline.resolve_labeler(model) if label else None  # first: a bad model fails now
     if labeler is None and label:
         msg = ("no labelling model: this installation ships no default model "
                "(romap.learning.default_model); pass --model MODEL.json")
@@ -117,13 +93,13 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
     map_path = out / "map.json"
     pipeline.write_map_json(seg_map, map_path)
     picture = out / "demo.png"
-    from romap.sim.plot import save_figure, world_figure  # noqa: PLC0415
+    from romap.plot import save_figure  # noqa: PLC0415  (matplotlib only when drawing)
+    from romap.sim.plot import world_figure  # noqa: PLC0415
 
-    acc = "" if labelling is None else f", labelling accuracy {labelling['accuracy']:.1%}"
+    acc = "" if labelling is None else f"; labelling accuracy {labelling['accuracy']:.1%}"
     fig = world_figure(world, files.simulated.log, seg_map=seg_map.subset(
         seg_map.hallways != NO_HALLWAY), title=f"simulated {style} hallway (seed {seed}): "
-        f"world (black wall, red door, green other), trajectory and a few scans{acc}",
-        crop=1.5)
+        f"true world, trajectory and a few scans{acc}", crop=1.5)
     save_figure(fig, picture)
     return DemoResult(world, files, seg_map, extraction, labelling, detection, map_path, picture)
 

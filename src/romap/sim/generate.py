@@ -9,8 +9,11 @@ keeping :data:`CLEARANCE` free around the centre line where the robot drives.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from romap.errors import RomapError
 from romap.labels import Label
 from romap.segment_map import LEFT, NO_SIDE, RIGHT, HallwayFrame
 from romap.sim.styles import Style, get_style
@@ -24,16 +27,35 @@ SPEED, TRAJECTORY_PERIOD = 0.5, 0.2
 END_MARGIN = 1.0
 #: Largest sideways wander of the robot from the centre line (metres).
 WANDER = 0.08
+#: Hallway lengths the verbs accept (metres); longer ones are refused by ``generate_world`` too,
+#: so that a typo cannot start a simulation that runs for hours.
+MIN_HALLWAY_LENGTH, MAX_HALLWAY_LENGTH = 5.0, 500.0
+
+
+def check_hallway_length(length: float, what: str = "hallway length") -> float:
+    """``length`` if it is a finite number of metres in [5, 500], else a one-line RomapError."""
+    if not (isinstance(length, int | float) and math.isfinite(length)
+            and MIN_HALLWAY_LENGTH <= length <= MAX_HALLWAY_LENGTH):
+        msg = (f"{what} must be between {MIN_HALLWAY_LENGTH:g} and {MAX_HALLWAY_LENGTH:g} "
+               f"metres, got {length}")
+        raise RomapError(msg)
+    return float(length)
 
 
 def generate_world(style: str | Style = "office", seed: int = 0, **overrides: object) -> World:
     """A random one-hallway world of ``style`` (a name from ``STYLES`` or a Style), seeded.
 
-    Keyword overrides replace style parameters (e.g. ``hallway_length=(20, 20)``).
+    Keyword overrides replace style parameters (e.g. ``hallway_length=(20, 20)``); a length
+    range reaching beyond :data:`MAX_HALLWAY_LENGTH` or not finite raises :class:`RomapError`.
     """
     st = get_style(style) if isinstance(style, str) else style
     if overrides:
         st = st.with_overrides(**overrides)
+    lo, hi = st.hallway_length
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo <= hi <= MAX_HALLWAY_LENGTH):
+        msg = (f"style {st.name}: hallway_length must be a range within (0, "
+               f"{MAX_HALLWAY_LENGTH:g}] metres, got {st.hallway_length}")
+        raise RomapError(msg)
     rng = np.random.default_rng(seed)
     width = float(rng.uniform(*st.hallway_width))
     length = float(rng.uniform(*st.hallway_length))

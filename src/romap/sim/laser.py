@@ -11,7 +11,8 @@ log whose scans are aligned to a few centimetres.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -21,6 +22,11 @@ from romap.sim.world import Surfaces, World
 
 #: Surface index recorded for a beam that hit nothing (or was dropped before hitting).
 NO_HIT = -1
+#: Limits that keep one simulation bounded in time and memory: beams per scan, the smallest
+#: distance between scans (metres) and the most scans along one trajectory (500 m every 1 cm).
+MAX_BEAMS = 3600
+MIN_SCAN_SPACING = 0.01
+MAX_SCANS = 50_000
 
 
 @dataclass(frozen=True)
@@ -57,19 +63,26 @@ class Scanner:
     pose_correlation: float = 3.0
 
     def __post_init__(self) -> None:
-        checks = [(self.beams >= 2, "beams must be at least 2"),
-                  (0 < self.fov_deg <= 360, "fov_deg must be in (0, 360]"),
-                  (self.max_range > 0, "max_range must be positive"),
-                  (self.range_sigma >= 0, "range_sigma must not be negative"),
-                  (0 <= self.dropout < 1, "dropout must be in [0, 1)"),
-                  (0 < self.max_incidence_deg <= 90, "max_incidence_deg must be in (0, 90]"),
-                  (self.scan_spacing > 0, "scan_spacing must be positive"),
-                  (self.pose_sigma >= 0 and self.heading_sigma_deg >= 0,
-                   "pose noise must not be negative"),
-                  (self.pose_correlation > 0, "pose_correlation must be positive")]
-        for ok, msg in checks:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(
+                    value):
+                raise RomapError(f"scanner: {f.name} must be a finite number, got {value!r}")
+        checks = [("beams", self.beams == int(self.beams) and 2 <= self.beams <= MAX_BEAMS,
+                   f"a whole number from 2 to {MAX_BEAMS}"),
+                  ("fov_deg", 0 < self.fov_deg <= 360, "in (0, 360]"),
+                  ("max_range", self.max_range > 0, "positive"),
+                  ("range_sigma", self.range_sigma >= 0, "at least 0"),
+                  ("dropout", 0 <= self.dropout < 1, "in [0, 1)"),
+                  ("max_incidence_deg", 0 < self.max_incidence_deg <= 90, "in (0, 90]"),
+                  ("scan_spacing", self.scan_spacing >= MIN_SCAN_SPACING,
+                   f"at least {MIN_SCAN_SPACING} m"),
+                  ("pose_sigma", self.pose_sigma >= 0, "at least 0"),
+                  ("heading_sigma_deg", self.heading_sigma_deg >= 0, "at least 0"),
+                  ("pose_correlation", self.pose_correlation > 0, "positive")]
+        for name, ok, expected in checks:
             if not ok:
-                raise RomapError(f"scanner: {msg}")
+                raise RomapError(f"scanner: {name} must be {expected}, got {getattr(self, name)!r}")
 
     @property
     def angles(self) -> np.ndarray:
@@ -150,6 +163,10 @@ def scan_poses(world: World, spacing: float) -> np.ndarray:
         raise RomapError("the world has no trajectory (need at least 2 poses) to take scans along")
     step = np.hypot(*np.diff(traj[:, 1:3], axis=0).T)
     travelled = np.concatenate([[0.0], np.cumsum(step)])
+    if not travelled[-1] / spacing < MAX_SCANS:
+        msg = (f"the trajectory is {travelled[-1]:.4g} m long: scans every {spacing:g} m would "
+               f"be more than {MAX_SCANS}; use a shorter trajectory or a larger spacing")
+        raise RomapError(msg)
     at = np.arange(0.0, travelled[-1] + 1e-9, spacing)
     cols = [np.interp(at, travelled, traj[:, k]) for k in range(3)]
     heading = np.unwrap(traj[:, 3])

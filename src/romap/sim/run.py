@@ -7,7 +7,7 @@ Files in the folder:
 * ``truth.npz``: per beam the index of the surface hit (``hits`` (S, B), -1 none), the true
   scan poses (``true_poses`` (S, 3)) and the surface ids (``surface_ids`` (M,)), in the order of
   ``World.surfaces()``;
-* ``world.png``: the world with its trajectory and a few scans.
+* ``world.png``: the world with its trajectory and a few scans (or a picture elsewhere).
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from romap.errors import InputError
 from romap.io.atomic import atomic_write_bytes
 from romap.sim.carmen_writer import write_carmen
 from romap.sim.laser import Scanner, SimulatedLog, simulate_scans
@@ -52,25 +53,47 @@ def write_truth(sim: SimulatedLog, path: str | Path) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
-def simulate_to_dir(world: World, out_dir: str | Path, *, scanner: Scanner | None = None,
-                    seed: int = 0, picture: str | Path | None = "world.png",
-                    n_scans_drawn: int = 4) -> SimulationFiles:
-    """Simulate scans of ``world`` and write world, log, truth and (unless None) a picture.
+def picture_path_of(out_dir: str | Path, picture: str | Path | bool | None) -> Path | None:
+    """Where the picture goes: ``OUT/world.png`` for True, None for False/None, otherwise the
+    path itself (relative to the working directory, like every ``--plot``). Checks the
+    extension and that the path is no folder, so a bad picture fails before any work."""
+    if picture is None or picture is False:
+        return None
+    from romap.plot.save import picture_format  # noqa: PLC0415  (matplotlib only when drawing)
 
-    ``picture`` is a file name inside ``out_dir`` or a path; ``seed`` seeds the scan noise.
+    path = Path(out_dir) / "world.png" if picture is True else Path(picture)
+    picture_format(path)
+    if path.is_dir():
+        raise InputError(path, "is a folder, expected a picture file name")
+    return path
+
+
+def simulate_to_dir(world: World, out_dir: str | Path, *, scanner: Scanner | None = None,
+                    seed: int = 0, picture: str | Path | bool | None = True,
+                    n_scans_drawn: int = 4) -> SimulationFiles:
+    """Simulate scans of ``world`` and write world, log, truth and a picture into ``out_dir``.
+
+    ``picture``: True draws ``out_dir/world.png``; a path draws there (relative to the working
+    directory, not to ``out_dir``); False or None draws nothing. A bad picture path and an
+    output folder that cannot be made raise :class:`InputError` before anything is written.
+    ``seed`` seeds the scan noise.
     """
+    picture_path = picture_path_of(out_dir, picture)
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    if out.exists() and not out.is_dir():
+        raise InputError(out, "is a file, expected an output folder")
     sc = scanner or Scanner()
-    sim = simulate_scans(world, sc, seed=seed)
+    sim = simulate_scans(world, sc, seed=seed)  # raises on a world it cannot scan: no files yet
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise InputError(out, f"cannot create the output folder: {err.strerror or err}") from err
     world_path, log_path, truth_path = out / "world.json", out / "scans.log.gz", out / "truth.npz"
     write_world(world, world_path)
     message = write_carmen(sim.log, log_path, header=scanner_header(world, sc, seed))
     write_truth(sim, truth_path)
-    picture_path = None
-    if picture is not None:
+    if picture_path is not None:
         from romap.sim.plot import plot_world  # noqa: PLC0415  (matplotlib only when drawing)
 
-        picture_path = Path(picture) if Path(picture).parent != Path() else out / picture
         plot_world(world, picture_path, sim.log, n_scans=n_scans_drawn)
     return SimulationFiles(world_path, log_path, truth_path, picture_path, sim, message)
