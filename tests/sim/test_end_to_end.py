@@ -6,12 +6,12 @@ Tolerances (seeded, 20 m hallways, default scanner) are stated here and asserted
 * recovered surfaces lie within 3 degrees and 6 cm of their segments;
 * over both seeds of a style, at least 30% of the visible walls and doors come out as their own
   segment(s) (recovered or split), not merged with a neighbour. This floor is low on purpose:
-  the current fusion chains doors recessed by less than ~10 cm into the wall (measured per
-  hallway 14-67%, pooled office 38%, university 61%, lab 52%); raise it with the extraction;
+  fusion may chain doors recessed by less than ~10 cm into the wall (measured pooled: office
+  87%, university 81%, lab 61%; an earlier fusion gave 38%, 61%, 52%);
 * labelling with the shipped default model: segment accuracy, see ``MIN_ACCURACY``; objects
   found (half a surface's length under segments predicted with its label), pooled over both
   seeds: walls at least 60% in every style, doors at least 40% in ``office``. Measured: walls
-  21/24, 18/20, 13/20 and doors 11/21, 1/11, 4/11 (office, university, lab). University doors
+  22/24, 18/20, 14/20 and doors 19/21, 3/11, 6/11 (office, university, lab). University doors
   are the paper's hard case (wide double doors in deep recesses, labelled Other by a model
   trained on the paper's maps); lab doors are nearly flush and merge into the walls.
 """
@@ -31,8 +31,9 @@ from romap.sim.run import simulate_to_dir
 from romap.sim.truth import labelling_scores
 
 #: Pooled accuracy floor of the default model on the two simulated hallways (seeds 0 and 1,
-#: 20 m) of each style. Measured: office 92.5% (40 segments), university 78.9% (38; the wide,
-#: deep double doors are labelled Other, as in the paper's hardest building), lab 74.3% (74).
+#: 20 m) of each style. Measured: office 100.0% (54 segments), university 86.4% (44; the wide,
+#: deep double doors are labelled Other, as in the paper's hardest building), lab 89.9% (79).
+#: Floors set when the measurements were 92.5%, 78.9%, 74.3%.
 MIN_ACCURACY = {"office": 0.87, "university": 0.73, "lab": 0.69}
 SEEDS = (0, 1)
 

@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from romap.errors import InputError
@@ -129,6 +129,8 @@ def _parsed_or_input_error(text: str) -> None:
 @settings(max_examples=150, deadline=None)
 @given(st.lists(st.tuples(st.integers(0, len(_SMALL)), st.integers(0, 3), _PIECES),
                 min_size=1, max_size=4))
+@example([(60, 1, "9" * 4400)]).via("an integer too long to convert")
+@example([(60, 0, "[" * 3000)]).via("nesting too deep for a recursive decoder")
 def test_edited_text_gives_a_world_or_an_input_error(edits: list[tuple[int, int, str]]) -> None:
     text = _SMALL
     for at, cut, piece in edits:
