@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -30,8 +31,10 @@ def test_importing_and_drawing_keeps_the_backend_and_pyplot_untouched(tmp_path: 
             f"plot_world(generate_world('lab', seed=0, hallway_length=(6.0, 6.0)), "
             f"{str(tmp_path / 'w.png')!r}); "
             "print(matplotlib.get_backend(), 'matplotlib.pyplot' in sys.modules)")
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).parents[2] / "src")}
+    env.pop("MPLBACKEND", None)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, env={"PYTHONPATH": str(Path(__file__).parents[2] / "src")})
+                         check=True, env=env)
     assert out.stdout.split() == ["svg", "False"]
     assert (tmp_path / "w.png").read_bytes()[:4] == b"\x89PNG"
 
