@@ -33,8 +33,9 @@ from romap.sim.truth import labelling_scores
 #: Pooled accuracy floor of the default model on the two simulated hallways (seeds 0 and 1,
 #: 20 m) of each style. Measured: office 100.0% (54 segments), university 86.4% (44; the wide,
 #: deep double doors are labelled Other, as in the paper's hardest building), lab 89.9% (79).
-#: Floors set when the measurements were 92.5%, 78.9%, 74.3%.
-MIN_ACCURACY = {"office": 0.87, "university": 0.73, "lab": 0.69}
+#: Floors a few points under those measurements (the runs are seeded and deterministic; the
+#: margin absorbs changes of the numba/BLAS build, not of romap's behaviour).
+MIN_ACCURACY = {"office": 0.95, "university": 0.80, "lab": 0.84}
 SEEDS = (0, 1)
 
 
