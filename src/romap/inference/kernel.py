@@ -7,7 +7,13 @@ form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by
 over the side's current Doors and Others (kept in per-side lists). Terms under the current
 line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
 acceptance. Statistics, lists and caches are rebuilt from scratch after every sweep, in the
-same pass that computes the state's feature vector, so no rounding drift accumulates. Compiled with
+same pass that computes the state's feature vector, so no rounding drift accumulates.
+
+A chain near equilibrium rarely changes a label (about 0.5 changes per sweep of 100 segments
+with learned weights), so most steps see exactly the side state of their previous visit: each
+segment's side terms for its three labels are memoised with a per-side version number and reused
+while the version is unchanged (bit for bit the values recomputation would give); a sweep that
+changes no label repeats the previous feature vector instead of resynchronising. Compiled with
 ``cache=True`` so a second process starts fast.
 """
 
@@ -225,13 +231,22 @@ def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
 @njit(cache=True, error_model="numpy")
 def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments, pairs,
                nbr_ptr, nbr_idx, side_ptr, members, p, dlogp, alogp, ew, sv, use_walls,
-               trace, feats):
+               reuse, trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
     ``w`` kernel-layout weights; ``p`` scalar parameters (see :func:`_seg`); ``moments`` (n, 11)
     per-segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy, x̄, ȳ, ∫xx/L, ∫xy/L, ∫yy/L]`` (a side's statistics
     row is the count followed by their sums); ``ew`` weighted histogram tables (distance D,
     angle D, distance O, angle O).
+
+    ``reuse``: memoise the side terms of each segment's three labels (``memo[k]``, the rows
+    ``new_cache``) with the version of its side when they were computed (``seen[k]``).
+    ``version[s]`` increases on every accepted label change on side ``s`` and at the
+    resynchronisation after a sweep with such a change (it may change the bits of the side's
+    statistics, lists and cache), so while it is unchanged the side's labels and arrays are bit
+    for bit the same and so is a recomputed row. A sweep without any label change copies the
+    previous feature vector (same labels, same state). ``reuse=False`` recomputes everything
+    every step; both give identical samples and features.
     """
     n = labels.shape[0]
     stats = np.zeros((2, N_STATS))
@@ -247,12 +262,17 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     counts = np.zeros((2, 2), dtype=np.int64)
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
+    version = np.zeros(2, dtype=np.int64)
+    dirty = np.zeros(2, dtype=np.bool_)
+    seen = np.full(n, -1, dtype=np.int64)  # version of side[k] when memo[k] was computed
+    memo = np.zeros((n, 3, 4))
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
         _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
               stats, lines, has, cache, lists, counts, pos, lgeo, scratch)
     for sweep in range(uniforms.shape[0]):
+        changed = False
         for k in range(n):
             cur = labels[k]
             for lab in range(3):
@@ -266,6 +286,14 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
             if use_walls and s < 0:
                 e[1] += p[13]
                 e[2] += p[14]
+            elif use_walls and reuse and seen[k] == version[s]:
+                o = 1 - s
+                for lab in range(3):
+                    for q in range(4):
+                        new_cache[lab, q] = memo[k, lab, q]
+                    e[lab] += new_cache[lab, 0] + wv * _variance(
+                        new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
+                        new_cache[lab, 3] + cache[o, 3], sv)
             elif use_walls:
                 sign = -1.0 if cur == 0 else 1.0
                 alt[0] = stats[s, 0] + sign
@@ -345,14 +373,27 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         new_cache[lab, 1] = bn + door
                         new_cache[lab, 2] = b1 + door * ind
                         new_cache[lab, 3] = b2 + door * ind * ind
+                    for q in range(4):
+                        memo[k, lab, q] = new_cache[lab, q]
                     e[lab] += new_cache[lab, 0] + wv * _variance(
                         new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
                         new_cache[lab, 3] + cache[o, 3], sv)
+                seen[k] = version[s]
             new = _draw(e[0], e[1], e[2], uniforms[sweep, k])
             if new != cur:
                 labels[k] = new
+                changed = True
                 if use_walls and s >= 0:
-                    if (new == 0) != (cur == 0):
+                    version[s] += 1
+                    dirty[s] = True
+                    if (new == 0) != (cur == 0):  # the moved line (not computed on reuse)
+                        sign = -1.0 if cur == 0 else 1.0
+                        alt[0] = stats[s, 0] + sign
+                        for q in range(11):
+                            alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
+                        alt_has = alt[0] > 0.5
+                        if alt_has:
+                            _line_psi(alt, outward[s, 0], outward[s, 1], aline)
                         for q in range(N_STATS):
                             stats[s, q] = alt[q]
                         has[s] = alt_has
@@ -368,19 +409,31 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
         for i in range(n):
             trace[sweep, i] = labels[i]
         out = feats[sweep]
+        if reuse and sweep > 0 and not changed:
+            out[:] = feats[sweep - 1]  # same labels, same state: the same features
+            continue
         _local_features(labels, len_table, pairs, side, out)
         if use_walls:
             _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
                   stats, lines, has, cache, lists, counts, pos, lgeo, out)
             out[20] = _variance(cache[0, 1] + cache[1, 1], cache[0, 2] + cache[1, 2],
                                 cache[0, 3] + cache[1, 3], sv)
+            for q in range(2):
+                if dirty[q]:
+                    version[q] += 1
+                    dirty[q] = False
 
 
 class KernelSweeper:
-    """Packs a model and one hallway into arrays and runs :func:`run_sweeps` on them."""
+    """Packs a model and one hallway into arrays and runs :func:`run_sweeps` on them.
 
-    def __init__(self, model: RomapModel, inst: HallwayInstance) -> None:
+    ``reuse`` (default True): memoise side terms between visits (see :func:`run_sweeps`);
+    False recomputes every step (same samples; for tests and benchmarks).
+    """
+
+    def __init__(self, model: RomapModel, inst: HallwayInstance, reuse: bool = True) -> None:
         self.inst = inst
+        self.reuse = bool(reuse)
         self.index = np.zeros(model.n_features, dtype=np.int64)
         w = np.zeros(layout.N_KERNEL)
         for t in model.templates:
@@ -438,6 +491,7 @@ class KernelSweeper:
         run_sweeps(lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
                    inst.a, inst.b, inst.phi, inst.side, inst.outward, self.moments, inst.pairs,
                    inst.nbr_ptr, inst.nbr_idx, inst.side_ptr, inst.side_members, self.p,
-                   self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, trace, feats)
+                   self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, self.reuse,
+                   trace, feats)
         labels[:] = lab
         return trace, feats[:, self.index]
