@@ -73,13 +73,40 @@ def best(fn, repeats: int) -> tuple[float, float]:
     return min(walls), min(cpus)
 
 
-def kernel_time(model, inst, n_sweeps: int, repeats: int) -> tuple[float, float]:
-    sweeper = KernelSweeper(model, inst)
+def kernel_time(model, inst, n_sweeps: int, repeats: int,
+                reuse: bool = True) -> tuple[float, float]:
+    sweeper = KernelSweeper(model, inst, reuse=reuse)
     rng = np.random.default_rng(0)
     labels = rng.integers(0, 3, inst.n)
     uniforms = rng.random((n_sweeps, inst.n))
     sweeper(labels.copy(), uniforms[:1])  # compile / load cache
     return best(lambda: sweeper(labels.copy(), uniforms), repeats)
+
+
+def changes_per_sweep(model, inst, n_sweeps: int) -> float:
+    """Mean number of labels that change per sweep (what the kernel's memo depends on)."""
+    rng = np.random.default_rng(0)
+    trace, _ = KernelSweeper(model, inst)(rng.integers(0, 3, inst.n),
+                                          rng.random((n_sweeps, inst.n)))
+    return float((trace[1:] != trace[:-1]).sum(axis=1).mean())
+
+
+def reuse_table(model, inst, repeats: int, result: dict) -> None:
+    """1,000 sweeps with and without the memoised side terms, for the learned weights and for
+    the same weights scaled by 0.3 (a hot chain that changes many labels per sweep)."""
+    print("\nmemoised side terms, 1,000 sweeps, 100 segments, 'all' (same samples either way)")
+    print("  weights        changes/sweep   reuse on   reuse off")
+    for name, scale in (("learned", 1.0), ("learned x 0.3", 0.3)):
+        hot = RomapModel.from_dict(model.to_dict())
+        hot.weights = scale * model.weights
+        on, _ = kernel_time(hot, inst, 1000, repeats, reuse=True)
+        off, _ = kernel_time(hot, inst, 1000, repeats, reuse=False)
+        rate = changes_per_sweep(hot, inst, 1000)
+        print(f"  {name:14s} {rate:10.2f}   {on * 1e3:8.1f} ms {off * 1e3:8.1f} ms")
+        key = "learned" if scale == 1.0 else "hot"
+        result[f"reuse_{key}"] = {"changes_per_sweep": round(rate, 3),
+                                  "ms_reuse_on": round(on * 1e3, 2),
+                                  "ms_reuse_off": round(off * 1e3, 2)}
 
 
 def many_hallways(rng: np.random.Generator, n_hallways: int, per: int) -> SegmentMap:
@@ -125,6 +152,7 @@ def main() -> None:
         "ms_per_1000_sweeps_100_segments_all"]
 
     model = pl_model("all")
+    reuse_table(model, inst100, repeats, result)
     n_ref = 3 if args.quick else 5
     rng_u = np.random.default_rng(1)
     labels = rng_u.integers(0, 3, inst100.n)

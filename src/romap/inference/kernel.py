@@ -53,20 +53,25 @@ N_STATS = 12
 
 @njit(cache=True, error_model="numpy")
 def _bin(x, lo, inv_width, nb):
-    j = math.floor((x - lo) * inv_width)
-    if j < 0:
-        return 0
-    if j > nb - 1:
-        return nb - 1
-    return int(j)
+    """Histogram bin ``floor((x - lo) * inv_width)`` clamped to ``0..nb-1``."""
+    return int(_fbin(x, lo, inv_width, nb - 1.0))
+
+
+@njit(cache=True, error_model="numpy")
+def _fbin(x, lo, inv_width, top):
+    """:func:`_bin` as a float (``top`` = bins - 1): floored and clamped in floating point,
+    branch-free so that loops over many segments vectorise; the same integer as flooring to
+    int first."""
+    return min(max(np.floor((x - lo) * inv_width), 0.0), top)
 
 
 @njit(cache=True, error_model="numpy")
 def _fold(x):
-    d = x - math.pi * math.floor(x * (1.0 / math.pi))
-    if d > math.pi / 2:
-        return math.pi - d
-    return d
+    """As :func:`romap.model.view.fold_angle`: ``d = x mod pi``, then ``pi - d`` if
+    ``d > pi/2``, written as ``min(d, pi - d)`` (identical bits: ``pi - d`` is exact by
+    Sterbenz for ``d`` in [pi/2, pi] and rounds to at least pi/2 otherwise)."""
+    d = x - math.pi * np.floor(x * (1.0 / math.pi))
+    return min(d, math.pi - d)
 
 
 @njit(cache=True, error_model="numpy")
@@ -266,6 +271,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     dirty = np.zeros(2, dtype=np.bool_)
     seen = np.full(n, -1, dtype=np.int64)  # version of side[k] when memo[k] was computed
     memo = np.zeros((n, 3, 4))
+    fb = np.zeros((2, 4, max(n, 1)))  # per list entry: distance bin, angle bin, ind, term
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
@@ -313,19 +319,29 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                 nd = s1 = s2 = 0.0
                 if alt_has:
                     anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
-                    dlo, dinv, dnb = p[5], p[6], int(p[7])
-                    alo, ainv, anb = p[8], p[9], int(p[10])
+                    dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
+                    alo, ainv, atop = p[8], p[9], p[10] - 1.0
+                    imu, iinv, iw, ic = p[2], p[3], p[12], p[4]
+                    # phase 1 (no reductions, vectorisable): bins and terms of every entry
+                    for j in range(2):
+                        for t in range(counts[s, j]):
+                            da = anx * lgeo[s, j, 0, t] + any_ * lgeo[s, j, 1, t] - ac
+                            db = anx * lgeo[s, j, 2, t] + any_ * lgeo[s, j, 3, t] - ac
+                            fb[j, 0, t] = _fbin(0.5 * (da + db), dlo, dinv, dtop)
+                            fb[j, 1, t] = _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo, ainv,
+                                                atop)
+                            ind = min(abs(da), abs(db))
+                            z = (ind - imu) * iinv
+                            fb[j, 2, t] = ind
+                            fb[j, 3, t] = iw * (-0.5 * z * z + ic)
+                    # phase 2: the sums in list order, k's own entry skipped
                     skip = pos[k] if cur == 1 else -1
                     for t in range(counts[s, 0]):  # Doors
                         if t == skip:
                             continue
-                        da = anx * lgeo[s, 0, 0, t] + any_ * lgeo[s, 0, 1, t] - ac
-                        db = anx * lgeo[s, 0, 2, t] + any_ * lgeo[s, 0, 3, t] - ac
-                        ind = min(abs(da), abs(db))
-                        z = (ind - p[2]) * p[3]
-                        ea += (ew[0, _bin(0.5 * (da + db), dlo, dinv, dnb)]
-                               + ew[1, _bin(_fold(lgeo[s, 0, 4, t] - apsi), alo, ainv, anb)]
-                               + p[12] * (-0.5 * z * z + p[4]))
+                        ind = fb[0, 2, t]
+                        ea += (ew[0, int(fb[0, 0, t])] + ew[1, int(fb[0, 1, t])]
+                               + fb[0, 3, t])
                         nd += 1.0
                         s1 += ind
                         s2 += ind * ind
@@ -333,10 +349,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     for t in range(counts[s, 1]):  # Others
                         if t == skip:
                             continue
-                        da = anx * lgeo[s, 1, 0, t] + any_ * lgeo[s, 1, 1, t] - ac
-                        db = anx * lgeo[s, 1, 2, t] + any_ * lgeo[s, 1, 3, t] - ac
-                        ea += (ew[2, _bin(0.5 * (da + db), dlo, dinv, dnb)]
-                               + ew[3, _bin(_fold(lgeo[s, 1, 4, t] - apsi), alo, ainv, anb)])
+                        ea += ew[2, int(fb[1, 0, t])] + ew[3, int(fb[1, 1, t])]
                 else:
                     for j in range(2):
                         others = counts[s, j] - (1 if cur == j + 1 else 0)
