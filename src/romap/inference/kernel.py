@@ -27,7 +27,7 @@ import math
 import numpy as np
 from numba import njit
 
-from romap.inference.draw import draw_label
+from romap.inference.draw import draw_from_cdf, label_cdf
 from romap.model import layout
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
@@ -42,7 +42,8 @@ from romap.model.view import LabelView
 from romap.model.walls import line_from_moments
 
 _line = njit(cache=True)(line_from_moments)
-_draw = njit(cache=True)(draw_label)
+_cdf = njit(cache=True)(label_cdf)
+_pick = njit(cache=True)(draw_from_cdf)
 _PAIR = layout.PAIR_INDEX
 #: Returned as the distance bin of a Door/Other whose side has no Wall object.
 _NO_WALL = -2
@@ -271,6 +272,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     dirty = np.zeros(2, dtype=np.bool_)
     seen = np.full(n, -1, dtype=np.int64)  # version of side[k] when memo[k] was computed
     memo = np.zeros((n, 3, 4))
+    stamp = 0  # increases on every label change anywhere and on every resynchronisation
+    seen_all = np.full(n, -1, dtype=np.int64)  # stamp when cdf[k] was computed
+    cdf = np.zeros((n, 3))  # label_cdf of k's conditional energies
     fb = np.zeros((2, 4, max(n, 1)))  # per list entry: distance bin, angle bin, ind, term
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
@@ -281,121 +285,128 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
         changed = False
         for k in range(n):
             cur = labels[k]
-            for lab in range(3):
-                e[lab] = w[lab] + w[3 + lab] * len_table[k, lab]
-            for t in range(nbr_ptr[k], nbr_ptr[k + 1]):
-                yj = labels[nbr_idx[t]]
-                for lab in range(3):
-                    e[lab] += w[6 + _PAIR[lab, yj]]
             s = side[k]
-            alt_has = False
-            if use_walls and s < 0:
-                e[1] += p[13]
-                e[2] += p[14]
-            elif use_walls and reuse and seen[k] == version[s]:
-                o = 1 - s
+            if reuse and seen_all[k] == stamp:  # nothing changed since k's last visit
+                new = _pick(cdf[k, 0], cdf[k, 1], cdf[k, 2], uniforms[sweep, k])
+            else:
                 for lab in range(3):
-                    for q in range(4):
-                        new_cache[lab, q] = memo[k, lab, q]
-                    e[lab] += new_cache[lab, 0] + wv * _variance(
-                        new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
-                        new_cache[lab, 3] + cache[o, 3], sv)
-            elif use_walls:
-                sign = -1.0 if cur == 0 else 1.0
-                alt[0] = stats[s, 0] + sign
-                for q in range(11):
-                    alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
-                alt_has = alt[0] > 0.5
-                if alt_has:
-                    _line_psi(alt, outward[s, 0], outward[s, 1], aline)
-                # Walls other than k under the moved line: O(1) quadratic form
-                for q in range(N_STATS):
-                    excl[q] = alt[q] if cur == 0 else stats[s, q]
-                ea = 0.0
-                if alt_has:
-                    ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
-                                       aline[0], aline[1], aline[2], p)
-                # Doors and Others other than k under the moved line: one pass
-                nd = s1 = s2 = 0.0
-                if alt_has:
-                    anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
-                    dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
-                    alo, ainv, atop = p[8], p[9], p[10] - 1.0
-                    imu, iinv, iw, ic = p[2], p[3], p[12], p[4]
-                    # phase 1 (no reductions, vectorisable): bins and terms of every entry
-                    for j in range(2):
-                        for t in range(counts[s, j]):
-                            da = anx * lgeo[s, j, 0, t] + any_ * lgeo[s, j, 1, t] - ac
-                            db = anx * lgeo[s, j, 2, t] + any_ * lgeo[s, j, 3, t] - ac
-                            fb[j, 0, t] = _fbin(0.5 * (da + db), dlo, dinv, dtop)
-                            fb[j, 1, t] = _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo, ainv,
-                                                atop)
-                            ind = min(abs(da), abs(db))
-                            z = (ind - imu) * iinv
-                            fb[j, 2, t] = ind
-                            fb[j, 3, t] = iw * (-0.5 * z * z + ic)
-                    # phase 2: the sums in list order, k's own entry skipped
-                    skip = pos[k] if cur == 1 else -1
-                    for t in range(counts[s, 0]):  # Doors
-                        if t == skip:
-                            continue
-                        ind = fb[0, 2, t]
-                        ea += (ew[0, int(fb[0, 0, t])] + ew[1, int(fb[0, 1, t])]
-                               + fb[0, 3, t])
-                        nd += 1.0
-                        s1 += ind
-                        s2 += ind * ind
-                    skip = pos[k] if cur == 2 else -1
-                    for t in range(counts[s, 1]):  # Others
-                        if t == skip:
-                            continue
-                        ea += ew[2, int(fb[1, 0, t])] + ew[3, int(fb[1, 1, t])]
-                else:
-                    for j in range(2):
-                        others = counts[s, j] - (1 if cur == j + 1 else 0)
-                        ea += others * p[13 + j]
-                # the other segments under the current line: the cache minus k's own terms
-                al, il, ind, dbin, abin = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
-                                               phi[k], lines[s, 0], lines[s, 1], lines[s, 2],
-                                               lines[s, 3], p)
-                look = ew[2 * cur - 2, dbin] + ew[2 * cur - 1, abin] if dbin >= 0 else 0.0
-                door = 1.0 if cur == 1 and dbin >= 0 else 0.0
-                ec = cache[s, 0] - _energy(cur, al, il, dbin, look, p)
-                nc = cache[s, 1] - door
-                c1 = cache[s, 2] - door * ind
-                c2 = cache[s, 3] - door * ind * ind
-                o = 1 - s
-                for lab in range(3):
-                    if lab == cur:
+                    e[lab] = w[lab] + w[3 + lab] * len_table[k, lab]
+                for t in range(nbr_ptr[k], nbr_ptr[k + 1]):
+                    yj = labels[nbr_idx[t]]
+                    for lab in range(3):
+                        e[lab] += w[6 + _PAIR[lab, yj]]
+                alt_has = False
+                if use_walls and s < 0:
+                    e[1] += p[13]
+                    e[2] += p[14]
+                elif use_walls and reuse and seen[k] == version[s]:
+                    o = 1 - s
+                    for lab in range(3):
                         for q in range(4):
-                            new_cache[lab, q] = cache[s, q]
+                            new_cache[lab, q] = memo[k, lab, q]
+                        e[lab] += new_cache[lab, 0] + wv * _variance(
+                            new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
+                            new_cache[lab, 3] + cache[o, 3], sv)
+                elif use_walls:
+                    sign = -1.0 if cur == 0 else 1.0
+                    alt[0] = stats[s, 0] + sign
+                    for q in range(11):
+                        alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
+                    alt_has = alt[0] > 0.5
+                    if alt_has:
+                        _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                    # Walls other than k under the moved line: O(1) quadratic form
+                    for q in range(N_STATS):
+                        excl[q] = alt[q] if cur == 0 else stats[s, q]
+                    ea = 0.0
+                    if alt_has:
+                        ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
+                                           aline[0], aline[1], aline[2], p)
+                    # Doors and Others other than k under the moved line: one pass
+                    nd = s1 = s2 = 0.0
+                    if alt_has:
+                        anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
+                        dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
+                        alo, ainv, atop = p[8], p[9], p[10] - 1.0
+                        imu, iinv, iw, ic = p[2], p[3], p[12], p[4]
+                        # phase 1 (no reductions, vectorisable): bins and terms of every entry
+                        for j in range(2):
+                            for t in range(counts[s, j]):
+                                da = anx * lgeo[s, j, 0, t] + any_ * lgeo[s, j, 1, t] - ac
+                                db = anx * lgeo[s, j, 2, t] + any_ * lgeo[s, j, 3, t] - ac
+                                fb[j, 0, t] = _fbin(0.5 * (da + db), dlo, dinv, dtop)
+                                fb[j, 1, t] = _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo, ainv,
+                                                    atop)
+                                ind = min(abs(da), abs(db))
+                                z = (ind - imu) * iinv
+                                fb[j, 2, t] = ind
+                                fb[j, 3, t] = iw * (-0.5 * z * z + ic)
+                        # phase 2: the sums in list order, k's own entry skipped
+                        skip = pos[k] if cur == 1 else -1
+                        for t in range(counts[s, 0]):  # Doors
+                            if t == skip:
+                                continue
+                            ind = fb[0, 2, t]
+                            ea += (ew[0, int(fb[0, 0, t])] + ew[1, int(fb[0, 1, t])]
+                                   + fb[0, 3, t])
+                            nd += 1.0
+                            s1 += ind
+                            s2 += ind * ind
+                        skip = pos[k] if cur == 2 else -1
+                        for t in range(counts[s, 1]):  # Others
+                            if t == skip:
+                                continue
+                            ea += ew[2, int(fb[1, 0, t])] + ew[3, int(fb[1, 1, t])]
                     else:
-                        if (lab == 0) == (cur == 0):
-                            hh, line = has[s], lines[s]
-                            be, bn, b1, b2 = ec, nc, c1, c2
+                        for j in range(2):
+                            others = counts[s, j] - (1 if cur == j + 1 else 0)
+                            ea += others * p[13 + j]
+                    # the other segments under the current line: the cache minus k's own terms
+                    al, il, ind, dbin, abin = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
+                                                   phi[k], lines[s, 0], lines[s, 1], lines[s, 2],
+                                                   lines[s, 3], p)
+                    look = ew[2 * cur - 2, dbin] + ew[2 * cur - 1, abin] if dbin >= 0 else 0.0
+                    door = 1.0 if cur == 1 and dbin >= 0 else 0.0
+                    ec = cache[s, 0] - _energy(cur, al, il, dbin, look, p)
+                    nc = cache[s, 1] - door
+                    c1 = cache[s, 2] - door * ind
+                    c2 = cache[s, 3] - door * ind * ind
+                    o = 1 - s
+                    for lab in range(3):
+                        if lab == cur:
+                            for q in range(4):
+                                new_cache[lab, q] = cache[s, q]
                         else:
-                            hh, line = alt_has, aline
-                            be, bn, b1, b2 = ea, nd, s1, s2
-                        al, il, ind, dbin, abin = _seg(lab, hh, a[k, 0], a[k, 1], b[k, 0],
-                                                       b[k, 1], phi[k], line[0], line[1],
-                                                       line[2], line[3], p)
-                        look = (ew[2 * lab - 2, dbin] + ew[2 * lab - 1, abin]
-                                if dbin >= 0 else 0.0)
-                        door = 1.0 if lab == 1 and dbin >= 0 else 0.0
-                        new_cache[lab, 0] = be + _energy(lab, al, il, dbin, look, p)
-                        new_cache[lab, 1] = bn + door
-                        new_cache[lab, 2] = b1 + door * ind
-                        new_cache[lab, 3] = b2 + door * ind * ind
-                    for q in range(4):
-                        memo[k, lab, q] = new_cache[lab, q]
-                    e[lab] += new_cache[lab, 0] + wv * _variance(
-                        new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
-                        new_cache[lab, 3] + cache[o, 3], sv)
-                seen[k] = version[s]
-            new = _draw(e[0], e[1], e[2], uniforms[sweep, k])
+                            if (lab == 0) == (cur == 0):
+                                hh, line = has[s], lines[s]
+                                be, bn, b1, b2 = ec, nc, c1, c2
+                            else:
+                                hh, line = alt_has, aline
+                                be, bn, b1, b2 = ea, nd, s1, s2
+                            al, il, ind, dbin, abin = _seg(lab, hh, a[k, 0], a[k, 1], b[k, 0],
+                                                           b[k, 1], phi[k], line[0], line[1],
+                                                           line[2], line[3], p)
+                            look = (ew[2 * lab - 2, dbin] + ew[2 * lab - 1, abin]
+                                    if dbin >= 0 else 0.0)
+                            door = 1.0 if lab == 1 and dbin >= 0 else 0.0
+                            new_cache[lab, 0] = be + _energy(lab, al, il, dbin, look, p)
+                            new_cache[lab, 1] = bn + door
+                            new_cache[lab, 2] = b1 + door * ind
+                            new_cache[lab, 3] = b2 + door * ind * ind
+                        for q in range(4):
+                            memo[k, lab, q] = new_cache[lab, q]
+                        e[lab] += new_cache[lab, 0] + wv * _variance(
+                            new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
+                            new_cache[lab, 3] + cache[o, 3], sv)
+                    seen[k] = version[s]
+                c0, c1, c2 = _cdf(e[0], e[1], e[2])
+                cdf[k, 0], cdf[k, 1], cdf[k, 2] = c0, c1, c2
+                seen_all[k] = stamp
+                new = _pick(c0, c1, c2, uniforms[sweep, k])
             if new != cur:
                 labels[k] = new
                 changed = True
+                stamp += 1
                 if use_walls and s >= 0:
                     version[s] += 1
                     dirty[s] = True
@@ -417,7 +428,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     if new != 0:
                         _list_add(s, new - 1, k, a, b, phi, lists, counts, pos, lgeo)
                     for q in range(4):
-                        cache[s, q] = new_cache[new, q]
+                        cache[s, q] = memo[k, new, q]
         # resynchronise (no drift) and record the state's features in the same pass
         for i in range(n):
             trace[sweep, i] = labels[i]
@@ -435,6 +446,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                 if dirty[q]:
                     version[q] += 1
                     dirty[q] = False
+        stamp += 1
 
 
 class KernelSweeper:
