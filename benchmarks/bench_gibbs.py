@@ -17,7 +17,11 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
+# one core: BLAS threads left spinning after the weight fit would share the 2-core machine
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import numpy as np  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
