@@ -1,6 +1,6 @@
-"""The kernel's memoised side terms: long chains that mostly keep their labels (so most steps
-reuse a memoised row and many sweeps change nothing) still draw the reference's samples, and
-reuse gives bit for bit what recomputing every step gives."""
+"""The kernel's memoised side terms and label CDFs: long chains that mostly keep their labels
+(so most steps reuse kept values and many sweeps change nothing) still draw the reference's
+samples, and reuse gives bit for bit what recomputing every step gives."""
 
 from __future__ import annotations
 
