@@ -275,7 +275,14 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     stamp = 0  # increases on every label change anywhere and on every resynchronisation
     seen_all = np.full(n, -1, dtype=np.int64)  # stamp when cdf[k] was computed
     cdf = np.zeros((n, 3))  # label_cdf of k's conditional energies
-    fb = np.zeros((2, 4, max(n, 1)))  # per list entry: distance bin, angle bin, ind, term
+    fb = np.zeros((2, 3, max(n, 1)))  # per list entry: joint bin, (Doors) ind, ind term
+    # joint tables: ewj[j, d * na + a] = ew[2j, d] + ew[2j+1, a] (the same sum, one lookup)
+    nd_, na = int(p[7]), int(p[10])
+    ewj = np.zeros((2, nd_ * na))
+    for j in range(2):
+        for d in range(nd_):
+            for q in range(na):
+                ewj[j, d * na + q] = ew[2 * j, d] + ew[2 * j + 1, q]
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
@@ -334,21 +341,20 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                             for t in range(counts[s, j]):
                                 da = anx * lgeo[s, j, 0, t] + any_ * lgeo[s, j, 1, t] - ac
                                 db = anx * lgeo[s, j, 2, t] + any_ * lgeo[s, j, 3, t] - ac
-                                fb[j, 0, t] = _fbin(0.5 * (da + db), dlo, dinv, dtop)
-                                fb[j, 1, t] = _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo, ainv,
-                                                    atop)
+                                fb[j, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
+                                               + _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo,
+                                                       ainv, atop))
                                 ind = min(abs(da), abs(db))
                                 z = (ind - imu) * iinv
-                                fb[j, 2, t] = ind
-                                fb[j, 3, t] = iw * (-0.5 * z * z + ic)
+                                fb[j, 1, t] = ind
+                                fb[j, 2, t] = iw * (-0.5 * z * z + ic)
                         # phase 2: the sums in list order, k's own entry skipped
                         skip = pos[k] if cur == 1 else -1
                         for t in range(counts[s, 0]):  # Doors
                             if t == skip:
                                 continue
-                            ind = fb[0, 2, t]
-                            ea += (ew[0, int(fb[0, 0, t])] + ew[1, int(fb[0, 1, t])]
-                                   + fb[0, 3, t])
+                            ind = fb[0, 1, t]
+                            ea += ewj[0, int(fb[0, 0, t])] + fb[0, 2, t]
                             nd += 1.0
                             s1 += ind
                             s2 += ind * ind
@@ -356,7 +362,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         for t in range(counts[s, 1]):  # Others
                             if t == skip:
                                 continue
-                            ea += ew[2, int(fb[1, 0, t])] + ew[3, int(fb[1, 1, t])]
+                            ea += ewj[1, int(fb[1, 0, t])]
                     else:
                         for j in range(2):
                             others = counts[s, j] - (1 if cur == j + 1 else 0)
