@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from romap.inference.kernel import _bin, _fold
+from romap.inference.kernel_terms import bin_of, fold
 from romap.model.view import fold_angle
 
 
@@ -21,7 +21,7 @@ def _edges() -> np.ndarray:
 
 def test_fold_matches_fold_angle_bit_for_bit() -> None:
     x = _edges()
-    got = np.array([_fold(v) for v in x])
+    got = np.array([fold(v) for v in x])
     np.testing.assert_array_equal(got, fold_angle(x))
 
 
@@ -30,5 +30,5 @@ def test_bin_is_floor_then_clamp() -> None:
     x = np.concatenate([lo + np.arange(-3, nb + 4) * width, _edges(), [-1e300, 1e300]])
     x = np.concatenate([x, np.nextafter(x, np.inf), np.nextafter(x, -np.inf)])
     want = np.clip(np.floor((x - lo) * (1.0 / width)), 0, nb - 1).astype(int)
-    got = np.array([_bin(v, lo, 1.0 / width, nb) for v in x])
+    got = np.array([bin_of(v, lo, 1.0 / width, nb) for v in x])
     np.testing.assert_array_equal(got, want)
