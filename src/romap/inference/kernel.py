@@ -7,7 +7,13 @@ form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by
 over the side's current Doors and Others (kept in per-side lists). Terms under the current
 line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
 acceptance. Statistics, lists and caches are rebuilt from scratch after every sweep, in the
-same pass that computes the state's feature vector, so no rounding drift accumulates. Compiled with
+same pass that computes the state's feature vector, so no rounding drift accumulates.
+
+A chain near equilibrium rarely changes a label (about 0.5 changes per sweep of 100 segments
+with learned weights), so most steps see exactly the side state of their previous visit: each
+segment's side terms for its three labels are memoised with a per-side version number and reused
+while the version is unchanged (bit for bit the values recomputation would give); a sweep that
+changes no label repeats the previous feature vector instead of resynchronising. Compiled with
 ``cache=True`` so a second process starts fast.
 """
 
@@ -21,7 +27,19 @@ import math
 import numpy as np
 from numba import njit
 
-from romap.inference.draw import draw_label
+from romap.inference.draw import draw_from_cdf, label_cdf
+from romap.inference.kernel_terms import N_STATS
+from romap.inference.kernel_terms import energy as _energy
+from romap.inference.kernel_terms import fbin as _fbin
+from romap.inference.kernel_terms import fold as _fold
+from romap.inference.kernel_terms import line_psi as _line_psi
+from romap.inference.kernel_terms import list_add as _list_add
+from romap.inference.kernel_terms import list_remove as _list_remove
+from romap.inference.kernel_terms import local_features as _local_features
+from romap.inference.kernel_terms import seg as _seg
+from romap.inference.kernel_terms import sync as _sync
+from romap.inference.kernel_terms import variance as _variance
+from romap.inference.kernel_terms import walls_energy as _walls_energy
 from romap.model import layout
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
@@ -33,205 +51,32 @@ from romap.model.templates_wall import (
     WallRelation,
 )
 from romap.model.view import LabelView
-from romap.model.walls import line_from_moments
 
-_line = njit(cache=True)(line_from_moments)
-_draw = njit(cache=True)(draw_label)
+_cdf = njit(cache=True)(label_cdf)
+_pick = njit(cache=True)(draw_from_cdf)
 _PAIR = layout.PAIR_INDEX
-#: Returned as the distance bin of a Door/Other whose side has no Wall object.
-_NO_WALL = -2
-#: Columns of the kernel's side statistics: the Wall-line moments (as in ``WallStats``), then
-#: the 1/L-weighted moments ``Σ mid``, ``Σ ∫pp^T dl / L`` for the alignment quadratic form.
-N_STATS = 12
-
-
-@njit(cache=True, error_model="numpy")
-def _bin(x, lo, inv_width, nb):
-    j = math.floor((x - lo) * inv_width)
-    if j < 0:
-        return 0
-    if j > nb - 1:
-        return nb - 1
-    return int(j)
-
-
-@njit(cache=True, error_model="numpy")
-def _fold(x):
-    d = x - math.pi * math.floor(x * (1.0 / math.pi))
-    if d > math.pi / 2:
-        return math.pi - d
-    return d
-
-
-@njit(cache=True, error_model="numpy")
-def _seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
-    """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
-    distance bin, angle bin); distance bin -1 for Walls, ``_NO_WALL`` without a Wall line.
-
-    ``p`` = (align std, align const, ind mean, 1 / ind std, ind const, dist lo,
-    1 / dist width, dist bins, angle lo, 1 / angle width, angle bins, then the weights read by
-    :func:`_energy`).
-    """
-    if lab == 0:
-        if not has:
-            return 0.0, 0.0, 0.0, -1, -1
-        da = nx * ax + ny * ay - c
-        db = nx * bx + ny * by - c
-        msd = (da * da + da * db + db * db) / 3.0
-        return -msd / (2.0 * p[0] ** 2) + p[1], 0.0, 0.0, -1, -1
-    if not has:
-        return 0.0, 0.0, 0.0, _NO_WALL, -1
-    da = nx * ax + ny * ay - c
-    db = nx * bx + ny * by - c
-    dbin = _bin(0.5 * (da + db), p[5], p[6], int(p[7]))
-    abin = _bin(_fold(phi - psi), p[8], p[9], int(p[10]))
-    if lab == 1:
-        ind = min(abs(da), abs(db))
-        z = (ind - p[2]) * p[3]
-        return 0.0, -0.5 * z * z + p[4], ind, dbin, abin
-    return 0.0, 0.0, 0.0, dbin, abin
-
-
-@njit(cache=True, error_model="numpy")
-def _energy(li, al, il, dbin, look, p):
-    """Weighted wall-dependent energy of one segment's terms (weights in ``p[11:15]``:
-    alignment, indentation, no-wall D, no-wall O)."""
-    if li == 0:
-        return p[11] * al
-    if dbin == _NO_WALL:
-        return p[12 + li]
-    if li == 1:
-        return look + p[12] * il
-    return look
-
-
-@njit(cache=True, error_model="numpy")
-def _variance(n, s1, s2, std):
-    if n < 0.5:
-        return 0.0
-    return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
-
-
-@njit(cache=True, error_model="numpy")
-def _line_psi(st, ox, oy, out):
-    """Line of a statistics row into ``out = [nx, ny, c, psi]`` (psi: direction angle)."""
-    nx, ny, c = _line(st[1], st[2], st[3], st[4], st[5], st[6], ox, oy)
-    out[0], out[1], out[2], out[3] = nx, ny, c, math.atan2(nx, -ny)
-
-
-@njit(cache=True, error_model="numpy")
-def _local_features(labels, len_table, pairs, side, out):
-    """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
-    sideless segments); :func:`_sync` adds the rest."""
-    out[:] = 0.0
-    for i in range(labels.shape[0]):
-        out[labels[i]] += 1.0
-        out[3 + labels[i]] += len_table[i, labels[i]]
-        if side[i] < 0 and labels[i] > 0:
-            out[17 + labels[i]] += 1.0
-    for q in range(pairs.shape[0]):
-        out[6 + _PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
-
-
-@njit(cache=True, error_model="numpy")
-def _list_add(s, j, i, a, b, phi, lists, counts, pos, lgeo):
-    """Append segment ``i`` to side ``s``'s list of kind ``j`` (0 Doors, 1 Others); the list
-    carries the geometry in columns ``lgeo[s, j, :, t]`` = (ax, ay, bx, by, phi)."""
-    t = counts[s, j]
-    lists[s, j, t] = i
-    pos[i] = t
-    lgeo[s, j, 0, t] = a[i, 0]
-    lgeo[s, j, 1, t] = a[i, 1]
-    lgeo[s, j, 2, t] = b[i, 0]
-    lgeo[s, j, 3, t] = b[i, 1]
-    lgeo[s, j, 4, t] = phi[i]
-    counts[s, j] = t + 1
-
-
-@njit(cache=True, error_model="numpy")
-def _list_remove(s, j, i, lists, counts, pos, lgeo):
-    """Remove segment ``i`` from its list (the last entry takes its place)."""
-    t = pos[i]
-    last = counts[s, j] - 1
-    moved = lists[s, j, last]
-    lists[s, j, t] = moved
-    for q in range(5):
-        lgeo[s, j, q, t] = lgeo[s, j, q, last]
-    pos[moved] = t
-    pos[i] = -1
-    counts[s, j] = last
-
-
-@njit(cache=True, error_model="numpy")
-def _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
-          lines, has, cache, lists, counts, pos, lgeo, out):
-    """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
-    wall-dependent features (except the variance) to the kernel-layout vector ``out``.
-
-    ``cache[s]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²), computed
-    segment by segment (the step uses the O(1) quadratic form only for moved lines).
-    """
-    for s in range(2):
-        stats[s, :] = 0.0
-        counts[s, 0] = 0
-        counts[s, 1] = 0
-        for t in range(side_ptr[s], side_ptr[s + 1]):
-            i = members[t]
-            if labels[i] == 0:
-                stats[s, 0] += 1.0
-                for q in range(11):
-                    stats[s, 1 + q] += moments[i, q]
-                pos[i] = -1
-            else:
-                _list_add(s, labels[i] - 1, i, a, b, phi, lists, counts, pos, lgeo)
-        has[s] = stats[s, 0] > 0.5
-        if has[s]:
-            _line_psi(stats[s], outward[s, 0], outward[s, 1], lines[s])
-        e = nd = s1 = s2 = 0.0
-        for t in range(side_ptr[s], side_ptr[s + 1]):
-            i = members[t]
-            li = labels[i]
-            al, il, ind, dbin, abin = _seg(li, has[s], a[i, 0], a[i, 1], b[i, 0], b[i, 1],
-                                           phi[i], lines[s, 0], lines[s, 1], lines[s, 2],
-                                           lines[s, 3], p)
-            look = ew[2 * li - 2, dbin] + ew[2 * li - 1, abin] if dbin >= 0 else 0.0
-            e += _energy(li, al, il, dbin, look, p)
-            if li == 0:
-                out[12] += al
-            elif dbin == _NO_WALL:
-                out[17 + li] += 1.0
-            else:
-                out[12 + 2 * li] += dlogp[li - 1, dbin]
-                out[13 + 2 * li] += alogp[li - 1, abin]
-                if li == 1:
-                    out[13] += il
-                    nd += 1.0
-                    s1 += ind
-                    s2 += ind * ind
-        cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
-
-
-@njit(cache=True, error_model="numpy")
-def _walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
-    """Alignment energy of ``cnt`` Wall segments with 1/L-weighted moment sums under a line:
-    ``Σ msd = n^T Q n - 2 c n·q + c² cnt``."""
-    if cnt < 0.5:
-        return 0.0
-    msd = nx * nx * qxx + 2.0 * nx * ny * qxy + ny * ny * qyy - 2.0 * c * (nx * qx + ny * qy)
-    msd += c * c * cnt
-    return p[11] * (-msd / (2.0 * p[0] ** 2) + cnt * p[1])
 
 
 @njit(cache=True, error_model="numpy")
 def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments, pairs,
                nbr_ptr, nbr_idx, side_ptr, members, p, dlogp, alogp, ew, sv, use_walls,
-               trace, feats):
+               reuse, trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
-    ``w`` kernel-layout weights; ``p`` scalar parameters (see :func:`_seg`); ``moments`` (n, 11)
+    ``w`` kernel-layout weights; ``p`` scalar parameters (see
+    :func:`romap.inference.kernel_terms.seg`); ``moments`` (n, 11)
     per-segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy, x̄, ȳ, ∫xx/L, ∫xy/L, ∫yy/L]`` (a side's statistics
     row is the count followed by their sums); ``ew`` weighted histogram tables (distance D,
     angle D, distance O, angle O).
+
+    ``reuse``: memoise the side terms of each segment's three labels (``memo[k]``, the rows
+    ``new_cache``) with the version of its side when they were computed (``seen[k]``).
+    ``version[s]`` increases on every accepted label change on side ``s`` and at the
+    resynchronisation after a sweep with such a change (it may change the bits of the side's
+    statistics, lists and cache), so while it is unchanged the side's labels and arrays are bit
+    for bit the same and so is a recomputed row. A sweep without any label change copies the
+    previous feature vector (same labels, same state). ``reuse=False`` recomputes everything
+    every step; both give identical samples and features.
     """
     n = labels.shape[0]
     stats = np.zeros((2, N_STATS))
@@ -247,112 +92,162 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     counts = np.zeros((2, 2), dtype=np.int64)
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
+    version = np.zeros(2, dtype=np.int64)
+    dirty = np.zeros(2, dtype=np.bool_)
+    seen = np.full(n, -1, dtype=np.int64)  # version of side[k] when memo[k] was computed
+    memo = np.zeros((n, 3, 4))
+    stamp = 0  # increases on every label change anywhere and on every resynchronisation
+    seen_all = np.full(n, -1, dtype=np.int64)  # stamp when cdf[k] was computed
+    cdf = np.zeros((n, 3))  # label_cdf of k's conditional energies
+    fb = np.zeros((2, 3, max(n, 1)))  # per list entry: joint bin, (Doors) ind, ind term
+    # joint tables: ewj[j, d * na + a] = ew[2j, d] + ew[2j+1, a] (the same sum, one lookup)
+    nd_, na = int(p[7]), int(p[10])
+    ewj = np.zeros((2, nd_ * na))
+    for j in range(2):
+        for d in range(nd_):
+            for q in range(na):
+                ewj[j, d * na + q] = ew[2 * j, d] + ew[2 * j + 1, q]
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
         _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
               stats, lines, has, cache, lists, counts, pos, lgeo, scratch)
     for sweep in range(uniforms.shape[0]):
+        changed = False
         for k in range(n):
             cur = labels[k]
-            for lab in range(3):
-                e[lab] = w[lab] + w[3 + lab] * len_table[k, lab]
-            for t in range(nbr_ptr[k], nbr_ptr[k + 1]):
-                yj = labels[nbr_idx[t]]
-                for lab in range(3):
-                    e[lab] += w[6 + _PAIR[lab, yj]]
             s = side[k]
-            alt_has = False
-            if use_walls and s < 0:
-                e[1] += p[13]
-                e[2] += p[14]
-            elif use_walls:
-                sign = -1.0 if cur == 0 else 1.0
-                alt[0] = stats[s, 0] + sign
-                for q in range(11):
-                    alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
-                alt_has = alt[0] > 0.5
-                if alt_has:
-                    _line_psi(alt, outward[s, 0], outward[s, 1], aline)
-                # Walls other than k under the moved line: O(1) quadratic form
-                for q in range(N_STATS):
-                    excl[q] = alt[q] if cur == 0 else stats[s, q]
-                ea = 0.0
-                if alt_has:
-                    ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
-                                       aline[0], aline[1], aline[2], p)
-                # Doors and Others other than k under the moved line: one pass
-                nd = s1 = s2 = 0.0
-                if alt_has:
-                    anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
-                    dlo, dinv, dnb = p[5], p[6], int(p[7])
-                    alo, ainv, anb = p[8], p[9], int(p[10])
-                    skip = pos[k] if cur == 1 else -1
-                    for t in range(counts[s, 0]):  # Doors
-                        if t == skip:
-                            continue
-                        da = anx * lgeo[s, 0, 0, t] + any_ * lgeo[s, 0, 1, t] - ac
-                        db = anx * lgeo[s, 0, 2, t] + any_ * lgeo[s, 0, 3, t] - ac
-                        ind = min(abs(da), abs(db))
-                        z = (ind - p[2]) * p[3]
-                        ea += (ew[0, _bin(0.5 * (da + db), dlo, dinv, dnb)]
-                               + ew[1, _bin(_fold(lgeo[s, 0, 4, t] - apsi), alo, ainv, anb)]
-                               + p[12] * (-0.5 * z * z + p[4]))
-                        nd += 1.0
-                        s1 += ind
-                        s2 += ind * ind
-                    skip = pos[k] if cur == 2 else -1
-                    for t in range(counts[s, 1]):  # Others
-                        if t == skip:
-                            continue
-                        da = anx * lgeo[s, 1, 0, t] + any_ * lgeo[s, 1, 1, t] - ac
-                        db = anx * lgeo[s, 1, 2, t] + any_ * lgeo[s, 1, 3, t] - ac
-                        ea += (ew[2, _bin(0.5 * (da + db), dlo, dinv, dnb)]
-                               + ew[3, _bin(_fold(lgeo[s, 1, 4, t] - apsi), alo, ainv, anb)])
-                else:
-                    for j in range(2):
-                        others = counts[s, j] - (1 if cur == j + 1 else 0)
-                        ea += others * p[13 + j]
-                # the other segments under the current line: the cache minus k's own terms
-                al, il, ind, dbin, abin = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
-                                               phi[k], lines[s, 0], lines[s, 1], lines[s, 2],
-                                               lines[s, 3], p)
-                look = ew[2 * cur - 2, dbin] + ew[2 * cur - 1, abin] if dbin >= 0 else 0.0
-                door = 1.0 if cur == 1 and dbin >= 0 else 0.0
-                ec = cache[s, 0] - _energy(cur, al, il, dbin, look, p)
-                nc = cache[s, 1] - door
-                c1 = cache[s, 2] - door * ind
-                c2 = cache[s, 3] - door * ind * ind
-                o = 1 - s
+            if reuse and seen_all[k] == stamp:  # nothing changed since k's last visit
+                new = _pick(cdf[k, 0], cdf[k, 1], cdf[k, 2], uniforms[sweep, k])
+            else:
                 for lab in range(3):
-                    if lab == cur:
+                    e[lab] = w[lab] + w[3 + lab] * len_table[k, lab]
+                for t in range(nbr_ptr[k], nbr_ptr[k + 1]):
+                    yj = labels[nbr_idx[t]]
+                    for lab in range(3):
+                        e[lab] += w[6 + _PAIR[lab, yj]]
+                alt_has = False
+                if use_walls and s < 0:
+                    e[1] += p[13]
+                    e[2] += p[14]
+                elif use_walls and reuse and seen[k] == version[s]:
+                    o = 1 - s
+                    for lab in range(3):
                         for q in range(4):
-                            new_cache[lab, q] = cache[s, q]
+                            new_cache[lab, q] = memo[k, lab, q]
+                        e[lab] += new_cache[lab, 0] + wv * _variance(
+                            new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
+                            new_cache[lab, 3] + cache[o, 3], sv)
+                elif use_walls:
+                    sign = -1.0 if cur == 0 else 1.0
+                    alt[0] = stats[s, 0] + sign
+                    for q in range(11):
+                        alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
+                    alt_has = alt[0] > 0.5
+                    if alt_has:
+                        _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                    # Walls other than k under the moved line: O(1) quadratic form
+                    for q in range(N_STATS):
+                        excl[q] = alt[q] if cur == 0 else stats[s, q]
+                    ea = 0.0
+                    if alt_has:
+                        ea = _walls_energy(excl[0], excl[7], excl[8], excl[9], excl[10], excl[11],
+                                           aline[0], aline[1], aline[2], p)
+                    # Doors and Others other than k under the moved line: one pass
+                    nd = s1 = s2 = 0.0
+                    if alt_has:
+                        anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
+                        dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
+                        alo, ainv, atop = p[8], p[9], p[10] - 1.0
+                        imu, iinv, iw, ic = p[2], p[3], p[12], p[4]
+                        # phase 1 (no reductions, vectorisable): bins and terms of every entry
+                        for j in range(2):
+                            for t in range(counts[s, j]):
+                                da = anx * lgeo[s, j, 0, t] + any_ * lgeo[s, j, 1, t] - ac
+                                db = anx * lgeo[s, j, 2, t] + any_ * lgeo[s, j, 3, t] - ac
+                                fb[j, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
+                                               + _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo,
+                                                       ainv, atop))
+                                ind = min(abs(da), abs(db))
+                                z = (ind - imu) * iinv
+                                fb[j, 1, t] = ind
+                                fb[j, 2, t] = iw * (-0.5 * z * z + ic)
+                        # phase 2: the sums in list order, k's own entry skipped
+                        skip = pos[k] if cur == 1 else -1
+                        for t in range(counts[s, 0]):  # Doors
+                            if t == skip:
+                                continue
+                            ind = fb[0, 1, t]
+                            ea += ewj[0, int(fb[0, 0, t])] + fb[0, 2, t]
+                            nd += 1.0
+                            s1 += ind
+                            s2 += ind * ind
+                        skip = pos[k] if cur == 2 else -1
+                        for t in range(counts[s, 1]):  # Others
+                            if t == skip:
+                                continue
+                            ea += ewj[1, int(fb[1, 0, t])]
                     else:
-                        if (lab == 0) == (cur == 0):
-                            hh, line = has[s], lines[s]
-                            be, bn, b1, b2 = ec, nc, c1, c2
+                        for j in range(2):
+                            others = counts[s, j] - (1 if cur == j + 1 else 0)
+                            ea += others * p[13 + j]
+                    # the other segments under the current line: the cache minus k's own terms
+                    al, il, ind, dbin, abin = _seg(cur, has[s], a[k, 0], a[k, 1], b[k, 0], b[k, 1],
+                                                   phi[k], lines[s, 0], lines[s, 1], lines[s, 2],
+                                                   lines[s, 3], p)
+                    look = ew[2 * cur - 2, dbin] + ew[2 * cur - 1, abin] if dbin >= 0 else 0.0
+                    door = 1.0 if cur == 1 and dbin >= 0 else 0.0
+                    ec = cache[s, 0] - _energy(cur, al, il, dbin, look, p)
+                    nc = cache[s, 1] - door
+                    c1 = cache[s, 2] - door * ind
+                    c2 = cache[s, 3] - door * ind * ind
+                    o = 1 - s
+                    for lab in range(3):
+                        if lab == cur:
+                            for q in range(4):
+                                new_cache[lab, q] = cache[s, q]
                         else:
-                            hh, line = alt_has, aline
-                            be, bn, b1, b2 = ea, nd, s1, s2
-                        al, il, ind, dbin, abin = _seg(lab, hh, a[k, 0], a[k, 1], b[k, 0],
-                                                       b[k, 1], phi[k], line[0], line[1],
-                                                       line[2], line[3], p)
-                        look = (ew[2 * lab - 2, dbin] + ew[2 * lab - 1, abin]
-                                if dbin >= 0 else 0.0)
-                        door = 1.0 if lab == 1 and dbin >= 0 else 0.0
-                        new_cache[lab, 0] = be + _energy(lab, al, il, dbin, look, p)
-                        new_cache[lab, 1] = bn + door
-                        new_cache[lab, 2] = b1 + door * ind
-                        new_cache[lab, 3] = b2 + door * ind * ind
-                    e[lab] += new_cache[lab, 0] + wv * _variance(
-                        new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
-                        new_cache[lab, 3] + cache[o, 3], sv)
-            new = _draw(e[0], e[1], e[2], uniforms[sweep, k])
+                            if (lab == 0) == (cur == 0):
+                                hh, line = has[s], lines[s]
+                                be, bn, b1, b2 = ec, nc, c1, c2
+                            else:
+                                hh, line = alt_has, aline
+                                be, bn, b1, b2 = ea, nd, s1, s2
+                            al, il, ind, dbin, abin = _seg(lab, hh, a[k, 0], a[k, 1], b[k, 0],
+                                                           b[k, 1], phi[k], line[0], line[1],
+                                                           line[2], line[3], p)
+                            look = (ew[2 * lab - 2, dbin] + ew[2 * lab - 1, abin]
+                                    if dbin >= 0 else 0.0)
+                            door = 1.0 if lab == 1 and dbin >= 0 else 0.0
+                            new_cache[lab, 0] = be + _energy(lab, al, il, dbin, look, p)
+                            new_cache[lab, 1] = bn + door
+                            new_cache[lab, 2] = b1 + door * ind
+                            new_cache[lab, 3] = b2 + door * ind * ind
+                        for q in range(4):
+                            memo[k, lab, q] = new_cache[lab, q]
+                        e[lab] += new_cache[lab, 0] + wv * _variance(
+                            new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
+                            new_cache[lab, 3] + cache[o, 3], sv)
+                    seen[k] = version[s]
+                c0, c1, c2 = _cdf(e[0], e[1], e[2])
+                cdf[k, 0], cdf[k, 1], cdf[k, 2] = c0, c1, c2
+                seen_all[k] = stamp
+                new = _pick(c0, c1, c2, uniforms[sweep, k])
             if new != cur:
                 labels[k] = new
+                changed = True
+                stamp += 1
                 if use_walls and s >= 0:
-                    if (new == 0) != (cur == 0):
+                    version[s] += 1
+                    dirty[s] = True
+                    if (new == 0) != (cur == 0):  # the moved line (not computed on reuse)
+                        sign = -1.0 if cur == 0 else 1.0
+                        alt[0] = stats[s, 0] + sign
+                        for q in range(11):
+                            alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
+                        alt_has = alt[0] > 0.5
+                        if alt_has:
+                            _line_psi(alt, outward[s, 0], outward[s, 1], aline)
                         for q in range(N_STATS):
                             stats[s, q] = alt[q]
                         has[s] = alt_has
@@ -363,24 +258,37 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     if new != 0:
                         _list_add(s, new - 1, k, a, b, phi, lists, counts, pos, lgeo)
                     for q in range(4):
-                        cache[s, q] = new_cache[new, q]
+                        cache[s, q] = memo[k, new, q]
         # resynchronise (no drift) and record the state's features in the same pass
         for i in range(n):
             trace[sweep, i] = labels[i]
         out = feats[sweep]
+        if reuse and sweep > 0 and not changed:
+            out[:] = feats[sweep - 1]  # same labels, same state: the same features
+            continue
         _local_features(labels, len_table, pairs, side, out)
         if use_walls:
             _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
                   stats, lines, has, cache, lists, counts, pos, lgeo, out)
             out[20] = _variance(cache[0, 1] + cache[1, 1], cache[0, 2] + cache[1, 2],
                                 cache[0, 3] + cache[1, 3], sv)
+            for q in range(2):
+                if dirty[q]:
+                    version[q] += 1
+                    dirty[q] = False
+        stamp += 1
 
 
 class KernelSweeper:
-    """Packs a model and one hallway into arrays and runs :func:`run_sweeps` on them."""
+    """Packs a model and one hallway into arrays and runs :func:`run_sweeps` on them.
 
-    def __init__(self, model: RomapModel, inst: HallwayInstance) -> None:
+    ``reuse`` (default True): memoise side terms between visits (see :func:`run_sweeps`);
+    False recomputes every step (same samples; for tests and benchmarks).
+    """
+
+    def __init__(self, model: RomapModel, inst: HallwayInstance, reuse: bool = True) -> None:
         self.inst = inst
+        self.reuse = bool(reuse)
         self.index = np.zeros(model.n_features, dtype=np.int64)
         w = np.zeros(layout.N_KERNEL)
         for t in model.templates:
@@ -438,6 +346,7 @@ class KernelSweeper:
         run_sweeps(lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
                    inst.a, inst.b, inst.phi, inst.side, inst.outward, self.moments, inst.pairs,
                    inst.nbr_ptr, inst.nbr_idx, inst.side_ptr, inst.side_members, self.p,
-                   self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, trace, feats)
+                   self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, self.reuse,
+                   trace, feats)
         labels[:] = lab
         return trace, feats[:, self.index]
