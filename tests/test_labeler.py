@@ -69,23 +69,55 @@ def test_save_load_round_trip(fitted: Labeler, tmp_path: Path) -> None:
     np.testing.assert_array_equal(again.predict(test).marginals, fitted.predict(test).marginals)
 
 
+def _template(doc: dict, name: str) -> dict:
+    """The ``params`` of the named template in a saved model document."""
+    return next(t["params"] for t in doc["model"]["templates"] if t["name"] == name)
+
+
 @pytest.mark.parametrize(("edit", "message"), [
-    (lambda d: d.update(format_version=FORMAT_VERSION + 1), "unsupported model format_version 2"),
-    (lambda d: d.update(format="romap-map"), "not a romap model file"),
-    (lambda d: d["model"]["templates"][0].update(name="colour"), "unknown template 'colour'"),
-    (lambda d: d["model"].update(weights=[1.0]), "expected 21 weights"),
+    (lambda d: d.update(format_version=FORMAT_VERSION + 1),
+     "unsupported model format_version 2, this romap reads version 1"),
+    (lambda d: d.update(format="romap-map"),
+     'not a romap model file (expected "format": "romap-model")'),
+    (lambda d: d["model"]["templates"][0].update(name="colour"),
+     "malformed model file: unknown template 'colour', known: bias, door_indentation, "
+     "indentation_variance, length, neighbors, no_wall, wall_alignment, wall_relation"),
+    (lambda d: d["model"].update(weights=[1.0]),
+     "malformed model file: expected 21 weights, got shape (1,)"),
     (lambda d: d["model"]["templates"][1]["params"].pop("log_length"),
      "malformed model file: missing key 'log_length'"),
-    (lambda d: d["params"].update(n_sweeps="many"), "params.n_sweeps must be an integer"),
+    (lambda d: d["params"].update(n_sweeps="many"),
+     "malformed model file: params.n_sweeps must be an integer, got 'many'"),
+    (lambda d: _template(d, "length")["log_length"][0].update(std=0.0),
+     "malformed model file: Gaussian std must be a finite positive number, got 0.0"),
+    (lambda d: _template(d, "door_indentation")["indentation"].update(std=-1.0),
+     "malformed model file: Gaussian std must be a finite positive number, got -1.0"),
+    (lambda d: _template(d, "length")["log_length"][1].update(mean="nan"),
+     "malformed model file: Gaussian mean must be a finite number, got nan"),
+    (lambda d: _template(d, "wall_relation")["distance"][0].update(width=0),
+     "malformed model file: histogram width must be a finite positive number, got 0.0"),
+    (lambda d: _template(d, "wall_relation")["angle"][1].update(logp=[]),
+     "malformed model file: histogram logp must be a non-empty list of numbers, got []"),
+    (lambda d: _template(d, "wall_relation")["angle"][1].update(logp=[-1.0, -2.0]),
+     "malformed model file: template 'wall_relation': params.angle[1].logp has 2 entries, "
+     "expected 9"),
+    (lambda d: _template(d, "wall_relation")["distance"][0]["logp"].__setitem__(3, "inf"),
+     "malformed model file: histogram logp values must be finite numbers"),
+    (lambda d: _template(d, "length")["log_length"].pop(),
+     "malformed model file: template 'length': params.log_length has 2 entries, expected 3"),
+    (lambda d: d.update(params=[4, 1000]), "malformed model file: params must be an object, "
+     "got list"),
+    (lambda d: d["model"]["weights"].__setitem__(3, -50.0),
+     "weight of log-likelihood feature 'length:W' is -50, must be >= 0"),
 ])
 def test_load_refuses_bad_files(fitted: Labeler, tmp_path: Path, edit, message: str) -> None:
     doc = fitted.to_dict()
     edit(doc)
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(doc))
-    with pytest.raises(InputError, match=message) as info:
+    with pytest.raises(InputError) as info:
         Labeler.load(path)
-    assert str(info.value).startswith(str(path))
+    assert str(info.value) == f"{path}: {message}"
     assert "\n" not in str(info.value)
 
 
@@ -146,7 +178,9 @@ def test_cli_label_without_model_uses_the_shipped_one(segments_dir: Path, tmp_pa
     out, picture = tmp_path / "a.json", tmp_path / "a.png"
     assert main(["label", str(segments_dir / "a.map"), "--out", str(out), "--plot",
                  str(picture)]) == 0
-    assert "accuracy" in capsys.readouterr().out
+    assert capsys.readouterr().out == (
+        f"labelled 63 segments of {segments_dir / 'a.map'}: accuracy 100.0% against the true "
+        "labels (this map was in the model's training data)\n")
     doc = json.loads(out.read_text())
     assert all(s["label"] in {"W", "D", "O"} for s in doc["segments"])
     assert picture.stat().st_size > 0
@@ -163,3 +197,34 @@ def test_cli_label_checks_outputs_before_work(segments_dir: Path, tmp_path: Path
                  "--plot", str(tmp_path / "a.jpg")])
     assert code == 1
     assert not (tmp_path / "a.json").exists()
+
+
+def test_cli_label_notes_only_maps_the_model_was_trained_on(fitted: Labeler, tmp_path: Path,
+                                                            capsys: pytest.CaptureFixture
+                                                            ) -> None:
+    from romap.learning.model_file import save_trained  # noqa: PLC0415
+    from romap.learning.training import make_labeler  # noqa: PLC0415
+
+    rng = np.random.default_rng(6)
+    train, other = tmp_path / "train.map", tmp_path / "other.map"
+    write_paper_map(synthetic_map(rng, 20), train)
+    write_paper_map(synthetic_map(rng, 20), other)
+    learner = make_labeler("lengths", **FAST).fit([read_paper_map(train)])
+    model = tmp_path / "m.json"
+    save_trained(learner, model, files=[train], command="romap train train.map")
+    for path, note in ((train, " (this map was in the model's training data)"), (other, "")):
+        assert main(["label", str(path), "--model", str(model), "--out",
+                     str(tmp_path / "o.json")]) == 0
+        out = capsys.readouterr().out
+        assert out.startswith(f"labelled 20 segments of {path}: accuracy ")
+        assert out.endswith(f"% against the true labels{note}\n")
+
+
+def test_cli_label_out_folder_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    map_path = tmp_path / "t.map"
+    write_paper_map(synthetic_map(np.random.default_rng(5), 4), map_path)
+    out = f"{tmp_path / 'onemap.json'}/"
+    assert main(["label", str(map_path), "--out", out]) == 1
+    assert capsys.readouterr().err == (
+        f"romap label: error: {out}: --out must be a .json file, not a folder\n")
+    assert not (tmp_path / "onemap.json").exists()

@@ -163,3 +163,29 @@ def test_label_hallways_leaves_loose_segments_unlabelled(tmp_path) -> None:
     write_map_json(out, path)
     formats = pytest.importorskip("romap.io.formats")
     np.testing.assert_allclose(formats.read_map(path).marginals, out.marginals)
+
+
+def test_label_hallways_seeds_each_hallway_differently() -> None:
+    from romap.pipeline import hallway_seed  # noqa: PLC0415
+
+    seg_map = SegmentMap.from_arrays([[0, 1], [0, -1], [10, 1], [10, -1]],
+                                     [[4, 1], [1, -1], [14, 1], [11, -1]],
+                                     hallways=[0, 0, 1, 1], sides=[LEFT, RIGHT, LEFT, RIGHT])
+    recorded = []
+
+    class Recorder:
+        def __init__(self, seed: int) -> None:
+            self.seed = seed
+
+        def predict(self, part: SegmentMap) -> SegmentMap:
+            recorded.append(self.seed)
+            return LengthLabeler().predict(part)
+
+    labeler = Recorder(7)
+    label_hallways(seg_map, labeler)
+    assert recorded == [hallway_seed(7, 0), hallway_seed(7, 1)]
+    assert recorded[0] != recorded[1]
+    assert labeler.seed == 7  # the caller's labeller is not changed
+    label_hallways(seg_map, Recorder(8))
+    assert recorded[2:] != recorded[:2]
+    assert hallway_seed(7, 1) == int(np.random.SeedSequence([7, 1]).generate_state(1)[0])

@@ -20,6 +20,7 @@ from romap.inference.gibbs import GibbsResult, gibbs
 from romap.io.atomic import atomic_write_text, read_text
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
 from romap.model import RomapModel
+from romap.model.template import template_by_name
 from romap.segment_map import SegmentMap
 
 FORMAT_NAME = "romap-model"
@@ -132,9 +133,18 @@ class Labeler:
             raise InputError(path, f"unsupported model format_version {version!r}, this romap "
                              f"reads version {FORMAT_VERSION}")
         try:
+            if not isinstance(doc["params"], dict):
+                msg = f"params must be an object, got {type(doc['params']).__name__}"
+                raise ValueError(msg)
+            if not isinstance(doc["model"], dict):
+                msg = f"model must be an object, got {type(doc['model']).__name__}"
+                raise ValueError(msg)
             params = {k: doc["params"][k] for k in _PARAMS if k in doc["params"]}
             _check_params(params)
             model = RomapModel.from_dict(doc["model"])
+            for template in model.templates:
+                fresh = template_by_name(template.name).get_params()
+                _check_shapes(fresh, template.get_params(), f"template {template.name!r}: ")
         except KeyError as err:
             raise InputError(path, f"malformed model file: missing key {err}") from None
         except (TypeError, ValueError) as err:
@@ -145,9 +155,30 @@ class Labeler:
             raise InputError(path, "feature names do not match the templates")
         if not np.all(np.isfinite(model.weights)):
             raise InputError(path, "model weights must be finite numbers")
+        negative = np.flatnonzero(model.log_likelihood_mask() & (model.weights < 0))
+        if len(negative):
+            k = int(negative[0])
+            raise InputError(path, f"weight of log-likelihood feature "
+                             f"{model.feature_names[k]!r} is {model.weights[k]:g}, must be >= 0")
         labeler = cls(**params)
         labeler._set_model(model)
         return labeler
+
+
+def _check_shapes(expected: Any, got: Any, where: str, key: str = "params") -> None:
+    """Raise ValueError unless every list in ``got`` (a template's loaded parameters) has the
+    length of the same list in ``expected`` (a fresh template's): bins per histogram, one
+    sub-model per label."""
+    if isinstance(expected, dict) and isinstance(got, dict):
+        for name in expected:
+            if name in got:
+                _check_shapes(expected[name], got[name], where, f"{key}.{name}")
+    elif isinstance(expected, list) and isinstance(got, list):
+        if len(got) != len(expected):
+            msg = f"{where}{key} has {len(got)} entries, expected {len(expected)}"
+            raise ValueError(msg)
+        for i, (e, g) in enumerate(zip(expected, got, strict=True)):
+            _check_shapes(e, g, where, f"{key}[{i}]")
 
 
 def _check_params(params: dict[str, Any]) -> None:

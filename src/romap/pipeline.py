@@ -9,7 +9,9 @@ without the model) and writes the map JSON, one picture per hallway and an overv
 
 from __future__ import annotations
 
+import copy
 import sys
+import tempfile
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
@@ -91,10 +93,31 @@ def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredi
     return model
 
 
+def hallway_seed(base_seed: int, hallway: int) -> int:
+    """The sampler seed of one hallway: drawn from ``SeedSequence([base_seed, hallway])``, so
+    hallways get independent random streams and the same base seed gives the same map."""
+    return int(np.random.SeedSequence([int(base_seed), int(hallway)]).generate_state(1)[0])
+
+
+def _for_hallway(labeler: SupportsPredict, h: int) -> SupportsPredict:
+    """A shallow copy of a labeller with a ``seed`` attribute, seeded for hallway ``h``; other
+    labellers as they are."""
+    base = getattr(labeler, "seed", None)
+    if not isinstance(base, int) or isinstance(base, bool):
+        return labeler
+    seeded = copy.copy(labeler)
+    seeded.seed = hallway_seed(base, h)  # type: ignore[attr-defined]
+    return seeded
+
+
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
                    progress: bool = False) -> SegmentMap:
     """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled
-    (with uniform marginals when the labeller gives marginals)."""
+    (with uniform marginals when the labeller gives marginals).
+
+    A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels hallway ``h``
+    with seed :func:`hallway_seed` ``(seed, h)``, not the same random stream for every hallway.
+    """
     from tqdm import tqdm  # noqa: PLC0415
 
     out = seg_map.copy()
@@ -102,7 +125,7 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
     for h in tqdm(out.hallway_ids, desc="labelling hallways", unit="hallway",
                   disable=not progress, file=sys.stderr):
         idx = np.flatnonzero(out.hallways == h)
-        labelled = labeler.predict(out.subset(idx))
+        labelled = _for_hallway(labeler, h).predict(out.subset(idx))
         out.labels[idx] = labelled.labels
         if labelled.marginals is not None:
             marginals[idx] = labelled.marginals
@@ -144,23 +167,36 @@ class MapResult:
     hallway_paths: list[Path]
 
 
+def prepare_out_dir(out_dir: str | Path) -> Path:
+    """Create the output folder (and parents) and check that files can be written in it;
+    ``InputError`` naming the folder otherwise (before any long work)."""
+    out = Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as err:
+        raise InputError(out, f"cannot create output folder: {err.strerror or err}") from None
+    return out
+
+
 def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
             image_format: str = "png", log_options: dict[str, Any] | None = None) -> MapResult:
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
-    ``model`` is a model file, a labeller object with ``predict``, or None for the default model;
-    without a model the default model shipped with romap labels it.
+    ``model`` is a model file, a labeller object with ``predict``, or None for the default model
+    shipped with romap. The output folder and the model are checked before extraction.
     ``log_options`` go to the log reader (:func:`load_log`).
     """
     from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
 
+    out = prepare_out_dir(out_dir)
+    labeler = resolve_labeler(model)
     scan_log = load_log(log, progress=progress, **(log_options or {}))
     seg_map = extract_map(scan_log, params)
-    seg_map = label_hallways(seg_map, resolve_labeler(model), progress=progress)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    seg_map = label_hallways(seg_map, labeler, progress=progress)
     map_path = out / "map.json"
     write_map_json(seg_map, map_path)
     overview = out / f"overview.{image_format}"

@@ -99,3 +99,14 @@ def test_bad_output_extension_fails_before_reading(tmp_path, capsys) -> None:
     missing_log = tmp_path / "never-read.log"  # would be an error too, but later
     assert main(["extract", str(missing_log), "--out", str(tmp_path / "m.txt"), "-q"]) == 1
     assert "extension" in capsys.readouterr().err
+
+
+def test_extract_one_scan_log_notes_the_empty_map(tmp_path, capsys) -> None:
+    from tests.scans.raycast import corridor_walls, scan_log  # noqa: PLC0415
+
+    log = tmp_path / "one.log"
+    write_flaser(scan_log(corridor_walls(), np.array([[5.0, 0.0, 0.0]])), log)
+    assert main(["extract", str(log), "--out", str(tmp_path / "m.json"), "-q"]) == 0
+    assert capsys.readouterr().err == (
+        f"romap extract: note: no segments were extracted from {log}; the map is empty (a "
+        "segment must be seen in at least 2 scans)\n")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +34,14 @@ def log_options(args: argparse.Namespace) -> dict[str, Any]:
     options = {"lenient": args.lenient, "scan_topic": args.scan_topic,
                "odom_topic": args.odom_topic, "use_tf": args.tf, "trajectory": args.trajectory}
     return {k: v for k, v in options.items() if v not in (None, False)}
+
+
+def empty_map_note(log: str) -> str:
+    """Why a map came out empty (e.g. a one-scan log), for a one-line note on stderr."""
+    from romap.scans.fusion import FusionParams  # noqa: PLC0415
+
+    return (f"no segments were extracted from {log}; the map is empty (a segment must be seen "
+            f"in at least {FusionParams().min_scans} scans)")
 
 
 def _check_outputs(out: str, plot: str | None) -> None:
@@ -76,6 +85,8 @@ def run(args: argparse.Namespace) -> int:
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     seg_map = extract_map(log)
     write_map_json(seg_map, args.out)
+    if len(seg_map) == 0:
+        print(f"romap extract: note: {empty_map_note(args.log)}", file=sys.stderr)
     if args.plot:
         from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
 

@@ -7,13 +7,15 @@ Without ``--model`` the default model shipped with romap is used (see
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 from romap.commands._common import add_out, add_plot, add_scale, add_seed, add_verb
 from romap.errors import InputError
 from romap.io.formats import read_map, write_map
 from romap.labeler import Labeler
-from romap.learning.defaults import default_model
+from romap.learning.defaults import default_model, default_model_info
+from romap.learning.model_file import read_training_record
 from romap.plot import picture_format, plot_map
 
 
@@ -39,7 +41,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
+def training_note(map_path: str, model: str | None) -> str:
+    """`` (this map was in the model's training data)`` when the model's training record lists
+    a file of the same name as ``map_path``, so accuracy on it is not read as generalisation."""
+    record = read_training_record(model) if model is not None else default_model_info()
+    files = record.get("files", [])
+    if isinstance(files, list) and Path(map_path).name in files:
+        return " (this map was in the model's training data)"
+    return ""
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.out.endswith(("/", os.sep)) or Path(args.out).is_dir():
+        raise InputError(args.out, "--out must be a .json file, not a folder")
     if Path(args.out).suffix.lower() != ".json":
         raise InputError(args.out, "--out must be a .json file (a romap map document)")
     if args.plot is not None:
@@ -58,7 +72,8 @@ def run(args: argparse.Namespace) -> int:
     n = len(labelled)
     if labelled.has_truth and n:
         acc = float((labelled.labels == labelled.true_labels).mean())
-        print(f"labelled {n} segments of {args.map}: accuracy {acc:.1%} against the true labels")
+        print(f"labelled {n} segments of {args.map}: accuracy {acc:.1%} against the true labels"
+              f"{training_note(args.map, args.model)}")
     else:
         print(f"labelled {n} segments of {args.map}")
     return 0

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 import numpy as np
 
-from romap.commands._common import add_out, add_verb
-from romap.commands.extract import add_log_options, log_options
+from romap.commands._common import add_out, add_seed, add_verb
+from romap.commands.extract import add_log_options, empty_map_note, log_options
 from romap.labels import Label
 
 
@@ -18,22 +19,30 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
     add_log_options(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
-                        help="trained model file (romap train); default: the built-in model "
-                        "when installed, else the map is written unlabelled")
+                        help="trained model file (romap train); default: the default model "
+                        "shipped with romap (trained on the paper's four maps)")
     add_out(parser, "folder to write the map and pictures to")
     parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
                         help="picture format")
+    add_seed(parser)
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from romap.pipeline import map_log  # noqa: PLC0415  (keep `romap --help` fast)
+    from romap import pipeline  # noqa: PLC0415  (keep `romap --help` fast)
 
-    result = map_log(args.log, args.out, args.model, progress=not args.quiet,
-                     image_format=args.format, log_options=log_options(args))
+    # Output folder and model first: a bad --out or --model is reported before extraction.
+    pipeline.prepare_out_dir(args.out)
+    labeler = pipeline.resolve_labeler(args.model)
+    if hasattr(labeler, "seed"):
+        labeler.seed = args.seed
+    result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
+                              image_format=args.format, log_options=log_options(args))
+    seg_map = result.seg_map
+    if len(seg_map) == 0:
+        print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)
     if not args.quiet:
-        seg_map = result.seg_map
         counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}" for lab in Label)
         summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, labels: {counts}"
         print(f"{summary} -> {result.map_path.parent}/")

@@ -41,7 +41,16 @@ class Gaussian:
 
     @classmethod
     def from_dict(cls, d: dict) -> Gaussian:
-        return cls(float(d["mean"]), float(d["std"]))
+        """Inverse of :meth:`to_dict`; ValueError unless ``mean`` is finite and ``std`` finite
+        and positive (a hand-edited file must not reach the log density)."""
+        mean, std = float(d["mean"]), float(d["std"])
+        if not math.isfinite(mean):
+            msg = f"Gaussian mean must be a finite number, got {mean!r}"
+            raise ValueError(msg)
+        if not (math.isfinite(std) and std > 0):
+            msg = f"Gaussian std must be a finite positive number, got {std!r}"
+            raise ValueError(msg)
+        return cls(mean, std)
 
 
 @dataclass
@@ -83,4 +92,21 @@ class Histogram:
 
     @classmethod
     def from_dict(cls, d: dict) -> Histogram:
-        return cls(float(d["lo"]), float(d["width"]), np.asarray(d["logp"], dtype=float))
+        """Inverse of :meth:`to_dict`; ValueError unless ``lo`` is finite, ``width`` finite and
+        positive and ``logp`` a non-empty list of finite numbers. (The bin count each template
+        expects is checked by :meth:`romap.labeler.Labeler.load`.)"""
+        lo, width = float(d["lo"]), float(d["width"])
+        if not math.isfinite(lo):
+            msg = f"histogram lo must be a finite number, got {lo!r}"
+            raise ValueError(msg)
+        if not (math.isfinite(width) and width > 0):
+            msg = f"histogram width must be a finite positive number, got {width!r}"
+            raise ValueError(msg)
+        logp = np.asarray(d["logp"], dtype=float)
+        if logp.ndim != 1 or len(logp) < 1:
+            msg = f"histogram logp must be a non-empty list of numbers, got {d['logp']!r}"
+            raise ValueError(msg)
+        if not np.all(np.isfinite(logp)):
+            msg = "histogram logp values must be finite numbers"
+            raise ValueError(msg)
+        return cls(lo, width, logp)
