@@ -109,3 +109,42 @@ def test_output_paths_checked_before_the_run(map_dir: Path, tmp_path: Path,
     assert main(["train", str(map_dir), "--scale", "1", "--out", str(blocked / "m.json"),
                  "--quiet"]) == 1
     assert "cannot write" in capsys.readouterr().err
+
+
+def test_evaluate_nested_sigma_needs_three_environments(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]
+                                                        ) -> None:
+    folder = tmp_path / "two"
+    folder.mkdir()
+    for env in synthetic_environments(2, seed=7, hallways=1):
+        (folder / f"{env.name}.map").write_text(format_paper_map(env.hallways[0], scale=1.0))
+    assert main(["evaluate", str(folder), "--features", "lengths", "--baselines",
+                 "--nested-sigma", "1", "10", "--scale", "1", "--quiet"]) == 1
+    assert capsys.readouterr().err == (
+        "romap evaluate: error: --nested-sigma needs at least 3 environments (one to test, two "
+        f"to validate the choice on), {folder} has 2\n")
+
+
+@pytest.mark.parametrize("flag", ["--json", "--plot"])
+def test_evaluate_unwritable_output_fails_before_the_run(map_dir: Path, tmp_path: Path,
+                                                         capsys: pytest.CaptureFixture[str],
+                                                         monkeypatch: pytest.MonkeyPatch,
+                                                         flag: str) -> None:
+    from romap.commands import evaluate  # noqa: PLC0415
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the run started")
+
+    monkeypatch.setattr(evaluate, "cross_validate", refuse)
+    out = "/proc/e.json" if flag == "--json" else "/proc/romap/e.png"
+    assert main(["evaluate", str(map_dir), "--features", "--baselines", "majority", flag, out,
+                 "--scale", "1", "--quiet"]) == 1
+    assert capsys.readouterr().err == (
+        f"romap evaluate: error: {out}: cannot write in /proc: No such file or directory\n")
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    out = str(blocker / "sub" / "e.json")
+    assert main(["evaluate", str(map_dir), "--features", "--baselines", "majority", "--json",
+                 out, "--scale", "1", "--quiet"]) == 1
+    assert capsys.readouterr().err == (
+        f"romap evaluate: error: {out}: cannot write: {blocker} is not a folder\n")

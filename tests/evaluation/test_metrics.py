@@ -28,6 +28,10 @@ def test_unknown_truth_is_ignored_and_unlabelled_prediction_is_wrong() -> None:
     pred = np.array([0, 2, -1, 2])
     assert accuracy(true, pred) == pytest.approx(2 / 3)
     assert confusion_matrix(true, pred).sum() == 2
+    confusion = confusion_matrix(true, pred)
+    assert confusion_accuracy(confusion, n_known=3) == pytest.approx(accuracy(true, pred))
+    assert confusion_accuracy(confusion) == 1.0  # over the labelled predictions only
+    assert np.isnan(confusion_accuracy(np.zeros((3, 3)), n_known=0))
     assert np.isnan(accuracy(np.array([-1]), np.array([0])))
 
 

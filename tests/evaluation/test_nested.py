@@ -6,7 +6,9 @@ from collections.abc import Sequence
 from functools import partial
 
 import numpy as np
+import pytest
 
+from romap.errors import RomapError
 from romap.evaluation import cross_validate, summarize
 from romap.evaluation.nested import NestedSelection, group_by_source, nested_factory
 from romap.segment_map import SegmentMap
@@ -67,3 +69,14 @@ def test_outer_cv_records_choice_per_fold() -> None:
     assert summary.pooled_accuracy == 1.0
     assert summary.chosen == {"e0": ["good"], "e1": ["good"], "e2": ["good"]}
     assert summary.to_json()["chosen_per_fold"]["e1"] == ["good"]
+
+
+def test_refuses_to_choose_without_two_training_environments() -> None:
+    maps = [h for e in _sourced(3)[:1] for h in e.hallways]
+    selector = NestedSelection([("bad", partial(Fixed, 0.5)), ("good", partial(Fixed, 0.1))])
+    with pytest.raises(RomapError) as info:
+        selector.fit(maps)
+    assert str(info.value) == ("nested selection needs training maps from at least 2 "
+                               "environments (distinct sources) to validate on, got 1")
+    single = NestedSelection([("only", partial(Fixed, 0.1))]).fit(maps)  # nothing to choose
+    assert single.chosen_ == "only"

@@ -115,3 +115,18 @@ def test_train_from_json_maps(tmp_path: Path) -> None:
     assert main(["train", str(folder), "--features", "lengths", "--out", str(out),
                  "--quiet"]) == 0
     assert read_training_record(out)["files"] == ["e0.json", "e1.json"]
+
+
+def test_train_refuses_one_environment_twice(map_dir: Path, tmp_path: Path,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    formats = pytest.importorskip("romap.io.formats")
+    formats.write_map(read_paper_map(map_dir / "e0.map", 1.0), map_dir / "e0.json")
+    out = tmp_path / "m.json"
+    assert main(["train", str(map_dir), "--scale", "1", "--out", str(out), "--quiet"]) == 1
+    assert capsys.readouterr().err == (
+        f"romap train: error: {map_dir / 'e0.map'}: same environment as {map_dir / 'e0.json'} "
+        "(same name); give only one of them\n")
+    e1 = map_dir / "e1.map"
+    assert main(["train", str(e1), str(e1), "--scale", "1", "--out", str(out), "--quiet"]) == 1
+    assert capsys.readouterr().err == f"romap train: error: {e1}: given twice\n"
+    assert not out.exists()

@@ -75,6 +75,10 @@ def run(args: argparse.Namespace) -> int:
     if args.nested_sigma and not all(s > 0 for s in args.nested_sigma):
         msg = f"--nested-sigma values must be positive, got {args.nested_sigma}"
         raise RomapError(msg)
+    if args.nested_sigma and len(args.nested_sigma) > 1 and len(environments) < 3:
+        msg = (f"--nested-sigma needs at least 3 environments (one to test, two to validate "
+               f"the choice on), {args.directory} has {len(environments)}")
+        raise RomapError(msg)
     methods = {f: romap_factory(f, args.method, args.nested_sigma) for f in args.features}
     methods.update({b: baseline_factory(b) for b in baselines})
     start = time.perf_counter()

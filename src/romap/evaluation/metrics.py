@@ -51,9 +51,14 @@ def mean_hallway_accuracy(pairs: Sequence[tuple[np.ndarray, np.ndarray]]) -> flo
     return float(np.mean(values)) if values else float("nan")
 
 
-def confusion_accuracy(confusion: np.ndarray) -> float:
-    """Pooled accuracy from confusion counts: trace over total (NaN for an empty matrix)."""
-    total = float(np.sum(confusion))
+def confusion_accuracy(confusion: np.ndarray, n_known: int | None = None) -> float:
+    """Pooled accuracy from confusion counts: trace over ``n_known`` (NaN when zero).
+
+    ``n_known`` is the number of segments with a known true label; give it to count unlabelled
+    predictions (which :func:`confusion_matrix` leaves out) as errors, as :func:`accuracy` does.
+    Default: the matrix total, i.e. the accuracy over the labelled predictions only.
+    """
+    total = float(np.sum(confusion) if n_known is None else n_known)
     return float(np.trace(confusion)) / total if total > 0 else float("nan")
 
 

@@ -3,7 +3,8 @@
 :class:`NestedSelection` is itself an estimator: ``fit(maps)`` groups the training hallways
 into environments by their ``source`` file, runs leave-one-environment-out cross-validation of
 every candidate on those environments alone, keeps the candidate with the best pooled accuracy
-(ties: the first), and refits it on all the training maps. Used as a method of the outer
+(ties: the first), and refits it on all the training maps. With several candidates it refuses
+maps from fewer than two environments (nothing to validate on). Used as a method of the outer
 cross-validation, the held-out environment never influences the choice.
 """
 
@@ -13,6 +14,7 @@ from collections.abc import Sequence
 from functools import partial
 from typing import cast
 
+from romap.errors import RomapError
 from romap.evaluation.cross_validation import (
     Environment,
     Estimator,
@@ -47,7 +49,11 @@ class NestedSelection:
         """Pick the best candidate on the inner folds of ``maps`` and refit it on all of them."""
         environments = group_by_source(maps)
         self.inner_scores_: dict[str, float] = {}
-        if len(self.candidates) > 1 and len(environments) >= 2:
+        if len(self.candidates) > 1 and len(environments) < 2:
+            msg = (f"nested selection needs training maps from at least 2 environments "
+                   f"(distinct sources) to validate on, got {len(environments)}")
+            raise RomapError(msg)
+        if len(self.candidates) > 1:
             inner = cross_validate(dict(self.candidates), environments, base_seed=self.seed)
             self.inner_scores_ = {name: summarize(inner, name).pooled_accuracy
                                   for name, _ in self.candidates}

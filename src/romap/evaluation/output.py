@@ -6,6 +6,7 @@ the file.
 
 from __future__ import annotations
 
+import tempfile
 from pathlib import Path
 
 from romap.errors import InputError
@@ -13,13 +14,25 @@ from romap.io.atomic import atomic_write_bytes
 
 
 def check_output_path(path: str | Path, suffixes: tuple[str, ...] | None = None) -> None:
-    """Fail early (before a long run) when ``path`` is a folder or has the wrong suffix."""
+    """Fail early (before a long run) when ``path`` is a folder, has the wrong suffix, or its
+    folder can neither be written in nor created (probed in the nearest existing folder with a
+    temporary file, so nothing is left behind)."""
     if Path(path).is_dir():
         raise InputError(path, "is a directory, expected a file name to write")
     suffix = Path(path).suffix.lower()
     if suffixes is not None and suffix not in suffixes:
         expected = ", ".join(suffixes)
         raise InputError(path, f"unknown file type {suffix or '(none)'!r}, expected {expected}")
+    folder = Path(path).absolute().parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise InputError(path, f"cannot write: {folder} is not a folder")
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as err:
+        raise InputError(path, f"cannot write in {folder}: {err.strerror or err}") from None
 
 
 def write_result_bytes(path: str | Path, data: bytes) -> None:

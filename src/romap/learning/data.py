@@ -54,10 +54,29 @@ def expand_paths(paths: Sequence[str | Path]) -> list[Path]:
     return out
 
 
+def check_distinct(files: Sequence[Path]) -> None:
+    """Refuse a file given twice, or two files of one folder with the same name stem (``a.map``
+    and ``a.json``: the same environment in two formats would be trained on twice)."""
+    seen: dict[tuple[Path, str], Path] = {}
+    for path in files:
+        key = (path.resolve().parent, path.stem.lower())
+        if key in seen:
+            first = seen[key]
+            reason = ("given twice" if first.resolve() == path.resolve() else
+                      f"same environment as {first} (same name); give only one of them")
+            raise InputError(path, reason)
+        seen[key] = path
+
+
 def load_training_maps(paths: Sequence[str | Path], scale: float = PAPER_UNIT_METRES
                        ) -> tuple[list[SegmentMap], list[Path]]:
-    """The hallways of every labelled map under ``paths``, and the files they came from."""
+    """The hallways of every labelled map under ``paths``, and the files they came from.
+
+    A file given twice, or two files of one folder with the same stem, are refused
+    (:func:`check_distinct`).
+    """
     files = expand_paths(paths)
+    check_distinct(files)
     hallways: list[SegmentMap] = []
     for path in files:
         hallways.extend(read_labelled_map(path, scale).split_hallways())

@@ -11,7 +11,8 @@
    same bounds.
 
 ``predict(map)`` is the Labeler's: Gibbs sampling, most frequent label over the kept sweeps of
-all chains, as in the paper. Every hyper-parameter is fixed beforehand, not tuned on test data.
+all chains, as in the paper. No hyper-parameter is chosen by a test environment's accuracy (the
+MCMC settings come from the spread of weights learned on all four shared maps, see below).
 """
 
 from __future__ import annotations
@@ -30,10 +31,12 @@ from romap.learning.threads import single_blas_thread
 from romap.segment_map import SegmentMap
 
 METHODS = ("pl", "mcmc")
-#: MCMC learning settings used by ``romap train/evaluate --method mcmc`` (fixed beforehand from
-#: the spread of the weights learned on all training maps with 5 seeds: mean std 0.10 for 8
-#: rounds, last iterate; 0.042 for 16 rounds; 0.028 for 16 rounds averaging the second half;
-#: 0.012 for 32 rounds averaged, whose mean is within 0.03 of the 16-round one but twice slower).
+#: MCMC learning settings used by ``romap train/evaluate --method mcmc``, set from the spread
+#: over 5 seeds of the weights learned on all four shared maps (a, l, n, u together: the
+#: environments held out by ``romap evaluate`` were in that data; no accuracy was used).
+#: Mean std 0.10 for 8 rounds, last iterate; 0.042 for 16 rounds; 0.028 for 16 rounds
+#: averaging the second half; 0.012 for 32 rounds averaged, whose mean is within 0.03 of the
+#: 16-round one but twice slower.
 DEFAULT_MCMC = MCMCSettings(max_rounds=16, first_burn_in=50, burn_in=10, n_samples=50,
                             min_ess=0.5, max_step=0.5, tol=0.01, average_from=0.5)
 
