@@ -228,3 +228,21 @@ def test_cli_label_out_folder_is_refused(tmp_path: Path, capsys: pytest.CaptureF
     assert capsys.readouterr().err == (
         f"romap label: error: {out}: --out must be a .json file, not a folder\n")
     assert not (tmp_path / "onemap.json").exists()
+
+
+def test_cli_label_unwritable_out_fails_before_sampling(fitted: Labeler, tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture,
+                                                        monkeypatch: pytest.MonkeyPatch
+                                                        ) -> None:
+    def refuse(*args, **kwargs):
+        raise AssertionError("the sampler ran")
+
+    monkeypatch.setattr(Labeler, "predict", refuse)
+    map_path, model = tmp_path / "t.map", tmp_path / "m.json"
+    write_paper_map(synthetic_map(np.random.default_rng(5), 4), map_path)
+    fitted.save(model)
+    for args in (["--out", "/proc/o.json"],
+                 ["--out", str(tmp_path / "o.json"), "--plot", "/proc/o.png"]):
+        assert main(["label", str(map_path), "--model", str(model), *args]) == 1
+        assert capsys.readouterr().err == (
+            f"romap label: error: {args[-1]}: cannot write in /proc: No such file or directory\n")

@@ -110,3 +110,18 @@ def test_extract_one_scan_log_notes_the_empty_map(tmp_path, capsys) -> None:
     assert capsys.readouterr().err == (
         f"romap extract: note: no segments were extracted from {log}; the map is empty (a "
         "segment must be seen in at least 2 scans)\n")
+
+
+def test_extract_unwritable_out_fails_before_reading(carmen_log, tmp_path, capsys,
+                                                     monkeypatch) -> None:
+    from romap import pipeline  # noqa: PLC0415
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the log was read")
+
+    monkeypatch.setattr(pipeline, "load_log", refuse)
+    for flag, out in (("--out", "/proc/m.json"), ("--plot", "/proc/romap/m.png")):
+        args = ["--out", str(tmp_path / "m.json"), flag, out] if flag == "--plot" else [flag, out]
+        assert main(["extract", str(carmen_log), *args, "-q"]) == 1
+        assert capsys.readouterr().err == (
+            f"romap extract: error: {out}: cannot write in /proc: No such file or directory\n")

@@ -59,6 +59,11 @@ def _check_outputs(out: str, plot: str | None) -> None:
         msg = (f"{plot}: cannot write a picture with extension {Path(plot).suffix!r}, expected "
                f"one of {', '.join(PICTURE_SUFFIXES)}")
         raise RomapError(msg)
+    from romap.evaluation.output import check_output_path  # noqa: PLC0415
+
+    for path in (out, plot):
+        if path is not None:
+            check_output_path(path)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

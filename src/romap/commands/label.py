@@ -12,6 +12,7 @@ from pathlib import Path
 
 from romap.commands._common import add_out, add_plot, add_scale, add_seed, add_verb
 from romap.errors import InputError
+from romap.evaluation.output import check_output_path
 from romap.io.formats import read_map, write_map
 from romap.labeler import Labeler
 from romap.learning.defaults import default_model, default_model_info
@@ -58,6 +59,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(args.out, "--out must be a .json file (a romap map document)")
     if args.plot is not None:
         picture_format(args.plot)
+    for path in (args.out, args.plot):
+        if path is not None:
+            check_output_path(path)  # writable (or creatable) before the sampler runs
     labeler = Labeler.load(args.model) if args.model is not None else default_model()
     labeler.seed = args.seed
     for name, value in (("n_chains", args.chains), ("n_sweeps", args.sweeps),
