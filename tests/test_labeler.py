@@ -101,6 +101,8 @@ def _template(doc: dict, name: str) -> dict:
     (lambda d: _template(d, "wall_relation")["angle"][1].update(logp=[-1.0, -2.0]),
      "malformed model file: template 'wall_relation': params.angle[1].logp has 2 entries, "
      "expected 9"),
+    (lambda d: _template(d, "wall_relation")["distance"][1].update(lo=-1.5),
+     "malformed model file: the distance histograms of all labels must share 'lo' and 'width'"),
     (lambda d: _template(d, "wall_relation")["distance"][0]["logp"].__setitem__(3, "inf"),
      "malformed model file: histogram logp values must be finite numbers"),
     (lambda d: _template(d, "length")["log_length"].pop(),

@@ -193,8 +193,14 @@ class WallRelation(SideTemplate):
                 "angle": [h.to_dict() for h in self.angle]}
 
     def set_params(self, params: dict) -> None:
-        self.distance = [Histogram.from_dict(d) for d in params["distance"]]
-        self.angle = [Histogram.from_dict(d) for d in params["angle"]]
+        distance = [Histogram.from_dict(d) for d in params["distance"]]
+        angle = [Histogram.from_dict(d) for d in params["angle"]]
+        for name, hists in (("distance", distance), ("angle", angle)):
+            # The numba kernel bins every label's values once, with the first histogram's layout.
+            if any((h.lo, h.width) != (hists[0].lo, hists[0].width) for h in hists[1:]):
+                msg = f"the {name} histograms of all labels must share 'lo' and 'width'"
+                raise ValueError(msg)
+        self.distance, self.angle = distance, angle
         self.fitted = True
 
 
