@@ -32,10 +32,10 @@ from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import energy as _energy
 from romap.inference.kernel_terms import fbin as _fbin
 from romap.inference.kernel_terms import fold as _fold
-from romap.inference.kernel_terms import line_psi as _line_psi
 from romap.inference.kernel_terms import list_add as _list_add
 from romap.inference.kernel_terms import list_remove as _list_remove
 from romap.inference.kernel_terms import local_features as _local_features
+from romap.inference.kernel_terms import moved_line as _moved_line
 from romap.inference.kernel_terms import seg as _seg
 from romap.inference.kernel_terms import sync as _sync
 from romap.inference.kernel_terms import variance as _variance
@@ -140,12 +140,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                             new_cache[lab, 3] + cache[o, 3], sv)
                 elif use_walls:
                     sign = -1.0 if cur == 0 else 1.0
-                    alt[0] = stats[s, 0] + sign
-                    for q in range(11):
-                        alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
-                    alt_has = alt[0] > 0.5
-                    if alt_has:
-                        _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                    alt_has = _moved_line(stats, s, moments, k, sign, outward, alt, aline)
                     # Walls other than k under the moved line: O(1) quadratic form
                     for q in range(N_STATS):
                         excl[q] = alt[q] if cur == 0 else stats[s, q]
@@ -242,12 +237,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     dirty[s] = True
                     if (new == 0) != (cur == 0):  # the moved line (not computed on reuse)
                         sign = -1.0 if cur == 0 else 1.0
-                        alt[0] = stats[s, 0] + sign
-                        for q in range(11):
-                            alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
-                        alt_has = alt[0] > 0.5
-                        if alt_has:
-                            _line_psi(alt, outward[s, 0], outward[s, 1], aline)
+                        alt_has = _moved_line(stats, s, moments, k, sign, outward, alt, aline)
                         for q in range(N_STATS):
                             stats[s, q] = alt[q]
                         has[s] = alt_has

@@ -108,6 +108,19 @@ def line_psi(st, ox, oy, out):
 
 
 @njit(cache=True, error_model="numpy")
+def moved_line(stats, s, moments, k, sign, outward, alt, aline):
+    """Side ``s``'s statistics with segment ``k`` added (``sign`` 1) or removed (-1) into ``alt``,
+    and that side's line into ``aline``; returns whether the side still has a Wall object."""
+    alt[0] = stats[s, 0] + sign
+    for q in range(moments.shape[1]):
+        alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
+    has = alt[0] > 0.5
+    if has:
+        line_psi(alt, outward[s, 0], outward[s, 1], aline)
+    return has
+
+
+@njit(cache=True, error_model="numpy")
 def local_features(labels, len_table, pairs, side, out):
     """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
     sideless segments); :func:`sync` adds the rest."""
