@@ -290,7 +290,6 @@ def test_read_log_dispatches(tmp_path):
 
 def test_cli_log_options(tmp_path):
     parser = argparse.ArgumentParser()
-    parser.add_argument("log")
     add_log_options(parser)
     bag = make_bag(tmp_path, 1)
     args = parser.parse_args([str(bag), "--tf"])

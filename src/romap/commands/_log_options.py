@@ -8,19 +8,23 @@ import argparse
 from romap.io.logs import read_log
 from romap.scan_log import ScanLog
 
+LOG_HELP = ("robot log: CARMEN log file (.log, .log.gz, ...) or ROS bag (.bag file, ROS 2 "
+            "folder)")
+
 
 def add_log_options(parser: argparse.ArgumentParser) -> None:
-    """Add the options of :func:`read_args_log` to ``parser`` in an argument group."""
+    """Add the LOG argument and the options of :func:`read_args_log` to ``parser``."""
+    parser.add_argument("log", metavar="LOG", help=LOG_HELP)
     group = parser.add_argument_group("reading the log (CARMEN log or ROS bag)")
     group.add_argument("--lenient", action="store_true",
                        help="CARMEN: skip and count malformed lines instead of stopping")
     group.add_argument("--laser", type=int, default=None,
-                       help="CARMEN: laser number (1 front, 2 rear); default the lowest present")
+                       help="CARMEN: laser number (1 front, 2 rear); default the lowest present (None)")
     group.add_argument("--max-range", type=float, default=None, metavar="METRES",
                        help="CARMEN: readings at or beyond this are no return; default: the "
-                       "log's sentinel, at most 80 m")
+                       "log's sentinel, at most 80 m (None)")
     group.add_argument("--scan-topic", default=None,
-                       help="ROS bag: sensor_msgs/LaserScan topic; default the only one")
+                       help="ROS bag: sensor_msgs/LaserScan topic; None: the only one")
     group.add_argument("--odom-topic", default=None,
                        help="ROS bag: nav_msgs/Odometry topic giving the robot pose")
     group.add_argument("--tf", action="store_true", dest="use_tf",
@@ -29,14 +33,20 @@ def add_log_options(parser: argparse.ArgumentParser) -> None:
                        help="ROS bag: robot poses from a TUM trajectory file (t x y z qx qy qz "
                        "qw)")
     group.add_argument("--base-frame", default=None,
-                       help="ROS bag: robot base frame; default odometry's child frame or "
+                       help="ROS bag: robot base frame; None: odometry's child frame or "
                        "base_link")
+
+
+def log_options(args: argparse.Namespace) -> dict[str, object]:
+    """Reader options set on the command line (unset ones left out, so either format works)."""
+    options = {key: getattr(args, key) for key in
+               ("lenient", "laser", "max_range", "scan_topic", "odom_topic", "use_tf",
+                "trajectory", "base_frame")}
+    return {k: v for k, v in options.items() if v not in (None, False)}
 
 
 def read_args_log(args: argparse.Namespace, path: str | None = None, *,
                   progress: bool = True) -> ScanLog:
     """Read ``path`` (default ``args.log``) with the options added by :func:`add_log_options`."""
-    options = {key: getattr(args, key) for key in
-               ("lenient", "laser", "max_range", "scan_topic", "odom_topic", "use_tf",
-                "trajectory", "base_frame")}
-    return read_log(path if path is not None else args.log, progress=progress, **options)
+    return read_log(path if path is not None else args.log, progress=progress,
+                    **log_options(args))

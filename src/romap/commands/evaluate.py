@@ -43,7 +43,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--nested-sigma", nargs="+", type=float, default=None, metavar="SIGMA",
                         help="choose the prior sigma per fold among these values by nested "
                         "leave-one-environment-out validation inside the training environments "
-                        "(default: fixed sigma)")
+                        "(None: the fixed sigma of the learner)")
     parser.add_argument("--seeds", type=int, default=1,
                         help="repetitions with different seeds (mean and spread reported)")
     parser.add_argument("--json", default=None, metavar="OUT", help="write the results as JSON")

@@ -5,35 +5,10 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
 
 from romap.commands._common import add_out, add_plot, add_verb
+from romap.commands._log_options import add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
-
-LOG_HELP = ("robot log: CARMEN log file (.log, .log.gz, ...) or ROS bag (.bag file, ROS 2 "
-            "folder)")
-
-
-def add_log_options(parser: argparse.ArgumentParser) -> None:
-    """The log reader's options, shared by ``extract`` and ``map``."""
-    parser.add_argument("log", metavar="LOG", help=LOG_HELP)
-    group = parser.add_argument_group("log reading")
-    group.add_argument("--lenient", action="store_true",
-                       help="CARMEN: skip and count malformed lines instead of stopping")
-    group.add_argument("--scan-topic", default=None,
-                       help="ROS bag: sensor_msgs/LaserScan topic (default: the only one)")
-    group.add_argument("--odom-topic", default=None,
-                       help="ROS bag: nav_msgs/Odometry topic giving the robot poses")
-    group.add_argument("--tf", action="store_true", help="ROS bag: take poses from tf")
-    group.add_argument("--trajectory", default=None, metavar="TUM_FILE",
-                       help="ROS bag: robot poses from a TUM trajectory file")
-
-
-def log_options(args: argparse.Namespace) -> dict[str, Any]:
-    """Reader options set on the command line (unset ones left out, so either format works)."""
-    options = {"lenient": args.lenient, "scan_topic": args.scan_topic,
-               "odom_topic": args.odom_topic, "use_tf": args.tf, "trajectory": args.trajectory}
-    return {k: v for k, v in options.items() if v not in (None, False)}
 
 
 def empty_map_note(log: str) -> str:

@@ -8,7 +8,8 @@ import sys
 import numpy as np
 
 from romap.commands._common import add_out, add_seed, add_verb
-from romap.commands.extract import add_log_options, empty_map_note, log_options
+from romap.commands._log_options import add_log_options, log_options
+from romap.commands.extract import empty_map_note
 from romap.labels import Label
 
 
