@@ -19,10 +19,10 @@ def add_log_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--lenient", action="store_true",
                        help="CARMEN: skip and count malformed lines instead of stopping")
     group.add_argument("--laser", type=int, default=None,
-                       help="CARMEN: laser number (1 front, 2 rear); default the lowest present (None)")
+                       help="CARMEN: laser number (1 front, 2 rear); None: the lowest present")
     group.add_argument("--max-range", type=float, default=None, metavar="METRES",
-                       help="CARMEN: readings at or beyond this are no return; default: the "
-                       "log's sentinel, at most 80 m (None)")
+                       help="CARMEN: readings at or beyond this are no return; None: the log's "
+                       "sentinel, at most 80 m")
     group.add_argument("--scan-topic", default=None,
                        help="ROS bag: sensor_msgs/LaserScan topic; None: the only one")
     group.add_argument("--odom-topic", default=None,
