@@ -1,7 +1,7 @@
 """Writing result files with one-line errors instead of tracebacks (a folder, a read-only place).
 
-Wraps :mod:`romap.io.atomic`, turning ``OSError`` into :class:`~romap.errors.InputError` naming
-the file.
+Wraps :mod:`romap.io.atomic` (whose failures are :class:`~romap.errors.InputError` naming the
+file) with checks made before a long run.
 """
 
 from __future__ import annotations
@@ -39,10 +39,7 @@ def write_result_bytes(path: str | Path, data: bytes) -> None:
     """Atomically write ``data``; ``InputError`` when the file cannot be written."""
     if Path(path).is_dir():
         raise InputError(path, "is a directory, expected a file name to write")
-    try:
-        atomic_write_bytes(path, data)
-    except OSError as err:
-        raise InputError(path, f"cannot write: {err.strerror or err}") from None
+    atomic_write_bytes(path, data)  # file-system failures come back as InputError
 
 
 def write_result_text(path: str | Path, text: str) -> None:
