@@ -142,12 +142,10 @@ def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
 
 
 def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) -> None:
-    """Figure-1 style panel from :mod:`romap.plot` when it can write the format, else our own."""
-    try:
-        from romap.plot import PICTURE_FORMATS, plot_map  # noqa: PLC0415
-    except ImportError:
-        fallback(seg_map, h, path)
-        return
+    """Figure-1 style panel from :mod:`romap.plot` (PNG, SVG); ``fallback`` for other formats
+    (PDF)."""
+    from romap.plot import PICTURE_FORMATS, plot_map  # noqa: PLC0415  (matplotlib on demand)
+
     if path.suffix.lower() not in PICTURE_FORMATS:
         fallback(seg_map, h, path)
         return
