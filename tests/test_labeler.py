@@ -81,7 +81,8 @@ def _template(doc: dict, name: str) -> dict:
      'not a romap model file (expected "format": "romap-model")'),
     (lambda d: d["model"]["templates"][0].update(name="colour"),
      "malformed model file: unknown template 'colour', known: bias, door_indentation, "
-     "indentation_variance, length, neighbors, no_wall, wall_alignment, wall_relation"),
+     "door_indentation_t, indentation_variance, length, length_t, neighbors, no_wall, "
+     "wall_alignment, wall_relation"),
     (lambda d: d["model"].update(weights=[1.0]),
      "malformed model file: expected 21 weights, got shape (1,)"),
     (lambda d: d["model"]["templates"][1]["params"].pop("log_length"),

@@ -17,6 +17,7 @@ from romap.evaluation.cross_validation import cross_validate, load_environments
 from romap.evaluation.methods import (
     BASELINES,
     FEATURE_SETS,
+    SELECTABLE_FEATURE_SETS,
     available_baselines,
     baseline_factory,
     learner_settings,
@@ -34,7 +35,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "on the others, label the held-out one; RO-Map feature sets and baselines "
                       "on the same folds.")
     parser.add_argument("directory", metavar="DIR", help="folder of labelled .map files")
-    parser.add_argument("--features", nargs="*", choices=FEATURE_SETS, default=list(FEATURE_SETS),
+    parser.add_argument("--features", nargs="*", choices=SELECTABLE_FEATURE_SETS,
+                        default=list(FEATURE_SETS),
                         help="RO-Map feature sets to evaluate (give none for baselines only)")
     parser.add_argument("--method", choices=("pl", "mcmc"), default="pl",
                         help="weight learning: pseudo-likelihood or MCMC maximum likelihood")

@@ -14,7 +14,7 @@ import sys
 
 from romap.commands._common import add_out, add_scale, add_seed, add_verb
 from romap.errors import RomapError
-from romap.evaluation.methods import FEATURE_SETS
+from romap.evaluation.methods import SELECTABLE_FEATURE_SETS
 from romap.evaluation.output import check_output_path
 from romap.learning.data import load_training_maps
 from romap.learning.model_file import save_trained
@@ -28,7 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "maps (files or folders of .map files) and save the model as JSON.")
     parser.add_argument("inputs", nargs="+", metavar="MAP_OR_DIR",
                         help="labelled map files, or folders whose map files are all used")
-    parser.add_argument("--features", choices=FEATURE_SETS, default="all",
+    parser.add_argument("--features", choices=SELECTABLE_FEATURE_SETS, default="all",
                         help="feature set (paper Table 1 columns)")
     parser.add_argument("--method", choices=METHODS, default="pl",
                         help="pl: maximum pseudo-likelihood; mcmc: then MCMC maximum likelihood")

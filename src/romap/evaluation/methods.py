@@ -17,6 +17,10 @@ from romap.evaluation.cross_validation import Estimator, EstimatorFactory
 
 #: RO-Map feature sets, in the order of the paper's Table 1.
 FEATURE_SETS = ("lengths", "lengths+neighbors", "all")
+#: Feature sets selectable by name (``--features``): the paper's plus ``all_t`` (``all`` with
+#: Student-t length and indentation sub-models; docs/evaluation.md, "Robustness to unseen door
+#: types"). Not evaluated unless asked for.
+SELECTABLE_FEATURE_SETS = (*FEATURE_SETS, "all_t")
 #: Baselines by short name; the scikit-learn ones need the optional extra.
 BASELINES = ("gbt", "logreg", "majority")
 _SKLEARN_KIND = {"gbt": "gradient_boosting", "logreg": "logistic_regression"}

@@ -32,6 +32,7 @@ from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import energy as _energy
 from romap.inference.kernel_terms import fbin as _fbin
 from romap.inference.kernel_terms import fold as _fold
+from romap.inference.kernel_terms import ind_loglik as _ind_loglik
 from romap.inference.kernel_terms import list_add as _list_add
 from romap.inference.kernel_terms import list_remove as _list_remove
 from romap.inference.kernel_terms import local_features as _local_features
@@ -43,6 +44,7 @@ from romap.inference.kernel_terms import walls_energy as _walls_energy
 from romap.model import layout
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
+from romap.model.submodels import StudentT
 from romap.model.templates_local import SegmentLength
 from romap.model.templates_wall import (
     DoorIndentation,
@@ -154,7 +156,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                         dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
                         alo, ainv, atop = p[8], p[9], p[10] - 1.0
-                        imu, iinv, iw, ic = p[2], p[3], p[12], p[4]
+                        imu, iinv, iw, ic, inu = p[2], p[3], p[12], p[4], p[15]
                         # phase 1 (no reductions, vectorisable): bins and terms of every entry
                         for j in range(2):
                             for t in range(counts[s, j]):
@@ -166,7 +168,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                                 ind = min(abs(da), abs(db))
                                 z = (ind - imu) * iinv
                                 fb[j, 1, t] = ind
-                                fb[j, 2, t] = iw * (-0.5 * z * z + ic)
+                                fb[j, 2, t] = iw * (_ind_loglik(z, inu) + ic)
                         # phase 2: the sums in list order, k's own entry skipped
                         skip = pos[k] if cur == 1 else -1
                         for t in range(counts[s, 0]):  # Doors
@@ -292,6 +294,7 @@ class KernelSweeper:
         self.use_walls = model.wall_dependent
         self.len_table = np.zeros((inst.n, 3))
         align_std, ind_mean, ind_std, self.sv = 0.03, 0.1, 0.1, 0.05
+        ind_nu, ind_const = 0.0, -math.log(ind_std) - 0.5 * math.log(2 * math.pi)
         dlo, dwidth, alo, awidth = -2.0, 0.1, 0.0, 0.2
         self.dlogp, self.alogp = np.zeros((2, 1)), np.zeros((2, 1))
         for t in model.templates:
@@ -302,6 +305,9 @@ class KernelSweeper:
                 align_std = t.std
             elif isinstance(t, DoorIndentation):
                 ind_mean, ind_std = t.model.mean, t.model.std
+                ind_const = -math.log(ind_std) - 0.5 * math.log(2 * math.pi)
+                if isinstance(t.model, StudentT):
+                    ind_nu, ind_const = t.model.nu, t.model.log_const()
             elif isinstance(t, IndentationVariance):
                 self.sv = t.std
             elif isinstance(t, WallRelation):
@@ -311,11 +317,11 @@ class KernelSweeper:
                 self.alogp = np.stack([h.logp for h in t.angle])
         const = -0.5 * math.log(2 * math.pi)
         self.p = (float(align_std), -math.log(align_std) + const, float(ind_mean),
-                  1.0 / float(ind_std), -math.log(ind_std) + const, float(dlo),
+                  1.0 / float(ind_std), float(ind_const), float(dlo),
                   1.0 / float(dwidth), float(self.dlogp.shape[1]), float(alo),
                   1.0 / float(awidth),
                   float(self.alogp.shape[1]), float(w[12]), float(w[13]), float(w[18]),
-                  float(w[19]))
+                  float(w[19]), float(ind_nu))
         width = max(self.dlogp.shape[1], self.alogp.shape[1])
         ew = np.zeros((4, width))
         for j in range(2):

@@ -52,13 +52,22 @@ def fold(x):
 
 
 @njit(cache=True, error_model="numpy")
+def ind_loglik(z, nu):
+    """Door indentation log density at standard score ``z`` without its constant: Gaussian
+    (``nu`` 0) or Student-t with ``nu`` degrees of freedom."""
+    if nu > 0.0:
+        return -0.5 * (nu + 1.0) * math.log1p(z * z / nu)
+    return -0.5 * z * z
+
+
+@njit(cache=True, error_model="numpy")
 def seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
     distance bin, angle bin); distance bin -1 for Walls, ``NO_WALL`` without a Wall line.
 
     ``p`` = (align std, align const, ind mean, 1 / ind std, ind const, dist lo,
-    1 / dist width, dist bins, angle lo, 1 / angle width, angle bins, then the weights read by
-    :func:`energy`).
+    1 / dist width, dist bins, angle lo, 1 / angle width, angle bins, then the four weights read
+    by :func:`energy`, then the indentation's Student-t dof or 0 for a Gaussian).
     """
     if lab == 0:
         if not has:
@@ -76,7 +85,7 @@ def seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     if lab == 1:
         ind = min(abs(da), abs(db))
         z = (ind - p[2]) * p[3]
-        return 0.0, -0.5 * z * z + p[4], ind, dbin, abin
+        return 0.0, ind_loglik(z, p[15]) + p[4], ind, dbin, abin
     return 0.0, 0.0, 0.0, dbin, abin
 
 

@@ -23,6 +23,10 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     "lengths+neighbors": ("bias", "length", "neighbors"),
     "all": ("bias", "length", "neighbors", "wall_alignment", "door_indentation",
             "wall_relation", "no_wall", "indentation_variance"),
+    # not in the paper: ``all`` with Student-t length and indentation sub-models (see
+    # docs/evaluation.md, "Robustness to unseen door types")
+    "all_t": ("bias", "length_t", "neighbors", "wall_alignment", "door_indentation_t",
+              "wall_relation", "no_wall", "indentation_variance"),
 }
 
 

@@ -1,7 +1,8 @@
 """Generative sub-models whose log-likelihoods are the feature values of the templates.
 
-Fitted on labelled training maps: a Gaussian (lengths, indentation) and a smoothed histogram
-(distance and angle to the Wall line, which are far from Gaussian). Both serialise to plain dicts.
+Fitted on labelled training maps: a Gaussian (lengths, indentation; or its heavy-tailed
+Student-t variant, see :class:`StudentT`) and a smoothed histogram (distance and angle to the Wall
+line, which are far from Gaussian). All serialise to plain dicts.
 """
 
 from __future__ import annotations
@@ -51,6 +52,69 @@ class Gaussian:
             msg = f"Gaussian std must be a finite positive number, got {std!r}"
             raise ValueError(msg)
         return cls(mean, std)
+
+
+@dataclass
+class StudentT(Gaussian):
+    """Student-t density with location ``mean``, scale ``std`` and ``nu`` degrees of freedom.
+
+    Fitted exactly as :class:`Gaussian` (mean and std of the values; the scale is that std),
+    only the tails differ: the log density falls like ``-(nu + 1) / 2 * log(z^2)`` instead of
+    ``-z^2 / 2``, so values far outside the training range (wide doors, deep recesses) are not
+    penalised without bound.
+    """
+
+    nu: float = 4.0
+
+    @classmethod
+    def fit(cls, values: np.ndarray, *, min_std: float, default: Gaussian | None = None,
+            nu: float = 4.0) -> StudentT:
+        """As :meth:`Gaussian.fit`, with ``nu`` degrees of freedom (default 4)."""
+        g = Gaussian.fit(values, min_std=min_std, default=default)
+        return cls(g.mean, g.std, float(nu))
+
+    def log_const(self) -> float:
+        """The log density at the location (``z = 0``)."""
+        nu = self.nu
+        return (math.lgamma(0.5 * (nu + 1.0)) - math.lgamma(0.5 * nu)
+                - 0.5 * math.log(nu * math.pi) - math.log(self.std))
+
+    def logpdf(self, x: np.ndarray | float) -> np.ndarray | float:
+        """Log density at ``x``."""
+        z = (np.asarray(x, dtype=float) - self.mean) / self.std
+        return -0.5 * (self.nu + 1.0) * np.log1p(z * z / self.nu) + self.log_const()
+
+    def to_dict(self) -> dict:
+        return {"mean": self.mean, "std": self.std, "nu": self.nu}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> StudentT:
+        """Inverse of :meth:`to_dict`; ValueError unless as :meth:`Gaussian.from_dict` and
+        ``nu`` finite and positive."""
+        g = Gaussian.from_dict(d)
+        nu = float(d["nu"])
+        if not (math.isfinite(nu) and nu > 0):
+            msg = f"Student-t nu must be a finite positive number, got {nu!r}"
+            raise ValueError(msg)
+        return cls(g.mean, g.std, nu)
+
+
+def location_scale(nu: float | None, values: np.ndarray, *, min_std: float,
+                   default: Gaussian | None = None) -> Gaussian:
+    """A fitted :class:`Gaussian` (``nu`` None) or :class:`StudentT` with ``nu`` dof."""
+    if nu is None:
+        return Gaussian.fit(values, min_std=min_std, default=default)
+    return StudentT.fit(values, min_std=min_std, default=default, nu=nu)
+
+
+def location_scale_from_dict(nu: float | None, d: dict) -> Gaussian:
+    """Read what :func:`location_scale` fitted; ValueError when the file's family (a ``nu``
+    key or not) is not the template's."""
+    if (nu is None) != ("nu" not in d):
+        want = "a Gaussian (no nu)" if nu is None else "a Student-t (with nu)"
+        msg = f"expected {want} density, got {d!r}"
+        raise ValueError(msg)
+    return Gaussian.from_dict(d) if nu is None else StudentT.from_dict(d)
 
 
 @dataclass

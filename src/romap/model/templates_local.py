@@ -6,7 +6,7 @@ import numpy as np
 
 from romap.labels import LABEL_CODES, N_LABELS
 from romap.model import layout
-from romap.model.submodels import Gaussian
+from romap.model.submodels import Gaussian, location_scale, location_scale_from_dict
 from romap.model.template import Template, register_template
 from romap.model.view import LabelView
 
@@ -43,17 +43,20 @@ class SegmentLength(Template):
 
     The Gaussian is on the natural log of the length in metres (lengths are positive and
     right-skewed, so log-length is close to normal; the log-Jacobian is ignored). Feature ``l``
-    sums the log density over the segments labelled ``l``.
+    sums the log density over the segments labelled ``l``. ``nu`` (class attribute): None for
+    the Gaussian, else the degrees of freedom of a Student-t (see :class:`SegmentLengthT`).
     """
 
     name = "length"
+    nu: float | None = None
     kernel_slot = layout.LENGTH
     log_likelihood = True
     needs_fit = True
 
     def __init__(self) -> None:
         super().__init__()
-        self.models = [Gaussian() for _ in range(N_LABELS)]
+        self.models = [location_scale(self.nu, np.zeros(0), min_std=MIN_LOG_LENGTH_STD,
+                                      default=Gaussian()) for _ in range(N_LABELS)]
 
     def feature_names(self) -> list[str]:
         return [f"length:{c}" for c in LABEL_CODES]
@@ -62,8 +65,8 @@ class SegmentLength(Template):
         logs = np.concatenate([v.inst.log_lengths for v in views])
         labels = np.concatenate([v.labels for v in views])
         overall = Gaussian.fit(logs, min_std=MIN_LOG_LENGTH_STD)
-        self.models = [Gaussian.fit(logs[labels == lab], min_std=MIN_LOG_LENGTH_STD,
-                                    default=overall) for lab in range(N_LABELS)]
+        self.models = [location_scale(self.nu, logs[labels == lab], min_std=MIN_LOG_LENGTH_STD,
+                                      default=overall) for lab in range(N_LABELS)]
         self.fitted = True
 
     def table(self, view: LabelView) -> np.ndarray:
@@ -86,8 +89,18 @@ class SegmentLength(Template):
         return {"log_length": [m.to_dict() for m in self.models]}
 
     def set_params(self, params: dict) -> None:
-        self.models = [Gaussian.from_dict(d) for d in params["log_length"]]
+        self.models = [location_scale_from_dict(self.nu, d) for d in params["log_length"]]
         self.fitted = True
+
+
+@register_template
+class SegmentLengthT(SegmentLength):
+    """:class:`SegmentLength` with a Student-t (4 dof, scale = the fitted std) per label instead
+    of the Gaussian: lengths far outside the training range (double doors) cost
+    logarithmically, not quadratically. Same kernel slot (the kernel reads the table)."""
+
+    name = "length_t"
+    nu = 4.0
 
 
 @register_template

@@ -15,7 +15,7 @@ import numpy as np
 
 from romap.labels import Label
 from romap.model import layout
-from romap.model.submodels import Gaussian, Histogram
+from romap.model.submodels import Gaussian, Histogram, location_scale, location_scale_from_dict
 from romap.model.template import Template, register_template
 from romap.model.view import LabelView
 
@@ -109,23 +109,27 @@ class WallAlignment(SideTemplate):
 @register_template
 class DoorIndentation(SideTemplate):
     """Door indentation: Gaussian log-likelihood of the minimum distance of a Door's endpoints to
-    its side's Wall line (the indentation at the hinge)."""
+    its side's Wall line (the indentation at the hinge). ``nu``: None for the Gaussian, else a
+    Student-t's degrees of freedom (:class:`DoorIndentationT`)."""
 
     name = "door_indentation"
+    nu: float | None = None
     kernel_slot = layout.INDENTATION
     log_likelihood = True
     needs_fit = True
 
     def __init__(self) -> None:
         super().__init__()
-        self.model = Gaussian(0.1, 0.1)
+        self.model = location_scale(self.nu, np.zeros(0), min_std=MIN_INDENTATION_STD,
+                                    default=Gaussian(0.1, 0.1))
 
     def feature_names(self) -> list[str]:
         return ["indentation"]
 
     def fit(self, views: list[LabelView]) -> None:
         ind = _true_geometry(views, DOOR)[0]
-        self.model = Gaussian.fit(ind, min_std=MIN_INDENTATION_STD, default=Gaussian(0.1, 0.1))
+        self.model = location_scale(self.nu, ind, min_std=MIN_INDENTATION_STD,
+                                    default=Gaussian(0.1, 0.1))
         self.fitted = True
 
     def terms(self, view: LabelView, idx: np.ndarray) -> np.ndarray:
@@ -137,8 +141,17 @@ class DoorIndentation(SideTemplate):
         return {"indentation": self.model.to_dict()}
 
     def set_params(self, params: dict) -> None:
-        self.model = Gaussian.from_dict(params["indentation"])
+        self.model = location_scale_from_dict(self.nu, params["indentation"])
         self.fitted = True
+
+
+@register_template
+class DoorIndentationT(DoorIndentation):
+    """:class:`DoorIndentation` with a Student-t (4 dof, scale = the fitted std): deeply
+    recessed doors cost logarithmically, not quadratically."""
+
+    name = "door_indentation_t"
+    nu = 4.0
 
 
 @register_template
