@@ -10,8 +10,10 @@ import pytest
 
 from romap.cli import main
 from romap.errors import InputError, RomapError
+from romap.io.formats import write_map
 from romap.io.paper_format import read_paper_map, write_paper_map
 from romap.labeler import FORMAT_VERSION, Labeler
+from romap.segment_map import NO_HALLWAY
 from tests.model.factories import synthetic_map
 
 FAST = {"n_chains": 2, "n_sweeps": 120, "burn_in": 20}
@@ -249,3 +251,20 @@ def test_cli_label_unwritable_out_fails_before_sampling(fitted: Labeler, tmp_pat
         assert main(["label", str(map_path), "--model", str(model), *args]) == 1
         assert capsys.readouterr().err == (
             f"romap label: error: {args[-1]}: cannot write in /proc: No such file or directory\n")
+
+
+def test_cli_label_leaves_segments_in_no_hallway_unlabelled(segments_dir: Path, tmp_path: Path,
+                                                            capsys: pytest.CaptureFixture) -> None:
+    """Like ``romap map``: the model describes hallways, so segments in none are not labelled."""
+    seg_map = read_paper_map(segments_dir / "a.map")
+    seg_map.hallways[:5] = NO_HALLWAY
+    source = tmp_path / "partly.json"
+    write_map(seg_map, source)
+    out = tmp_path / "out.json"
+    assert main(["label", str(source), "--out", str(out)]) == 0
+    captured = capsys.readouterr()
+    assert f"5 segments of {source} belong to no hallway and stay unlabelled" in captured.err
+    assert f"labelled 58 segments of {source}" in captured.out
+    doc = json.loads(out.read_text())
+    assert [s["label"] for s in doc["segments"][:5]] == [None] * 5
+    assert all(s["label"] in {"W", "D", "O"} for s in doc["segments"][5:])

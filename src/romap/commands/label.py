@@ -8,7 +8,10 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from pathlib import Path
+
+import numpy as np
 
 from romap.commands._common import add_out, add_plot, add_scale, add_seed, add_verb
 from romap.errors import InputError
@@ -17,7 +20,9 @@ from romap.io.formats import read_map, write_map
 from romap.labeler import Labeler
 from romap.learning.defaults import default_model, default_model_info
 from romap.learning.model_file import read_training_record
+from romap.pipeline import label_hallways
 from romap.plot import picture_format, plot_map
+from romap.segment_map import NO_HALLWAY
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -69,13 +74,21 @@ def run(args: argparse.Namespace) -> int:
         if value is not None:
             setattr(labeler, name, value)
     seg_map = read_map(args.map, scale=args.scale)
-    labelled = labeler.predict(seg_map)
+    outside = int(np.sum(seg_map.hallways == NO_HALLWAY))
+    if outside:
+        # As ``romap map``: the model describes hallways; segments in none stay unlabelled.
+        labelled = label_hallways(seg_map, labeler)
+        print(f"romap label: note: {outside} segments of {args.map} belong to no hallway and "
+              "stay unlabelled", file=sys.stderr)
+    else:
+        labelled = labeler.predict(seg_map)
     write_map(labelled, args.out)
     if args.plot is not None:
         plot_map(labelled, args.plot)
-    n = len(labelled)
+    n = len(labelled) - outside
     if labelled.has_truth and n:
-        acc = float((labelled.labels == labelled.true_labels).mean())
+        inside = labelled.hallways != NO_HALLWAY
+        acc = float((labelled.labels[inside] == labelled.true_labels[inside]).mean())
         print(f"labelled {n} segments of {args.map}: accuracy {acc:.1%} against the true labels"
               f"{training_note(args.map, args.model)}")
     else:
