@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from romap.inference.kernel import KernelSweeper
-from romap.inference.reference import reference_sweeps
 from romap.model import build_instances
+from tests.inference.sweeps import assert_kernel_matches_reference
 from tests.model.factories import fitted_model, synthetic_map
 
 
@@ -23,15 +23,7 @@ def _confident(seed: int, features: str = "all", coupling: float = 3.0):
 def test_reused_rows_give_the_reference_samples(seed: int, coupling: float) -> None:
     rng = np.random.default_rng(seed)
     model = _confident(seed, coupling=coupling)
-    inst = build_instances(synthetic_map(rng, 30))[0]
-    labels = rng.integers(0, 3, inst.n)
-    uniforms = rng.random((40, inst.n))
-    ref_labels, ker_labels = labels.copy(), labels.copy()
-    trace_ref, feats_ref = reference_sweeps(model, inst, ref_labels, uniforms)
-    trace_ker, feats_ker = KernelSweeper(model, inst)(ker_labels, uniforms)
-    np.testing.assert_array_equal(trace_ref, trace_ker)
-    np.testing.assert_array_equal(ref_labels, ker_labels)
-    np.testing.assert_allclose(feats_ker, feats_ref, rtol=0, atol=1e-9)
+    trace_ref = assert_kernel_matches_reference(model, rng, 30, 40)
     changes = (trace_ref[1:] != trace_ref[:-1]).sum(axis=1)
     # both paths exercised: sweeps that change labels (resync) and sweeps that change none
     assert (changes > 0).sum() >= 3

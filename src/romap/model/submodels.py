@@ -44,14 +44,7 @@ class Gaussian:
     def from_dict(cls, d: dict) -> Gaussian:
         """Inverse of :meth:`to_dict`; ValueError unless ``mean`` is finite and ``std`` finite
         and positive (a hand-edited file must not reach the log density)."""
-        mean, std = float(d["mean"]), float(d["std"])
-        if not math.isfinite(mean):
-            msg = f"Gaussian mean must be a finite number, got {mean!r}"
-            raise ValueError(msg)
-        if not (math.isfinite(std) and std > 0):
-            msg = f"Gaussian std must be a finite positive number, got {std!r}"
-            raise ValueError(msg)
-        return cls(mean, std)
+        return cls(_finite(d["mean"], "Gaussian mean"), _positive(d["std"], "Gaussian std"))
 
 
 @dataclass
@@ -92,11 +85,7 @@ class StudentT(Gaussian):
         """Inverse of :meth:`to_dict`; ValueError unless as :meth:`Gaussian.from_dict` and
         ``nu`` finite and positive."""
         g = Gaussian.from_dict(d)
-        nu = float(d["nu"])
-        if not (math.isfinite(nu) and nu > 0):
-            msg = f"Student-t nu must be a finite positive number, got {nu!r}"
-            raise ValueError(msg)
-        return cls(g.mean, g.std, nu)
+        return cls(g.mean, g.std, _positive(d["nu"], "Student-t nu"))
 
 
 def location_scale(nu: float | None, values: np.ndarray, *, min_std: float,
@@ -159,13 +148,7 @@ class Histogram:
         """Inverse of :meth:`to_dict`; ValueError unless ``lo`` is finite, ``width`` finite and
         positive and ``logp`` a non-empty list of finite numbers. (The bin count each template
         expects is checked by :meth:`romap.labeler.Labeler.load`.)"""
-        lo, width = float(d["lo"]), float(d["width"])
-        if not math.isfinite(lo):
-            msg = f"histogram lo must be a finite number, got {lo!r}"
-            raise ValueError(msg)
-        if not (math.isfinite(width) and width > 0):
-            msg = f"histogram width must be a finite positive number, got {width!r}"
-            raise ValueError(msg)
+        lo, width = _finite(d["lo"], "histogram lo"), _positive(d["width"], "histogram width")
         logp = np.asarray(d["logp"], dtype=float)
         if logp.ndim != 1 or len(logp) < 1:
             msg = f"histogram logp must be a non-empty list of numbers, got {d['logp']!r}"
@@ -174,3 +157,21 @@ class Histogram:
             msg = "histogram logp values must be finite numbers"
             raise ValueError(msg)
         return cls(lo, width, logp)
+
+
+def _finite(value: object, what: str) -> float:
+    """``value`` as a float; ValueError naming ``what`` unless it is finite."""
+    number = float(value)  # type: ignore[arg-type]
+    if not math.isfinite(number):
+        msg = f"{what} must be a finite number, got {number!r}"
+        raise ValueError(msg)
+    return number
+
+
+def _positive(value: object, what: str) -> float:
+    """``value`` as a float; ValueError naming ``what`` unless it is finite and positive."""
+    number = float(value)  # type: ignore[arg-type]
+    if not (math.isfinite(number) and number > 0):
+        msg = f"{what} must be a finite positive number, got {number!r}"
+        raise ValueError(msg)
+    return number
