@@ -18,6 +18,32 @@ from romap.labels import N_LABELS, UNLABELLED
 NO_HALLWAY = -1
 #: Side codes: left of the hallway axis (positive perpendicular offset), right, or unknown.
 LEFT, RIGHT, NO_SIDE = 1, -1, 0
+#: Region index of a segment in no region, and wall group of a segment in no explicit group.
+NO_REGION = -1
+NO_WALL_GROUP = -1
+#: Kinds of region (see :class:`Region`).
+REGION_KINDS = ("hallway", "room", "hall")
+
+
+@dataclass(frozen=True)
+class Region:
+    """A part of the building: a hallway, a room or a hall, with its outline and wall lines.
+
+    Attributes:
+        id: region index, as used in :attr:`SegmentMap.regions`.
+        kind: one of :data:`REGION_KINDS`.
+        outline: (K, 2) polygon in metres, counter-clockwise, not closed (first != last).
+        wall_lines: dominant wall lines of the region, each ``((x1, y1), (x2, y2))`` in metres;
+            segments of wall group ``g`` of this region aggregate along ``wall_lines[g]``.
+        hallway: the hallway index (into :attr:`SegmentMap.frames`) when ``kind == "hallway"``,
+            else ``NO_HALLWAY``.
+    """
+
+    id: int
+    kind: str
+    outline: np.ndarray
+    wall_lines: tuple[tuple[tuple[float, float], tuple[float, float]], ...] = ()
+    hallway: int = -1
 
 
 @dataclass(frozen=True)
@@ -59,6 +85,12 @@ class SegmentMap:
         marginals: (N, 3) float array of predicted label probabilities, or None.
         frames: hallway index -> :class:`HallwayFrame`.
         support: optional (N,) int array, laser points supporting each segment (from fusion).
+        regions: optional (N,) int array, region index (key of ``region_table``) or
+            ``NO_REGION``; None when regions were never computed.
+        region_table: region index -> :class:`Region`.
+        wall_groups: optional (N,) int array: the Wall-object group a segment aggregates into
+            within its labelling unit (``hallways``), or ``NO_WALL_GROUP``. None means the
+            groups follow ``sides`` (one Wall object per hallway side, the paper's model).
         scan_support: optional (N,) int array, number of scans supporting each segment.
         units, frame, source: metadata written with the map.
     """
@@ -74,6 +106,9 @@ class SegmentMap:
     frames: dict[int, HallwayFrame] = field(default_factory=dict)
     support: np.ndarray | None = None
     scan_support: np.ndarray | None = None
+    regions: np.ndarray | None = None
+    region_table: dict[int, Region] = field(default_factory=dict)
+    wall_groups: np.ndarray | None = None
     units: str = "m"
     frame: str = "map"
     source: str = ""
@@ -93,6 +128,10 @@ class SegmentMap:
             self.support = np.asarray(self.support, dtype=np.int64).reshape(n)
         if self.scan_support is not None:
             self.scan_support = np.asarray(self.scan_support, dtype=np.int64).reshape(n)
+        if self.regions is not None:
+            self.regions = np.asarray(self.regions, dtype=np.int64).reshape(n)
+        if self.wall_groups is not None:
+            self.wall_groups = np.asarray(self.wall_groups, dtype=np.int64).reshape(n)
         if len(self.ends) != n or len(self.ids) != n:
             msg = f"inconsistent sizes: {n} starts, {len(self.ends)} ends, {len(self.ids)} ids"
             raise ValueError(msg)
@@ -188,6 +227,8 @@ class SegmentMap:
             marginals=None if self.marginals is None else self.marginals[idx],
             support=None if self.support is None else self.support[idx],
             scan_support=None if self.scan_support is None else self.scan_support[idx],
+            regions=None if self.regions is None else self.regions[idx],
+            wall_groups=None if self.wall_groups is None else self.wall_groups[idx],
             frames={h: f for h, f in self.frames.items() if h in kept_hallways},
         )
 
