@@ -9,6 +9,7 @@ import numpy as np
 
 from romap.commands._common import add_scale, add_verb
 from romap.errors import RomapError
+from romap.export import EXPORT_FORMATS, export_map, is_export
 from romap.io.formats import MAP_FORMATS, map_format, read_map, write_map
 from romap.segment_map import SegmentMap
 
@@ -16,13 +17,16 @@ from romap.segment_map import SegmentMap
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``convert`` verb."""
     kinds = ", ".join(f"{ext} ({what})" for ext, what in MAP_FORMATS.items())
+    exports = ", ".join(f"{ext} ({what})" for ext, what in EXPORT_FORMATS.items())
     parser = add_verb(subparsers, "convert", "convert a segment map between formats",
                       description=f"Convert a segment map between formats, chosen by file "
                       f"extension: {kinds}. .map files hold one label column and no "
-                      "marginals; .csv files hold no hallway frames (they are re-estimated).")
+                      "marginals; .csv files hold no hallway frames (they are re-estimated). "
+                      f"Exports (write only): {exports}.")
     parser.add_argument("input", metavar="IN", help="map to read (.map, .json or .csv)")
     parser.add_argument("output", metavar="OUT",
-                        help="map to write (.map, .json or .csv), replaced atomically")
+                        help="map to write (.map, .json, .csv, or an export: .geojson, "
+                        ".mcap), replaced atomically")
     add_scale(parser)
     parser.add_argument("--predicted", action="store_true",
                         help="when writing a .map file, write the predicted labels instead of "
@@ -33,6 +37,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Read IN, write OUT."""
+    if is_export(args.output):
+        if args.predicted:
+            raise RomapError("--predicted applies only when writing a .map file")
+        seg_map = read_map(args.input, scale=args.scale)
+        export_map(seg_map, args.output)
+        print(f"wrote {len(seg_map)} segments to {args.output}")
+        return 0
     to_paper = map_format(args.output) == ".map"
     if args.predicted and not to_paper:
         raise RomapError(f"--predicted applies only when writing a .map file, not "
