@@ -141,17 +141,13 @@ def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
     write_map(seg_map, path)
 
 
-def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) -> None:
-    """Figure-1 style panel from :mod:`romap.plot` (PNG, SVG); ``fallback`` for other formats
-    (PDF)."""
-    from romap.plot import PICTURE_FORMATS, plot_map  # noqa: PLC0415  (matplotlib on demand)
+def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path) -> None:
+    """Figure-1 style picture of hallway ``h`` (PNG, SVG or PDF by extension)."""
+    from romap.plot import plot_map  # noqa: PLC0415  (matplotlib on demand)
 
-    if path.suffix.lower() not in PICTURE_FORMATS:
-        fallback(seg_map, h, path)
-        return
     hallway = seg_map.hallway(h)
     plot_map(hallway, path, show_truth=hallway.has_truth,
-             title=f"{Path(seg_map.source).name}: hallway {h}, "
+             title=f"{Path(seg_map.source).name}: hallway L{h}, "
              f"width {seg_map.frames[h].width:.2f} m")
 
 
@@ -181,14 +177,16 @@ def prepare_out_dir(out_dir: str | Path) -> Path:
 def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
-            image_format: str = "png", log_options: dict[str, Any] | None = None) -> MapResult:
+            image_format: str = "png", log_options: dict[str, Any] | None = None,
+            points: bool = False) -> MapResult:
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
-    ``log_options`` go to the log reader (:func:`load_log`).
+    ``log_options`` go to the log reader (:func:`load_log`); ``points`` draws the laser points
+    behind the overview's segments.
     """
-    from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
+    from romap.plot.overview import plot_overview  # noqa: PLC0415  (matplotlib on demand)
 
     out = prepare_out_dir(out_dir)
     labeler = resolve_labeler(model)
@@ -199,11 +197,12 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     write_map_json(seg_map, map_path)
     overview = out / f"overview.{image_format}"
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
+                  points=scan_log.all_points() if points else None,
                   title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
                   f"{len(seg_map.hallway_ids)} hallways")
     hallway_paths = []
     for h in seg_map.hallway_ids:
         picture = out / f"hallway_{h}.{image_format}"
-        _plot_one_hallway(seg_map, h, picture, plot_hallway)
+        _plot_one_hallway(seg_map, h, picture)
         hallway_paths.append(picture)
     return MapResult(seg_map, map_path, overview, hallway_paths)

@@ -39,7 +39,8 @@ def test_truth_only_one_panel_per_hallway_in_its_frame() -> None:
     titles = [ax.get_title(loc="left") for ax in fig.axes]
     assert titles == ["hallway L0: true labels", "hallway L1: true labels"]
     # L1 runs along y in the map; in its own frame it is horizontal: u spans ~1 m, v ~0.2 m
-    lines = np.concatenate([c.get_segments() for c in fig.axes[1].collections])
+    lines = np.concatenate([c.get_segments() for c in fig.axes[1].collections
+                            if isinstance(c, LineCollection)])
     du = np.ptp(lines[:, :, 0])
     dv = np.ptp(lines[:, :, 1])
     assert du == pytest.approx(10.0, abs=1e-6) and dv == pytest.approx(2.0, abs=1e-6)
@@ -64,9 +65,11 @@ def test_prediction_rows_mark_and_count_mistakes() -> None:
     titles = [ax.get_title(loc="left") for ax in fig.axes]
     assert titles == ["hallway L0: true labels", "hallway L0: predicted labels, 2 mistakes of 4",
                       "hallway L1: true labels", "hallway L1: predicted labels, 0 mistakes of 2"]
-    marks = [c for c in fig.axes[1].collections if isinstance(c, PathCollection)]
+    marks = [c for c in fig.axes[1].collections
+             if isinstance(c, PathCollection) and c.get_gid() == "mistakes"]
     assert len(marks) == 1 and len(marks[0].get_offsets()) == 2
-    assert not [c for c in fig.axes[3].collections if isinstance(c, PathCollection)]
+    assert not [c for c in fig.axes[3].collections
+                if isinstance(c, PathCollection) and c.get_gid() == "mistakes"]
     alphas = np.concatenate([c.get_colors()[:, 3] for c in fig.axes[1].collections
                              if isinstance(c, LineCollection)])
     assert np.allclose(alphas, 0.25 + 0.75 * (0.8 - 1 / 3) / (2 / 3))
@@ -74,10 +77,32 @@ def test_prediction_rows_mark_and_count_mistakes() -> None:
         "hallway L0: predicted labels", "hallway L1: predicted labels"]
 
 
-def test_long_hallways_give_wide_short_figures(segments_dir: Path) -> None:
-    fig = map_figure(read_paper_map(segments_dir / "l.map"))
-    width, height = fig.get_size_inches()
-    assert 10 <= width <= 15.0 and height < width / 1.5
+def test_long_hallways_are_split_into_rows_at_one_fixed_scale(segments_dir: Path) -> None:
+    seg_map = read_paper_map(segments_dir / "l.map")
+    fig = map_figure(seg_map)
+    width, _ = fig.get_size_inches()
+    assert width <= 15.0
+    scales = []
+    for ax in fig.axes:
+        (u0, u1), box = ax.get_xlim(), ax.get_position()
+        scales.append(box.width * width / (u1 - u0))
+    assert np.allclose(scales, 0.4, rtol=0.02)  # inches per metre, every panel
+    titles = [ax.get_title(loc="left") for ax in fig.axes]
+    rows = [t for t in titles if "(row " in t]
+    assert rows and all(0.4 * (ax.get_xlim()[1] - ax.get_xlim()[0]) <= 14.0 + 1e-9
+                        for ax in fig.axes)
+    # every segment of a split hallway lies in the u-range of one of its rows
+    first = rows[0].split(" (row ")[0]
+    ranges = [ax.get_xlim() for ax, t in zip(fig.axes, titles, strict=True)
+              if t.startswith(first)]
+    assert len(ranges) >= 2 and ranges[0][1] > ranges[1][0]  # consecutive rows overlap
+
+
+def test_a_picture_too_tall_is_refused() -> None:
+    text = "".join(f"L{h}_0:  (0,{10 * h}) -- (1,{10 * h}) W\nL{h}_1:  (0,{10 * h + 0.2}) -- "
+                   f"(1,{10 * h + 0.2}) W\n" for h in range(200))
+    with pytest.raises(RomapError, match="inches tall"):
+        map_figure(parse_paper_map(text, "t.map"))
 
 
 @pytest.mark.parametrize(("suffix", "magic"), [(".png", b"\x89PNG"), (".svg", b"<?xml")])
@@ -99,7 +124,7 @@ def test_unknown_picture_extension(tmp_path: Path) -> None:
     with pytest.raises(InputError) as info:
         plot_map(parse_paper_map(TEXT, "t.map"), tmp_path / "m.jpg")
     assert str(info.value) == (f"{tmp_path / 'm.jpg'}: unknown picture extension '.jpg', "
-                               "expected one of .png, .svg")
+                               "expected one of .png, .svg, .pdf")
     assert not list(tmp_path.iterdir())
 
 
@@ -107,7 +132,8 @@ def test_segments_without_hallway_get_a_map_frame_panel() -> None:
     seg_map = parse_paper_map(TEXT, "t.map")
     seg_map.hallways[4:] = -1
     titles = [ax.get_title(loc="left") for ax in map_figure(seg_map).axes]
-    assert titles[-1] == "no hallway (map frame): true labels"
+    assert titles[-1] == "segments in no hallway (map x, y): true labels"
+    assert map_figure(seg_map).axes[-1].get_xlabel() == "x (m)"
 
 
 def test_tall_panels_shrink_the_scale() -> None:

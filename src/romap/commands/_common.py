@@ -25,8 +25,14 @@ def add_out(parser: argparse.ArgumentParser, help_text: str, *, required: bool =
 
 
 def add_plot(parser: argparse.ArgumentParser,
-             help_text: str = "also write a picture to this file (.png or .svg)") -> None:
+             help_text: str = "also write a picture to this file (.png, .svg or .pdf)") -> None:
     parser.add_argument("--plot", "-p", default=None, metavar="FILE", help=help_text)
+
+
+def add_points(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--points", action="store_true",
+                        help="draw the laser points (up to 200,000, a random subset beyond) "
+                        "behind the segments of the overview picture")
 
 
 def add_jobs(parser: argparse.ArgumentParser) -> None:

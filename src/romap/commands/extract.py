@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from romap.commands._common import add_out, add_plot, add_verb
+from romap.commands._common import add_out, add_plot, add_points, add_verb
 from romap.commands._log_options import add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
@@ -22,7 +22,7 @@ def empty_map_note(log: str) -> str:
 def _check_outputs(out: str, plot: str | None) -> None:
     """Fail on a bad output or picture extension before the (long) extraction."""
     from romap.errors import RomapError  # noqa: PLC0415
-    from romap.scans.overview_plot import PICTURE_SUFFIXES  # noqa: PLC0415
+    from romap.plot.save import PICTURE_FORMATS  # noqa: PLC0415
 
     try:
         from romap.io.formats import map_format  # noqa: PLC0415
@@ -30,9 +30,9 @@ def _check_outputs(out: str, plot: str | None) -> None:
         pass
     else:
         map_format(out)
-    if plot is not None and Path(plot).suffix.lower() not in PICTURE_SUFFIXES:
+    if plot is not None and Path(plot).suffix.lower() not in PICTURE_FORMATS:
         msg = (f"{plot}: cannot write a picture with extension {Path(plot).suffix!r}, expected "
-               f"one of {', '.join(PICTURE_SUFFIXES)}")
+               f"one of {', '.join(PICTURE_FORMATS)}")
         raise RomapError(msg)
     from romap.evaluation.output import check_output_path  # noqa: PLC0415
 
@@ -49,6 +49,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_log_options(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
+    add_points(parser)
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
     parser.set_defaults(func=run)
 
@@ -68,9 +69,10 @@ def run(args: argparse.Namespace) -> int:
     if len(seg_map) == 0:
         print(f"romap extract: note: {empty_map_note(args.log)}", file=sys.stderr)
     if args.plot:
-        from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
+        from romap.plot.overview import plot_overview  # noqa: PLC0415
 
         plot_overview(seg_map, args.plot, trajectory=trajectory_of(log),
+                      points=log.all_points() if args.points else None,
                       title=f"{Path(args.log).name}: {len(seg_map)} segments, "
                       f"{len(seg_map.hallway_ids)} hallways")
     if not args.quiet:

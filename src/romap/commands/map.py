@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 
-from romap.commands._common import add_out, add_seed, add_verb
+from romap.commands._common import add_out, add_points, add_seed, add_verb
 from romap.commands._log_options import add_log_options, log_options
 from romap.commands.extract import empty_map_note
 from romap.labels import Label
@@ -25,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_out(parser, "folder to write the map and pictures to")
     parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
                         help="picture format")
+    add_points(parser)
     add_seed(parser)
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
     parser.set_defaults(func=run)
@@ -39,7 +40,8 @@ def run(args: argparse.Namespace) -> int:
     if hasattr(labeler, "seed"):
         labeler.seed = args.seed
     result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
-                              image_format=args.format, log_options=log_options(args))
+                              image_format=args.format, log_options=log_options(args),
+                              points=args.points)
     seg_map = result.seg_map
     if len(seg_map) == 0:
         print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)

@@ -41,6 +41,10 @@ def plot_evaluation(summaries: Sequence[MethodSummary], path: str | Path,
     write_result_bytes(path, buffer.getvalue())
 
 
+#: Pooled accuracy of the full model in Limketkai, Liao and Fox (2005), drawn as a reference line.
+PAPER_ACCURACY = 88.4
+
+
 def _bars(ax: Axes, summaries: Sequence[MethodSummary]) -> None:
     envs = [*summaries[0].environments, "pooled"]
     x = np.arange(len(envs))
@@ -55,7 +59,8 @@ def _bars(ax: Axes, summaries: Sequence[MethodSummary]) -> None:
     ax.set_xticks(x, envs)
     ax.set_ylim(0, 100)
     ax.set_ylabel("accuracy (%)")
-    ax.axhline(90, color="grey", lw=0.8, ls="--")
+    ax.axhline(PAPER_ACCURACY, color="grey", lw=0.8, ls="--",
+               label=f"paper's pooled accuracy ({PAPER_ACCURACY:.1f}%, 5 environments)")
     ax.legend(loc="lower right", fontsize="small", ncols=min(len(summaries), 3))
     ax.set_title("accuracy per test environment (mean over hallways) and pooled")
 
