@@ -159,6 +159,8 @@ class MapResult:
     map_path: Path
     overview_path: Path
     hallway_paths: list[Path]
+    scans: int = 0
+    alignment_score: float | None = None
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -205,4 +207,4 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture)
         hallway_paths.append(picture)
-    return MapResult(seg_map, map_path, overview, hallway_paths)
+    return MapResult(seg_map, map_path, overview, hallway_paths, scans=len(scan_log))

@@ -12,9 +12,11 @@ LOG_HELP = ("robot log: CARMEN log file (.log, .log.gz, ...) or ROS bag (.bag fi
             "folder)")
 
 
-def add_log_options(parser: argparse.ArgumentParser) -> None:
-    """Add the LOG argument and the options of :func:`read_args_log` to ``parser``."""
-    parser.add_argument("log", metavar="LOG", help=LOG_HELP)
+def add_log_options(parser: argparse.ArgumentParser, *, positional: bool = True) -> None:
+    """Add the LOG argument (unless ``positional`` is False) and the options of
+    :func:`read_args_log` to ``parser``."""
+    if positional:
+        parser.add_argument("log", metavar="LOG", help=LOG_HELP)
     group = parser.add_argument_group("reading the log (CARMEN log or ROS bag)")
     group.add_argument("--lenient", action="store_true",
                        help="CARMEN: skip and count malformed lines instead of stopping")
