@@ -3,6 +3,10 @@
 A verb module defines ``register(subparsers)`` which adds its parser and sets ``func`` to a
 callable taking the parsed arguments and returning an exit status. Errors meant for the user
 (:class:`~romap.errors.RomapError`, missing files) are caught here once and printed as one line.
+
+Startup is kept short: only the module of the verb being run is imported. ``romap --help`` lists
+the verbs from :data:`VERBS` without importing any of them; a verb module found in
+:mod:`romap.commands` but missing from the table still works (it is imported to register it).
 """
 
 from __future__ import annotations
@@ -17,9 +21,43 @@ from collections.abc import Sequence
 from romap import __version__, commands
 from romap.errors import RomapError
 
+#: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal).
+VERBS: dict[str, str] = {
+    "convert": "convert a segment map between formats",
+    "demo": "simulate a hallway, map and label it, print accuracy",
+    "evaluate": "leave-one-environment-out evaluation (paper Tables 1 and 2)",
+    "extract": "extract a segment map with hallways from a laser log",
+    "label": "label the segments of a map as Wall/Door/Other",
+    "map": "laser log to a labelled map: extract, find hallways, label, draw",
+    "plot": "draw a segment map, one panel per hallway",
+    "simulate": "simulate a labelled hallway and its laser log",
+    "stats": "count segments per hallway and label, and summarise segment lengths (metres) per "
+             "label",
+    "train": "fit an RO-Map model on labelled maps",
+}
 
-def build_parser() -> argparse.ArgumentParser:
-    """The top-level parser with every verb found in :mod:`romap.commands`."""
+
+def verb_modules() -> list[str]:
+    """Names of the verb modules in :mod:`romap.commands` (listed, not imported)."""
+    return sorted(info.name for info in pkgutil.iter_modules(commands.__path__)
+                  if not info.name.startswith("_"))
+
+
+def chosen_verb(argv: Sequence[str]) -> str | None:
+    """The verb on the command line: the first word not starting with ``-`` (the top-level
+    parser's own options take no values), or None."""
+    return next((word for word in argv if not word.startswith("-")), None)
+
+
+def register_verb(sub: argparse._SubParsersAction, name: str) -> None:
+    """Import the module of verb ``name`` and let it add its parser."""
+    importlib.import_module(f"{commands.__name__}.{name}").register(sub)
+
+
+def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
+    """The top-level parser. ``verb`` gets its full parser (its module is imported); every other
+    verb in :data:`VERBS` gets a placeholder with its help line, enough for ``romap --help``.
+    ``build_parser()`` with no verb imports and registers every verb."""
     parser = argparse.ArgumentParser(
         prog="romap",
         description="Relational object maps: label the line segments of laser maps as "
@@ -28,17 +66,19 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"romap {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
-    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
-        if info.name.startswith("_"):
-            continue
-        module = importlib.import_module(f"{commands.__name__}.{info.name}")
-        module.register(sub)
+    for name in sorted(set(verb_modules()) | set(VERBS)):
+        if name not in VERBS or verb is None or name == verb:
+            register_verb(sub, name)
+        else:
+            sub.add_parser(name, help=VERBS[name], add_help=False)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 success, 1 bad input, 2 bad usage)."""
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    verb = chosen_verb(argv)
+    parser = build_parser(verb if verb in VERBS else "")
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)

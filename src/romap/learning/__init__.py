@@ -5,11 +5,29 @@ follows the paper (quasi-Newton steps on Gibbs estimates); :func:`default_model`
 shipped in ``romap/data/default_model.json``.
 """
 
-from romap.learning.pseudo_likelihood import (
-    DEFAULT_SIGMA,
-    PseudoLikelihoodData,
-    fit_pseudo_likelihood,
-)
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from romap._lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from romap.learning.defaults import default_model
+    from romap.learning.pseudo_likelihood import (
+        DEFAULT_SIGMA,
+        PseudoLikelihoodData,
+        fit_pseudo_likelihood,
+    )
+
+#: Public names and their modules, imported on first use (see :mod:`romap._lazy`); this also
+#: lets ``default_model`` (which needs the Labeler, itself importing this package) load late.
+_EXPORTS = {
+    "DEFAULT_SIGMA": "romap.learning.pseudo_likelihood",
+    "PseudoLikelihoodData": "romap.learning.pseudo_likelihood",
+    "default_model": "romap.learning.defaults",
+    "fit_pseudo_likelihood": "romap.learning.pseudo_likelihood",
+}
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
 
 __all__ = [
     "DEFAULT_SIGMA",
@@ -17,13 +35,3 @@ __all__ = [
     "default_model",
     "fit_pseudo_likelihood",
 ]
-
-
-def __getattr__(name: str) -> object:
-    """``default_model`` loads lazily: it needs the Labeler, which itself imports this package."""
-    if name == "default_model":
-        from romap.learning.defaults import default_model  # noqa: PLC0415
-
-        return default_model
-    msg = f"module {__name__!r} has no attribute {name!r}"
-    raise AttributeError(msg)

@@ -35,7 +35,6 @@ from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
-from scipy.optimize import minimize
 
 
 class ChainSampler(Protocol):
@@ -134,6 +133,8 @@ def _step(w_ref: np.ndarray, diffs: Sequence[np.ndarray], settings: MCMCSettings
     """
     bounds = [(max(v - settings.max_step, lo), v + settings.max_step)
               for v, lo in zip(w_ref, lower, strict=True)]
+    from scipy.optimize import minimize  # noqa: PLC0415  (slow to import; only for fitting)
+
     res = minimize(surrogate, w_ref, args=(w_ref, diffs, settings.sigma), jac=True,
                    method="L-BFGS-B", bounds=bounds, options={"maxiter": 200})
     target = np.asarray(res.x, float)

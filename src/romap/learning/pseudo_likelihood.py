@@ -14,7 +14,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize
 from scipy.special import logsumexp
 
 from romap.model.model import RomapModel, training_views
@@ -72,6 +71,8 @@ def fit_pseudo_likelihood(model: RomapModel, maps: Sequence[SegmentMap], *,
     start = model.initial_weights() if w0 is None else np.asarray(w0, dtype=float)
     bounds = model.weight_bounds()
     start = np.clip(start, [b[0] if b[0] is not None else -np.inf for b in bounds], None)
+    from scipy.optimize import minimize  # noqa: PLC0415  (slow to import; only for fitting)
+
     result = minimize(objective, start, args=(data, sigma), jac=True, method="L-BFGS-B",
                       bounds=bounds, options={"maxiter": max_iter})
     return np.asarray(result.x, dtype=float)

@@ -7,17 +7,32 @@ is touched.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from romap.plot.hallways import draw_segments, legend_handles, map_figure
+from romap._lazy import lazy_exports
 from romap.plot.save import PICTURE_FORMATS, picture_format, save_figure
-from romap.plot.style import LABEL_STYLES
-from romap.segment_map import SegmentMap
+
+if TYPE_CHECKING:
+    from romap.plot.hallways import draw_segments, legend_handles, map_figure
+    from romap.plot.style import LABEL_STYLES
+    from romap.segment_map import SegmentMap
+
+#: Names whose modules import matplotlib or numpy, imported on first use (:mod:`romap._lazy`).
+_EXPORTS = {
+    "LABEL_STYLES": "romap.plot.style",
+    "draw_segments": "romap.plot.hallways",
+    "legend_handles": "romap.plot.hallways",
+    "map_figure": "romap.plot.hallways",
+}
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
 
 
 def plot_map(seg_map: SegmentMap, path: str | Path, *, title: str | None = None,
              show_truth: bool = True, show_prediction: bool = True,
              confidence_alpha: bool = False) -> None:
     """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png or .svg)."""
+    from romap.plot.hallways import map_figure  # noqa: PLC0415  (matplotlib on demand)
+
     picture_format(path)  # fail on a bad extension before drawing
     fig = map_figure(seg_map, title=title, show_truth=show_truth,
                      show_prediction=show_prediction, confidence_alpha=confidence_alpha)

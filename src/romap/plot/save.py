@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import io
 from pathlib import Path
-
-import matplotlib as mpl
-from matplotlib.figure import Figure
+from typing import TYPE_CHECKING
 
 from romap.errors import InputError
 from romap.io.atomic import atomic_write_bytes
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 #: Picture formats by extension.
 PICTURE_FORMATS = {".png": "png", ".svg": "svg"}
@@ -32,6 +33,8 @@ def save_figure(fig: Figure, path: str | Path, *, dpi: int = PNG_DPI) -> None:
 
     SVG output is deterministic (fixed hash salt, no date) so equal figures give equal files.
     """
+    import matplotlib as mpl  # noqa: PLC0415  (slow to import; only when drawing)
+
     kind = picture_format(path)
     buffer = io.BytesIO()
     metadata = {"Date": None} if kind == "svg" else {"Software": "romap"}
