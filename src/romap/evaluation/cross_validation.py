@@ -5,7 +5,8 @@ estimator is fitted on the hallways of all the others and predicts each of its h
 with ``fit(maps) -> self`` and ``predict(map) -> SegmentMap | labels`` works (scikit-learn
 style); it is made fresh for every fold by a factory ``seed -> estimator``.
 
-Folds run in parallel with joblib. Each fold's seed is derived from the base seed, the repeat
+Folds run in parallel on forked worker processes (joblib's loky workers where forking is not
+safe, see :mod:`romap.evaluation.pool`). Each fold's seed is derived from the base seed, the repeat
 index and the held-out environment's *name* (not from worker order), so results do not depend on
 the number of jobs.
 """
@@ -16,6 +17,7 @@ import time
 import zlib
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Protocol
 
@@ -156,7 +158,7 @@ def cross_validate(methods: Mapping[str, EstimatorFactory], environments: Sequen
         environments: at least two labelled environments.
         n_repeats: repetitions with different fold seeds (mean and spread over seeds).
         base_seed: seed from which every fold seed is derived (:func:`fold_seed`).
-        jobs: joblib worker processes (1 = run in this process); results do not depend on it.
+        jobs: worker processes (1 = run in this process); results do not depend on it.
         progress: show a tqdm bar on stderr.
     """
     if len(environments) < 2:
@@ -174,13 +176,21 @@ def cross_validate(methods: Mapping[str, EstimatorFactory], environments: Sequen
     return result
 
 
+def _run_task(task: tuple[str, EstimatorFactory, int, int], environments: Sequence[Environment],
+              base_seed: int) -> FoldResult:
+    name, factory, repeat, test = task
+    return run_fold(name, factory, environments, test, repeat, base_seed=base_seed)
+
+
+#: Modules forked evaluation workers start with (imported once in the parent): the RO-Map
+#: learner, model and sampler, which every worker would otherwise import again.
+PRELOAD = ("romap.learning.training",)
+
+
 def _run_tasks(tasks: list[tuple[str, EstimatorFactory, int, int]],
                environments: Sequence[Environment], base_seed: int, jobs: int
                ) -> Iterator[FoldResult]:
-    if jobs == 1:
-        return (run_fold(n, f, environments, t, r, base_seed=base_seed) for n, f, r, t in tasks)
-    from joblib import Parallel, delayed  # noqa: PLC0415 - spawn machinery only when parallel
+    from romap.evaluation.pool import run_in_order  # noqa: PLC0415
 
-    parallel = Parallel(n_jobs=jobs, return_as="generator")
-    return iter(parallel(delayed(run_fold)(n, f, environments, t, r, base_seed=base_seed)
-                         for n, f, r, t in tasks))
+    return run_in_order(partial(_run_task, environments=environments, base_seed=base_seed),
+                        tasks, jobs, preload=PRELOAD)
