@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from romap.errors import InputError, RomapError
+from romap.inference.convergence import warn_if_unconverged
 from romap.inference.gibbs import GibbsResult, gibbs
 from romap.io.atomic import atomic_write_text, read_text
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
@@ -25,7 +26,9 @@ from romap.segment_map import SegmentMap
 
 FORMAT_NAME = "romap-model"
 FORMAT_VERSION = 1
-_PARAMS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend")
+_PARAMS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend", "start",
+           "anneal", "n_temps", "min_beta", "swap_every", "decision")
+_INT_PARAMS = ("n_chains", "n_sweeps", "burn_in", "seed", "anneal", "n_temps", "swap_every")
 
 
 class Labeler:
@@ -40,11 +43,20 @@ class Labeler:
         burn_in: sweeps discarded per chain (default 200).
         seed: random seed of the sampler.
         backend: ``auto`` (numba kernel when possible), ``numba`` or ``numpy``.
+        start, anneal, n_temps, min_beta, swap_every, decision: sampler options of
+            :func:`romap.inference.gibbs.gibbs` (initial labels, annealed burn-in sweeps,
+            parallel-tempering replicas, hottest inverse temperature, sweeps between swaps,
+            how final labels are chosen).
+
+    :meth:`predict` warns (:class:`~romap.inference.convergence.SamplerConvergenceWarning`)
+    when the chains fail the R-hat check.
     """
 
     def __init__(self, features: str | Sequence[str] = "all", *, sigma: float = DEFAULT_SIGMA,
                  n_chains: int = 4, n_sweeps: int = 1000, burn_in: int = 200, seed: int = 0,
-                 backend: str = "auto") -> None:
+                 backend: str = "auto", start: str = "random", anneal: int = 0,
+                 n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
+                 decision: str = "counts") -> None:
         self.features = features
         self.sigma = sigma
         self.n_chains = n_chains
@@ -52,6 +64,12 @@ class Labeler:
         self.burn_in = burn_in
         self.seed = seed
         self.backend = backend
+        self.start = start
+        self.anneal = anneal
+        self.n_temps = n_temps
+        self.min_beta = min_beta
+        self.swap_every = swap_every
+        self.decision = decision
 
     # ----- estimator protocol -----------------------------------------------------------
     def get_params(self) -> dict[str, Any]:
@@ -93,11 +111,15 @@ class Labeler:
         """Run the Gibbs sampler on ``seg_map`` with this labeler's settings."""
         return gibbs(self._fitted_model(), seg_map, n_chains=self.n_chains,
                      n_sweeps=self.n_sweeps, burn_in=self.burn_in, seed=self.seed,
-                     backend=self.backend, keep_samples=keep_samples)
+                     backend=self.backend, keep_samples=keep_samples, start=self.start,
+                     anneal=self.anneal, n_temps=self.n_temps, min_beta=self.min_beta,
+                     swap_every=self.swap_every, decision=self.decision)
 
     def predict(self, seg_map: SegmentMap) -> SegmentMap:
-        """A copy of ``seg_map`` with ``labels`` (most frequent sampled) and ``marginals``."""
+        """A copy of ``seg_map`` with ``labels`` (see ``decision``) and ``marginals``; warns
+        when the chains disagree (R-hat check)."""
         result = self.sample(seg_map)
+        warn_if_unconverged(result.rhat, _where(seg_map))
         return replace(seg_map.copy(), labels=result.labels, marginals=result.marginals)
 
     def predict_proba(self, seg_map: SegmentMap) -> np.ndarray:
@@ -183,18 +205,31 @@ def _check_shapes(expected: Any, got: Any, where: str, key: str = "params") -> N
 
 def _check_params(params: dict[str, Any]) -> None:
     """Raise ValueError unless saved parameters have the types the constructor expects."""
-    for key in ("n_chains", "n_sweeps", "burn_in", "seed"):
+    for key in _INT_PARAMS:
         if key in params and (isinstance(params[key], bool) or not isinstance(params[key], int)):
             msg = f"params.{key} must be an integer, got {params[key]!r}"
             raise ValueError(msg)
-    if "sigma" in params and not isinstance(params["sigma"], int | float):
-        msg = f"params.sigma must be a number, got {params['sigma']!r}"
-        raise ValueError(msg)
+    for key in ("sigma", "min_beta"):
+        if key in params and (isinstance(params[key], bool)
+                              or not isinstance(params[key], int | float)):
+            msg = f"params.{key} must be a number, got {params[key]!r}"
+            raise ValueError(msg)
     features = params.get("features", "all")
     if not (isinstance(features, str) or (isinstance(features, list)
                                           and all(isinstance(f, str) for f in features))):
         msg = f"params.features must be a name or a list of names, got {features!r}"
         raise ValueError(msg)
-    if not isinstance(params.get("backend", "auto"), str):
-        msg = f"params.backend must be a string, got {params['backend']!r}"
-        raise ValueError(msg)
+    for key in ("backend", "start", "decision"):
+        if key in params and not isinstance(params[key], str):
+            msg = f"params.{key} must be a string, got {params[key]!r}"
+            raise ValueError(msg)
+
+
+def _where(seg_map: SegmentMap) -> str:
+    """``hallway H`` (or ``hallways H1, H2``) of a map, for warnings; the source otherwise."""
+    ids = [int(h) for h in np.unique(seg_map.hallways) if h >= 0]
+    if len(ids) == 1:
+        return f"hallway {ids[0]}"
+    if ids:
+        return "hallways " + ", ".join(map(str, ids))
+    return str(seg_map.source or "map")

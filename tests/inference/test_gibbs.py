@@ -50,7 +50,7 @@ def test_seeded_and_backend_independent() -> None:
 def test_block_boundaries_do_not_change_samples(monkeypatch: pytest.MonkeyPatch) -> None:
     """Uniforms drawn in blocks: results must not depend on the block size... except via the
     random stream, which is consumed identically (row by row)."""
-    g = importlib.import_module("romap.inference.gibbs")
+    g = importlib.import_module("romap.inference.chains")
 
     model = fitted_model("all", seed=3)
     seg_map = synthetic_map(np.random.default_rng(3), 10)

@@ -1,63 +1,62 @@
-"""Gibbs sampling of a map's labels: chains, burn-in, kept samples, marginals by counting.
+"""Gibbs sampling of a map's labels: chains, tempering, burn-in, kept samples, convergence.
 
 Each hallway (and the group of loose segments) is an independent Markov network, sampled on its
-own. A chain starts from uniformly random labels and runs ``n_sweeps`` systematic-scan sweeps
+own by ``n_chains`` chains. A chain starts from uniformly random labels, the model's local
+classifier (:mod:`.starts`) or a given ``init``, and runs ``n_sweeps`` systematic-scan sweeps
 (every segment once per sweep, in index order); the states after sweeps ``burn_in .. n_sweeps-1``
-are kept. The most probable label of a segment is the one counted most often over the kept
-states of all chains (as in the paper), ties going to the lower label (W < D < O).
+are kept. Optional, in the driver only (:mod:`.tempering`; the kernel just gets scaled weights):
+the first ``anneal`` sweeps of the burn-in at rising inverse temperature, and parallel tempering
+with ``n_temps`` replicas per chain exchanging states every ``swap_every`` sweeps.
 
-Random numbers come from ``np.random.SeedSequence(seed, spawn_key=(hallway_position, chain))``:
-initial labels, then uniforms for blocks of sweeps, so results depend only on the seed and not
-on the backend (``numpy`` reference or ``numba`` kernel draw the same samples).
+**Final labels.** ``decision="counts"`` (default, as in the paper): the label counted most often
+over the kept states of all chains, ties going to the lower label (W < D < O), i.e. the mode of
+each segment's marginal. ``decision="best"``: the kept state of highest ``w · f`` over all
+chains (per hallway), a joint MAP estimate; marginals are the counts either way.
+
+**Convergence.** The split R-hat of every segment's label indicators over the chains
+(:mod:`.convergence`) is returned in ``GibbsResult.rhat``; ``converged`` is False when any
+exceeds :data:`~romap.inference.convergence.RHAT_THRESHOLD`.
+
+Random numbers come from ``np.random.SeedSequence(seed, spawn_key=(hallway_position, chain))``
+for the ``β = 1`` replica (initial labels, then uniforms row by row), ``(.., chain, r)`` for
+replica ``r >= 1`` and ``(.., chain, 0)`` for the swap decisions, so results depend only on the
+seed, not on the backend or block sizes; without tempering and annealing they are those of the
+plain sampler.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
-
 import numpy as np
 
 from romap.errors import RomapError
+from romap.inference.chains import Chain, SweepFn
+from romap.inference.result import GibbsResult, SampleAccumulator
+from romap.inference.starts import check_start, local_start, uses_local
+from romap.inference.tempering import SweeperCache, anneal_schedule, beta_ladder
 from romap.labels import N_LABELS
 from romap.model.instance import HallwayInstance, build_instances
 from romap.model.model import RomapModel
 from romap.segment_map import SegmentMap
 
-#: Uniforms drawn at once (per chain) are about this many numbers (bounds memory).
-BLOCK_NUMBERS = 1 << 20
+#: How final labels are chosen (see the module docstring).
+DECISIONS = ("counts", "best")
 
-SweepFn = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
-
-
-@dataclass
-class GibbsResult:
-    """Output of :func:`gibbs`, indexed like the map's segments.
-
-    Attributes:
-        labels: (N,) int8 most frequent label over kept samples.
-        counts: (N, 3) how often each label was kept.
-        marginals: (N, 3) counts / number of kept samples.
-        energy: (n_chains, n_sweeps) ``w · f`` of the whole map after every sweep.
-        mean_features: (F,) map feature vector averaged over kept samples of all chains.
-        sample_features: (n_chains * n_kept, F) per kept sample, chain-major; None unless asked.
-        final_labels: (n_chains, N) state of each chain at the end.
-    """
-
-    labels: np.ndarray
-    counts: np.ndarray
-    marginals: np.ndarray
-    energy: np.ndarray
-    mean_features: np.ndarray
-    sample_features: np.ndarray | None
-    final_labels: np.ndarray
-
-
-def _check(n_chains: int, n_sweeps: int, burn_in: int) -> None:
+def _check(n_chains: int, n_sweeps: int, burn_in: int, *, anneal: int, n_temps: int,
+           swap_every: int, decision: str, start: str) -> None:
     if n_chains < 1 or n_sweeps < 1 or not 0 <= burn_in < n_sweeps:
         msg = (f"need n_chains >= 1 and 0 <= burn_in < n_sweeps, got n_chains={n_chains}, "
                f"n_sweeps={n_sweeps}, burn_in={burn_in}")
         raise RomapError(msg)
+    if not 0 <= anneal <= burn_in:
+        msg = f"anneal must be in 0..burn_in ({burn_in}) sweeps, got {anneal}"
+        raise RomapError(msg)
+    if n_temps < 1 or swap_every < 1:
+        msg = f"need n_temps >= 1 and swap_every >= 1, got {n_temps} and {swap_every}"
+        raise RomapError(msg)
+    if decision not in DECISIONS:
+        msg = f"unknown decision {decision!r}, expected one of {', '.join(DECISIONS)}"
+        raise RomapError(msg)
+    check_start(start)
 
 
 def resolve_backend(model: RomapModel, backend: str) -> str:
@@ -87,7 +86,9 @@ def make_sweeper(model: RomapModel, inst: HallwayInstance, backend: str) -> Swee
 
 def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps: int = 1000,
           burn_in: int = 200, seed: int = 0, backend: str = "auto",
-          keep_samples: bool = False, init: np.ndarray | None = None) -> GibbsResult:
+          keep_samples: bool = False, init: np.ndarray | None = None, start: str = "random",
+          anneal: int = 0, n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
+          decision: str = "counts") -> GibbsResult:
     """Sample labels of ``seg_map`` under ``model`` (see the module docstring).
 
     Args:
@@ -99,11 +100,18 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
         seed: random seed.
         backend: ``auto`` (numba when possible), ``numba`` or ``numpy``.
         keep_samples: also return the feature vector of every kept sample.
-        init: optional (N,) initial labels for every chain (e.g. the true labels when
-            estimating the likelihood gradient); random initial labels are still drawn so the
-            uniforms are the same with or without it.
+        init: optional (N,) initial labels for every chain and replica (e.g. the true labels
+            when estimating the likelihood gradient); overrides ``start``. Random initial labels
+            are still drawn so the uniforms are the same with or without it.
+        start: ``random``, ``local`` (the model's local classifier) or ``mixed`` (alternating).
+        anneal: sweeps at the start of the burn-in run at rising inverse temperature (0: none).
+        n_temps: replicas per chain for parallel tempering (1: none).
+        min_beta: inverse temperature of the hottest replica.
+        swap_every: sweeps between replica-exchange proposals.
+        decision: ``counts`` (marginal mode) or ``best`` (highest-energy kept state).
     """
-    _check(n_chains, n_sweeps, burn_in)
+    _check(n_chains, n_sweeps, burn_in, anneal=anneal, n_temps=n_temps, swap_every=swap_every,
+           decision=decision, start=start)
     backend = resolve_backend(model, backend)
     for t in model.templates:
         t.check_fitted()
@@ -113,39 +121,25 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
         if init.shape != (n,) or not np.all((init >= 0) & (init < N_LABELS)):
             msg = f"init must hold {n} labels in 0..2, got shape {init.shape}"
             raise RomapError(msg)
-    counts = np.zeros((n, N_LABELS), dtype=np.int64)
-    energy = np.zeros((n_chains, n_sweeps))
-    sample_feats = np.zeros((n_chains, n_kept, model.n_features))
-    final = np.zeros((n_chains, n), dtype=np.int8)
+    acc = SampleAccumulator(n, n_chains, n_sweeps, burn_in, n_features=model.n_features,
+                            n_temps=n_temps)
+    betas = beta_ladder(n_temps, min_beta)
     for h, inst in enumerate(build_instances(seg_map)):
-        sweeper = make_sweeper(model, inst, backend)
-        block = max(1, BLOCK_NUMBERS // max(inst.n, 1))
+        sweepers = SweeperCache(model, lambda m, i=inst: make_sweeper(m, i, backend))
+        local = None
         for c in range(n_chains):
-            rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(h, c)))
-            labels = rng.integers(0, N_LABELS, size=inst.n).astype(np.int64)
+            chain = Chain(model, inst, sweepers, betas=betas, seed=seed, h=h, c=c)
             if init is not None:
-                labels = init[inst.index].astype(np.int64)
-            done = 0
-            while done < n_sweeps:
-                size = min(block, n_sweeps - done)
-                trace, feats = sweeper(labels, rng.random((size, inst.n)))
-                energy[c, done : done + size] += feats @ model.weights
-                first = max(burn_in - done, 0)
-                if first < size:
-                    kept = trace[first:]
-                    for lab in range(N_LABELS):
-                        counts[inst.index, lab] += (kept == lab).sum(axis=0)
-                    lo = done + first - burn_in
-                    sample_feats[c, lo : lo + size - first] += feats[first:]
-                done += size
-            final[c, inst.index] = labels
-    total = n_chains * n_kept
-    return GibbsResult(
-        labels=np.argmax(counts, axis=1).astype(np.int8),
-        counts=counts,
-        marginals=counts / total,
-        energy=energy,
-        mean_features=sample_feats.reshape(total, -1).mean(axis=0),
-        sample_features=sample_feats.reshape(total, -1) if keep_samples else None,
-        final_labels=final,
-    )
+                chain.set_start(init[inst.index])
+            elif uses_local(start, c):
+                local = local_start(model, inst) if local is None else local
+                chain.set_start(local)
+            for beta, size in anneal_schedule(anneal):
+                chain.advance(size, beta, acc)
+            chain.run(n_sweeps - chain.done, swap_every, acc)
+            acc.final[c, inst.index] = chain.states[0]
+        acc.close_hallway(inst)
+    return acc.result(decision, keep_samples, n_kept)
+
+
+__all__ = ["DECISIONS", "GibbsResult", "gibbs", "make_sweeper", "resolve_backend"]

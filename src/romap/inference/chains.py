@@ -1,0 +1,72 @@
+"""One Gibbs chain of one hallway: replicas at their temperatures, random streams, swaps."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from romap.inference.result import SampleAccumulator
+from romap.inference.tempering import SweeperCache, swap_replicas
+from romap.labels import N_LABELS
+from romap.model.instance import HallwayInstance
+from romap.model.model import RomapModel
+
+#: Uniforms drawn at once (per chain) are about this many numbers (bounds memory).
+BLOCK_NUMBERS = 1 << 20
+
+SweepFn = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+class Chain:
+    """One chain of one hallway: its replicas' states, random streams and sweep count."""
+
+    def __init__(self, model: RomapModel, inst: HallwayInstance, sweepers: SweeperCache,
+                 *, betas: np.ndarray, seed: int, h: int, c: int) -> None:
+        self.model, self.inst, self.sweepers, self.betas = model, inst, sweepers, betas
+        self.h, self.c, self.done = h, c, 0
+        keys = [(h, c)] + [(h, c, r) for r in range(1, len(betas))]
+        self.rngs = [np.random.default_rng(np.random.SeedSequence(seed, spawn_key=k))
+                     for k in keys]
+        self.swap_rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(h, c, 0)))
+        self.states = [rng.integers(0, N_LABELS, size=inst.n).astype(np.int64)
+                       for rng in self.rngs]
+        self.energies = np.zeros(len(betas))
+        self.block = max(1, BLOCK_NUMBERS // max(inst.n, 1))
+
+    def set_start(self, labels: np.ndarray) -> None:
+        for state in self.states:
+            state[:] = labels
+
+    def _sweeps(self, r: int, size: int, beta: float, acc: SampleAccumulator) -> None:
+        """``size`` sweeps of replica ``r`` at ``beta`` times its temperature, recorded if r=0."""
+        left = size
+        while left > 0:
+            step = min(self.block, left)
+            sweeper = self.sweepers(float(self.betas[r] * beta))
+            trace, feats = sweeper(self.states[r], self.rngs[r].random((step, self.inst.n)))
+            self.energies[r] = float(feats[-1] @ self.model.weights)
+            if r == 0:
+                acc.record(self.inst, self.c, self.done + size - left, trace=trace, feats=feats,
+                           weights=self.model.weights)
+            left -= step
+
+    def advance(self, size: int, beta: float, acc: SampleAccumulator) -> None:
+        """``size`` sweeps of every replica at ``beta`` times its temperature, no swaps."""
+        for r in range(len(self.betas)):
+            self._sweeps(r, size, beta, acc)
+        self.done += size
+
+    def run(self, size: int, swap_every: int, acc: SampleAccumulator) -> None:
+        """The remaining sweeps; with several replicas, a swap pass after each block."""
+        if len(self.betas) == 1:
+            self.advance(size, 1.0, acc)
+            return
+        end = self.done + size
+        while self.done < end:
+            self.advance(min(swap_every, end - self.done), 1.0, acc)
+            swap_replicas(self.states, self.energies, self.betas,
+                          self.swap_rng.random(len(self.betas) - 1), acc.swaps)
+            acc.swap_rounds += 1
+
+
