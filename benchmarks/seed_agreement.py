@@ -63,7 +63,7 @@ def labeler_for(args: argparse.Namespace):
 
     labeler = resolve_labeler(args.model)
     for name in ("n_chains", "n_sweeps", "burn_in", "anneal", "n_temps", "min_beta", "start",
-                 "decision"):
+                 "block_every", "decision"):
         value = getattr(args, name)
         if value is not None:
             setattr(labeler, name, value)
@@ -132,9 +132,10 @@ def main() -> None:
     ap.add_argument("--json", action="store_true", help="print one JSON object only")
     ap.add_argument("--compare", nargs=2, type=Path, metavar="DIR")
     for flag, kind in (("chains", int), ("sweeps", int), ("burn-in", int), ("anneal", int),
-                       ("temps", int), ("min-beta", float), ("start", str), ("decision", str)):
-        dest = {"chains": "n_chains", "sweeps": "n_sweeps", "temps": "n_temps"}.get(
-            flag, flag.replace("-", "_"))
+                       ("temps", int), ("min-beta", float), ("start", str), ("blocks", int),
+                       ("decision", str)):
+        dest = {"chains": "n_chains", "sweeps": "n_sweeps", "temps": "n_temps",
+                "blocks": "block_every"}.get(flag, flag.replace("-", "_"))
         ap.add_argument(f"--{flag}", dest=dest, type=kind, default=None)
     args = ap.parse_args()
     if args.compare:
@@ -152,7 +153,8 @@ def main() -> None:
         print(json.dumps(rows))
         return
     settings = {k: getattr(args, k) for k in ("n_chains", "n_sweeps", "burn_in", "anneal",
-                                              "n_temps", "min_beta", "start", "decision")
+                                              "n_temps", "min_beta", "start", "block_every",
+                                              "decision")
                 if getattr(args, k) is not None}
     print_table(f"after (this tree, settings {settings or 'of the model'})", rows)
 

@@ -27,8 +27,9 @@ from romap.segment_map import SegmentMap
 FORMAT_NAME = "romap-model"
 FORMAT_VERSION = 1
 _PARAMS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend", "start",
-           "anneal", "n_temps", "min_beta", "swap_every", "decision")
-_INT_PARAMS = ("n_chains", "n_sweeps", "burn_in", "seed", "anneal", "n_temps", "swap_every")
+           "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision")
+_INT_PARAMS = ("n_chains", "n_sweeps", "burn_in", "seed", "anneal", "n_temps", "swap_every",
+               "block_every")
 
 
 class Labeler:
@@ -43,10 +44,10 @@ class Labeler:
         burn_in: sweeps discarded per chain (default 200).
         seed: random seed of the sampler.
         backend: ``auto`` (numba kernel when possible), ``numba`` or ``numpy``.
-        start, anneal, n_temps, min_beta, swap_every, decision: sampler options of
-            :func:`romap.inference.gibbs.gibbs` (initial labels, annealed burn-in sweeps,
-            parallel-tempering replicas, hottest inverse temperature, sweeps between swaps,
-            how final labels are chosen).
+        start, anneal, n_temps, min_beta, swap_every, block_every, decision: sampler options
+            of :func:`romap.inference.gibbs.gibbs` (initial labels, annealed burn-in sweeps,
+            parallel-tempering replicas, hottest inverse temperature, sweeps between swaps and
+            between block-move passes, how final labels are chosen).
 
     :meth:`predict` warns (:class:`~romap.inference.convergence.SamplerConvergenceWarning`)
     when the chains fail the R-hat check.
@@ -56,7 +57,7 @@ class Labeler:
                  n_chains: int = 4, n_sweeps: int = 1000, burn_in: int = 200, seed: int = 0,
                  backend: str = "auto", start: str = "random", anneal: int = 0,
                  n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
-                 decision: str = "counts") -> None:
+                 block_every: int = 0, decision: str = "counts") -> None:
         self.features = features
         self.sigma = sigma
         self.n_chains = n_chains
@@ -69,6 +70,7 @@ class Labeler:
         self.n_temps = n_temps
         self.min_beta = min_beta
         self.swap_every = swap_every
+        self.block_every = block_every
         self.decision = decision
 
     # ----- estimator protocol -----------------------------------------------------------
@@ -113,7 +115,8 @@ class Labeler:
                      n_sweeps=self.n_sweeps, burn_in=self.burn_in, seed=self.seed,
                      backend=self.backend, keep_samples=keep_samples, start=self.start,
                      anneal=self.anneal, n_temps=self.n_temps, min_beta=self.min_beta,
-                     swap_every=self.swap_every, decision=self.decision)
+                     swap_every=self.swap_every, block_every=self.block_every,
+                     decision=self.decision)
 
     def predict(self, seg_map: SegmentMap) -> SegmentMap:
         """A copy of ``seg_map`` with ``labels`` (see ``decision``) and ``marginals``; warns

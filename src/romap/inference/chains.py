@@ -6,6 +6,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from romap.inference.block_moves import BlockMover
 from romap.inference.result import SampleAccumulator
 from romap.inference.tempering import SweeperCache, swap_replicas
 from romap.labels import N_LABELS
@@ -22,8 +23,13 @@ class Chain:
     """One chain of one hallway: its replicas' states, random streams and sweep count."""
 
     def __init__(self, model: RomapModel, inst: HallwayInstance, sweepers: SweeperCache,
-                 *, betas: np.ndarray, seed: int, h: int, c: int) -> None:
+                 *, betas: np.ndarray, seed: int, h: int, c: int,
+                 mover: BlockMover | None = None, block_every: int = 0) -> None:
         self.model, self.inst, self.sweepers, self.betas = model, inst, sweepers, betas
+        self.mover = mover if mover is not None and mover.active and block_every > 0 else None
+        self.block_every = block_every
+        self.block_rng = np.random.default_rng(np.random.SeedSequence(seed,
+                                                                      spawn_key=(h, c, 0, 1)))
         self.h, self.c, self.done = h, c, 0
         keys = [(h, c)] + [(h, c, r) for r in range(1, len(betas))]
         self.rngs = [np.random.default_rng(np.random.SeedSequence(seed, spawn_key=k))
@@ -57,16 +63,31 @@ class Chain:
             self._sweeps(r, size, beta, acc)
         self.done += size
 
+    def block_pass(self) -> None:
+        """One block move per group on the β = 1 replica (nothing without a mover)."""
+        if self.mover is not None:
+            self.energies[0] = self.mover.sweep(self.states[0], float(self.energies[0]),
+                                                self.block_rng)
+
     def run(self, size: int, swap_every: int, acc: SampleAccumulator) -> None:
-        """The remaining sweeps; with several replicas, a swap pass after each block."""
-        if len(self.betas) == 1:
+        """The remaining sweeps: a swap pass (several replicas) after every ``swap_every``
+        sweeps, a block pass (with a mover) after every ``block_every``."""
+        tempering = len(self.betas) > 1
+        if not tempering and self.mover is None:
             self.advance(size, 1.0, acc)
             return
-        end = self.done + size
+        step = swap_every if tempering else self.block_every
+        end, since_block = self.done + size, 0
         while self.done < end:
-            self.advance(min(swap_every, end - self.done), 1.0, acc)
-            swap_replicas(self.states, self.energies, self.betas,
-                          self.swap_rng.random(len(self.betas) - 1), acc.swaps)
-            acc.swap_rounds += 1
+            chunk = min(step, end - self.done)
+            self.advance(chunk, 1.0, acc)
+            if tempering:
+                swap_replicas(self.states, self.energies, self.betas,
+                              self.swap_rng.random(len(self.betas) - 1), acc.swaps)
+                acc.swap_rounds += 1
+            since_block += chunk
+            if self.mover is not None and since_block >= self.block_every:
+                self.block_pass()
+                since_block = 0
 
 

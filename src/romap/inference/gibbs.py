@@ -29,6 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from romap.errors import RomapError
+from romap.inference.block_moves import BlockMover
 from romap.inference.chains import Chain, SweepFn
 from romap.inference.result import GibbsResult, SampleAccumulator
 from romap.inference.starts import check_start, local_start, uses_local
@@ -42,7 +43,7 @@ from romap.segment_map import SegmentMap
 DECISIONS = ("counts", "best")
 
 def _check(n_chains: int, n_sweeps: int, burn_in: int, *, anneal: int, n_temps: int,
-           swap_every: int, decision: str, start: str) -> None:
+           swap_every: int, block_every: int, decision: str, start: str) -> None:
     if n_chains < 1 or n_sweeps < 1 or not 0 <= burn_in < n_sweeps:
         msg = (f"need n_chains >= 1 and 0 <= burn_in < n_sweeps, got n_chains={n_chains}, "
                f"n_sweeps={n_sweeps}, burn_in={burn_in}")
@@ -50,8 +51,9 @@ def _check(n_chains: int, n_sweeps: int, burn_in: int, *, anneal: int, n_temps: 
     if not 0 <= anneal <= burn_in:
         msg = f"anneal must be in 0..burn_in ({burn_in}) sweeps, got {anneal}"
         raise RomapError(msg)
-    if n_temps < 1 or swap_every < 1:
-        msg = f"need n_temps >= 1 and swap_every >= 1, got {n_temps} and {swap_every}"
+    if n_temps < 1 or swap_every < 1 or block_every < 0:
+        msg = (f"need n_temps >= 1, swap_every >= 1 and block_every >= 0, got {n_temps}, "
+               f"{swap_every} and {block_every}")
         raise RomapError(msg)
     if decision not in DECISIONS:
         msg = f"unknown decision {decision!r}, expected one of {', '.join(DECISIONS)}"
@@ -88,7 +90,7 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
           burn_in: int = 200, seed: int = 0, backend: str = "auto",
           keep_samples: bool = False, init: np.ndarray | None = None, start: str = "random",
           anneal: int = 0, n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
-          decision: str = "counts") -> GibbsResult:
+          block_every: int = 0, decision: str = "counts") -> GibbsResult:
     """Sample labels of ``seg_map`` under ``model`` (see the module docstring).
 
     Args:
@@ -108,10 +110,12 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
         n_temps: replicas per chain for parallel tempering (1: none).
         min_beta: inverse temperature of the hottest replica.
         swap_every: sweeps between replica-exchange proposals.
+        block_every: sweeps between passes of block moves (:mod:`.block_moves`) on the β = 1
+            replica, also run after every annealing stage (0: none).
         decision: ``counts`` (marginal mode) or ``best`` (highest-energy kept state).
     """
     _check(n_chains, n_sweeps, burn_in, anneal=anneal, n_temps=n_temps, swap_every=swap_every,
-           decision=decision, start=start)
+           block_every=block_every, decision=decision, start=start)
     backend = resolve_backend(model, backend)
     for t in model.templates:
         t.check_fitted()
@@ -126,9 +130,11 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
     betas = beta_ladder(n_temps, min_beta)
     for h, inst in enumerate(build_instances(seg_map)):
         sweepers = SweeperCache(model, lambda m, i=inst: make_sweeper(m, i, backend))
+        mover = BlockMover(model, inst) if block_every > 0 else None
         local = None
         for c in range(n_chains):
-            chain = Chain(model, inst, sweepers, betas=betas, seed=seed, h=h, c=c)
+            chain = Chain(model, inst, sweepers, betas=betas, seed=seed, h=h, c=c, mover=mover,
+                          block_every=block_every)
             if init is not None:
                 chain.set_start(init[inst.index])
             elif uses_local(start, c):
@@ -136,6 +142,7 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
                 chain.set_start(local)
             for beta, size in anneal_schedule(anneal):
                 chain.advance(size, beta, acc)
+                chain.block_pass()
             chain.run(n_sweeps - chain.done, swap_every, acc)
             acc.final[c, inst.index] = chain.states[0]
         acc.close_hallway(inst)

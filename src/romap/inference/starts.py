@@ -31,8 +31,8 @@ def check_start(start: str) -> None:
         raise RomapError(msg)
 
 
-def local_start(model: RomapModel, inst: HallwayInstance) -> np.ndarray:
-    """(n,) int64 labels of the local classifier (ties to the lower label)."""
+def local_scores(model: RomapModel, inst: HallwayInstance) -> np.ndarray:
+    """(n, 3) ``w · f_local(y_k = l)`` of the label-local templates."""
     local = [t for t in model.templates if t.name in LOCAL_TEMPLATES]
     scores = np.zeros((inst.n, N_LABELS))
     for lab in range(N_LABELS):
@@ -41,7 +41,12 @@ def local_start(model: RomapModel, inst: HallwayInstance) -> np.ndarray:
             w = model.weights[model.slices[t.name]]
             for k in range(inst.n):
                 scores[k, lab] += t.local(view, k) @ w
-    return np.argmax(scores, axis=1).astype(np.int64)
+    return scores
+
+
+def local_start(model: RomapModel, inst: HallwayInstance) -> np.ndarray:
+    """(n,) int64 labels of the local classifier (ties to the lower label)."""
+    return np.argmax(local_scores(model, inst), axis=1).astype(np.int64)
 
 
 def uses_local(start: str, chain: int) -> bool:
