@@ -7,8 +7,10 @@ unchanged):
 
 * ``romap_version``: the version that wrote it;
 * ``training``: ``files`` (names of the data files), ``n_hallways``, ``n_segments``, ``features``,
-  ``method``, ``sigma``, ``mcmc`` (settings and rounds run, or null), ``pl_weights`` and the
-  ``command`` that rebuilds the file.
+  ``method``, ``sigma``, ``mcmc`` (settings and rounds run, or null), ``pl_weights``,
+  ``simulated`` (the simulated training hallways: worlds, seed, data version, weight and how it
+  was chosen, hallways and segments used; null without) and the ``command`` that rebuilds the
+  file.
 """
 
 from __future__ import annotations
@@ -26,8 +28,8 @@ from romap.io.atomic import read_text
 from romap.learning.training import DEFAULT_MCMC, RomapLearner
 
 
-def training_record(learner: RomapLearner, files: Sequence[str | Path], command: str
-                    ) -> dict[str, Any]:
+def training_record(learner: RomapLearner, files: Sequence[str | Path], command: str,
+                    simulated: dict[str, Any] | None = None) -> dict[str, Any]:
     """The ``training`` entry of a model file for a fitted learner."""
     result = learner.mcmc_result_
     mcmc = None
@@ -45,16 +47,17 @@ def training_record(learner: RomapLearner, files: Sequence[str | Path], command:
         "sigma": learner.sigma,
         "mcmc": mcmc,
         "pl_weights": [float(v) for v in learner.pl_weights_],
+        "simulated": simulated,
         "command": command,
     }
 
 
 def save_trained(learner: RomapLearner, path: str | Path, *, files: Sequence[str | Path],
-                 command: str) -> None:
+                 command: str, simulated: dict[str, Any] | None = None) -> None:
     """Write the learner's Labeler document with ``romap_version`` and ``training``, atomically."""
     doc = learner.to_dict()
     doc["romap_version"] = __version__
-    doc["training"] = training_record(learner, files, command)
+    doc["training"] = training_record(learner, files, command, simulated)
     write_result_text(path, json.dumps(doc, indent=1) + "\n")
 
 
