@@ -78,40 +78,74 @@ def _template(doc: dict, name: str) -> dict:
 
 @pytest.mark.parametrize(("edit", "message"), [
     (lambda d: d.update(format_version=FORMAT_VERSION + 1),
-     "unsupported model format_version 2, this romap reads version 1"),
+     "format_version: unsupported version 2, this romap reads version 1"),
+    (lambda d: d.update(format_version=True),
+     "format_version: unsupported version True, this romap reads version 1"),
     (lambda d: d.update(format="romap-map"),
      'not a romap model file (expected "format": "romap-model")'),
+    (lambda d: d.update(extra=1),
+     "the model file: unknown key 'extra', expected some of format, format_version, model, "
+     "params, romap_version, training"),
     (lambda d: d["model"]["templates"][0].update(name="colour"),
      "malformed model file: unknown template 'colour', known: bias, door_indentation, "
      "door_indentation_t, indentation_variance, length, length_t, neighbors, no_wall, "
      "wall_alignment, wall_relation"),
     (lambda d: d["model"].update(weights=[1.0]),
      "malformed model file: expected 21 weights, got shape (1,)"),
+    (lambda d: d["model"]["weights"].__setitem__(0, 1e300),
+     "model.weights[0]: expected a finite number of at most 1e+06 in magnitude, got 1e+300"),
     (lambda d: d["model"]["templates"][1]["params"].pop("log_length"),
-     "malformed model file: missing key 'log_length'"),
+     "model.templates[1].params: missing key 'log_length'"),
+    (lambda d: d["model"]["templates"][1]["params"].update(colour=1),
+     "model.templates[1].params: unknown key 'colour', expected some of log_length"),
     (lambda d: d["params"].update(n_sweeps="many"),
-     "malformed model file: params.n_sweeps must be an integer, got 'many'"),
+     "params.n_sweeps: expected an integer, got 'many'"),
+    (lambda d: d["params"].update(n_chains=1000000),
+     "params: chains must be in 1..1000, got 1000000"),
+    (lambda d: d["params"].update(n_sweeps=100000000),
+     "params: sweeps must be in 1..1000000, got 100000000"),
+    (lambda d: d["params"].update(n_chains=1000, n_sweeps=10000),
+     "params: chains x sweeps must be at most 2000000 (memory grows with it), got 1000 x "
+     "10000"),
+    (lambda d: d["params"].update(seed=-1),
+     "params.seed: expected an integer in 0..4294967295, got -1"),
+    (lambda d: d["params"].update(sigma=float("inf")),
+     "params.sigma: expected a number in (0, 1e+06], got inf"),
+    (lambda d: d["params"].update(sigma=-1.0),
+     "params.sigma: expected a number in (0, 1e+06], got -1.0"),
+    (lambda d: d["params"].update(backend="gpu"),
+     "params.backend: expected one of auto, numba, numpy, got 'gpu'"),
+    (lambda d: d["params"].update(colour="red"),
+     "params: unknown key 'colour', expected some of backend, burn_in, features, n_chains, "
+     "n_sweeps, seed, sigma"),
     (lambda d: _template(d, "length")["log_length"][0].update(std=0.0),
-     "malformed model file: Gaussian std must be a finite positive number, got 0.0"),
+     "model.templates[1].params.log_length[0].std: expected a scale in [1e-09, 1e+09], got 0.0"),
+    (lambda d: _template(d, "wall_alignment").update(std=0.0),
+     "model.templates[3].params.std: expected a scale in [1e-09, 1e+09], got 0.0"),
+    (lambda d: _template(d, "wall_alignment").update(std=-0.5),
+     "model.templates[3].params.std: expected a scale in [1e-09, 1e+09], got -0.5"),
     (lambda d: _template(d, "door_indentation")["indentation"].update(std=-1.0),
-     "malformed model file: Gaussian std must be a finite positive number, got -1.0"),
+     "model.templates[4].params.indentation.std: expected a scale in [1e-09, 1e+09], got -1.0"),
     (lambda d: _template(d, "length")["log_length"][1].update(mean="nan"),
-     "malformed model file: Gaussian mean must be a finite number, got nan"),
+     "model.templates[1].params.log_length[1].mean: expected a finite number of at most 1e+12 "
+     "in magnitude, got 'nan'"),
+    (lambda d: _template(d, "length")["log_length"][1].update(mean=True),
+     "model.templates[1].params.log_length[1].mean: expected a finite number of at most 1e+12 "
+     "in magnitude, got True"),
     (lambda d: _template(d, "wall_relation")["distance"][0].update(width=0),
-     "malformed model file: histogram width must be a finite positive number, got 0.0"),
+     "model.templates[5].params.distance[0].width: expected a scale in [1e-09, 1e+09], got 0"),
     (lambda d: _template(d, "wall_relation")["angle"][1].update(logp=[]),
-     "malformed model file: histogram logp must be a non-empty list of numbers, got []"),
+     "model.templates[5].params.angle[1].logp: expected a list of 9 entries, got 0"),
     (lambda d: _template(d, "wall_relation")["angle"][1].update(logp=[-1.0, -2.0]),
-     "malformed model file: template 'wall_relation': params.angle[1].logp has 2 entries, "
-     "expected 9"),
+     "model.templates[5].params.angle[1].logp: expected a list of 9 entries, got 2"),
     (lambda d: _template(d, "wall_relation")["distance"][1].update(lo=-1.5),
      "malformed model file: the distance histograms of all labels must share 'lo' and 'width'"),
     (lambda d: _template(d, "wall_relation")["distance"][0]["logp"].__setitem__(3, "inf"),
-     "malformed model file: histogram logp values must be finite numbers"),
+     "model.templates[5].params.distance[0].logp[3]: expected a finite number of at most "
+     "1e+12 in magnitude, got 'inf'"),
     (lambda d: _template(d, "length")["log_length"].pop(),
-     "malformed model file: template 'length': params.log_length has 2 entries, expected 3"),
-    (lambda d: d.update(params=[4, 1000]), "malformed model file: params must be an object, "
-     "got list"),
+     "model.templates[1].params.log_length: expected a list of 3 entries, got 2"),
+    (lambda d: d.update(params=[4, 1000]), "params: expected an object, got a list"),
     (lambda d: d["model"]["weights"].__setitem__(3, -50.0),
      "weight of log-likelihood feature 'length:W' is -50, must be >= 0"),
 ])
@@ -131,6 +165,20 @@ def test_load_reports_json_syntax_line(tmp_path: Path) -> None:
     path.write_text('{\n "format": "romap-model",\n oops\n}')
     with pytest.raises(InputError, match=r"broken.json:3: not valid JSON"):
         Labeler.load(path)
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ('{"format": "romap-model", "format_version": ' + "9" * 5000 + "}",
+     "not valid JSON: an integer of 5000 digits (at most 100)"),
+    ('{"format": "romap-model", "params": ' + "[" * 6000 + "]" * 6000 + "}",
+     "not valid JSON: nested too deeply"),
+])
+def test_load_refuses_hostile_json(tmp_path: Path, text: str, message: str) -> None:
+    path = tmp_path / "hostile.json"
+    path.write_text(text)
+    with pytest.raises(InputError) as info:
+        Labeler.load(path)
+    assert str(info.value) == f"{path}: {message}"
 
 
 def test_cli_label_writes_json(fitted: Labeler, tmp_path: Path,

@@ -24,7 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="romap",
         description="Relational object maps: label the line segments of laser maps as "
         "Wall, Door or Other.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter, allow_abbrev=False,
     )
     parser.add_argument("--version", action="version", version=f"romap {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
@@ -39,7 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 success, 1 bad input, 2 bad usage)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args, extra = parser.parse_known_args(argv)
+    if extra:  # show the verb's usage, not the top-level one
+        getattr(args, "verb_parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
     try:
         return int(args.func(args) or 0)
     except RomapError as err:

@@ -17,7 +17,7 @@ import numpy as np
 
 from romap.errors import InputError, RomapError
 from romap.inference.gibbs import GibbsResult, gibbs
-from romap.io.atomic import atomic_write_text, read_text
+from romap.io.atomic import atomic_write_text
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
 from romap.model import RomapModel
 from romap.model.template import template_by_name
@@ -120,31 +120,25 @@ class Labeler:
     @classmethod
     def load(cls, path: str | Path) -> Labeler:
         """Read a labeler saved by :meth:`save`; refuses other formats and versions."""
-        text = read_text(path)
+        from romap.learning.model_schema import (  # noqa: PLC0415
+            check_template_params,
+            read_model_document,
+        )
+
+        doc = read_model_document(path)  # keys, types and ranges, naming file and key
         try:
-            doc = json.loads(text)
-        except json.JSONDecodeError as err:
-            raise InputError(path, f"not valid JSON: {err.msg}", err.lineno) from None
-        if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
-            raise InputError(path, f"not a romap model file (expected \"format\": "
-                             f"\"{FORMAT_NAME}\")")
-        version = doc.get("format_version")
-        if version != FORMAT_VERSION:
-            raise InputError(path, f"unsupported model format_version {version!r}, this romap "
-                             f"reads version {FORMAT_VERSION}")
+            for i, entry in enumerate(doc["model"]["templates"]):
+                fresh = template_by_name(entry["name"]).get_params()
+                check_template_params(path, fresh, entry["params"],
+                                      f"model.templates[{i}].params")
+        except InputError:
+            raise
+        except RomapError as err:
+            raise InputError(path, f"malformed model file: {err}") from None
         try:
-            if not isinstance(doc["params"], dict):
-                msg = f"params must be an object, got {type(doc['params']).__name__}"
-                raise ValueError(msg)
-            if not isinstance(doc["model"], dict):
-                msg = f"model must be an object, got {type(doc['model']).__name__}"
-                raise ValueError(msg)
             params = {k: doc["params"][k] for k in _PARAMS if k in doc["params"]}
             _check_params(params)
             model = RomapModel.from_dict(doc["model"])
-            for template in model.templates:
-                fresh = template_by_name(template.name).get_params()
-                _check_shapes(fresh, template.get_params(), f"template {template.name!r}: ")
         except KeyError as err:
             raise InputError(path, f"malformed model file: missing key {err}") from None
         except (TypeError, ValueError) as err:
@@ -163,22 +157,6 @@ class Labeler:
         labeler = cls(**params)
         labeler._set_model(model)
         return labeler
-
-
-def _check_shapes(expected: Any, got: Any, where: str, key: str = "params") -> None:
-    """Raise ValueError unless every list in ``got`` (a template's loaded parameters) has the
-    length of the same list in ``expected`` (a fresh template's): bins per histogram, one
-    sub-model per label."""
-    if isinstance(expected, dict) and isinstance(got, dict):
-        for name in expected:
-            if name in got:
-                _check_shapes(expected[name], got[name], where, f"{key}.{name}")
-    elif isinstance(expected, list) and isinstance(got, list):
-        if len(got) != len(expected):
-            msg = f"{where}{key} has {len(got)} entries, expected {len(expected)}"
-            raise ValueError(msg)
-        for i, (e, g) in enumerate(zip(expected, got, strict=True)):
-            _check_shapes(e, g, where, f"{key}[{i}]")
 
 
 def _check_params(params: dict[str, Any]) -> None:

@@ -56,7 +56,7 @@ BAD = [
     (HEADER + ROW + ",7\n", "m.csv:2: row has 14 cells, the header has 13"),
     (HEADER + 's1,"0,0,1,0\n', "m.csv:2: malformed CSV: unexpected end of data"),
     (HEADER + ROW.replace(",0,0,1,", ",0,zero,1,") + "\n",
-     "m.csv:2: segment 's1' column y1: 'zero' is not a number"),
+     "m.csv:2: segment 's1' column y1: 'zero' is not a decimal number"),
     (HEADER + ROW.replace("s1,0,0,1,0", "s1,0,NaN,1,0") + "\n",
      "m.csv:2: segment 's1' has a non-finite coordinate"),
     (HEADER + ROW.replace("s1,0,0,1,0", "s1,0,0,inf,0") + "\n",

@@ -3,11 +3,18 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 import numpy as np
 
-from romap.commands._common import add_scale, add_verb
+from romap.commands._common import (
+    add_plot,
+    add_quiet,
+    add_scale,
+    add_verb,
+    check_picture,
+    note,
+    say,
+)
 from romap.errors import RomapError
 from romap.io.formats import MAP_FORMATS, map_format, read_map, write_map
 from romap.segment_map import SegmentMap
@@ -28,6 +35,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="when writing a .map file, write the predicted labels instead of "
                         "the true ones (only with a .map OUT; a note on stderr says which "
                         "labels a .map OUT leaves out)")
+    add_plot(parser, "also write a picture of the converted map to FILE")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -37,13 +46,19 @@ def run(args: argparse.Namespace) -> int:
     if args.predicted and not to_paper:
         raise RomapError(f"--predicted applies only when writing a .map file, not "
                          f"{map_format(args.output)} (which keeps both label columns)")
+    check_picture(args.plot)
     seg_map = read_map(args.input, scale=args.scale)
     write_map(seg_map, args.output, scale=args.scale, use_predicted=args.predicted)
-    print(f"wrote {len(seg_map)} segments to {args.output}")
+    say(args, f"wrote {len(seg_map)} segments to {args.output}")
+    if args.plot is not None:
+        from romap.plot import plot_map  # noqa: PLC0415  (matplotlib only when drawing)
+
+        plot_map(seg_map, args.plot)
+        say(args, f"wrote {args.plot}")
     if to_paper:
-        note = dropped_labels_note(seg_map, use_predicted=args.predicted)
-        if note:
-            print(f"romap convert: note: {args.output}: {note}", file=sys.stderr)
+        dropped = dropped_labels_note(seg_map, use_predicted=args.predicted)
+        if dropped:
+            note(args, "convert", f"{args.output}: {dropped}")
     return 0
 
 

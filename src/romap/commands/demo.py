@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 
-from romap.commands._common import add_out, add_seed, add_verb
+from romap.commands._common import add_out, add_quiet, add_seed, add_verb, say
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,6 +30,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="hallway length, metres (5 to 500)")
     parser.add_argument("--model", default=None, metavar="MODEL",
                         help="labelling model file; None uses the model shipped with romap")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -41,5 +42,5 @@ def run(args: argparse.Namespace) -> int:
     result = run_demo(args.out, style=args.style, seed=args.seed, model=args.model,
                       length=length)
     for line in format_report(result):
-        print(line)
+        say(args, line)
     return 0

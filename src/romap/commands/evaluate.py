@@ -11,7 +11,7 @@ import json
 import sys
 import time
 
-from romap.commands._common import add_jobs, add_plot, add_scale, add_seed, add_verb
+from romap.commands._common import add_jobs, add_plot, add_quiet, add_scale, add_seed, add_verb
 from romap.errors import RomapError
 from romap.evaluation.cross_validation import cross_validate, load_environments
 from romap.evaluation.methods import (
@@ -53,7 +53,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_jobs(parser)
     add_plot(parser, "write confusion matrices and per-environment bars to FILE (.png/.svg)")
     add_scale(parser)
-    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 

@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from romap.commands._common import add_out, add_plot, add_verb
+from romap.commands._common import add_out, add_plot, add_quiet, add_verb
 from romap.commands._log_options import add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
@@ -49,7 +49,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_log_options(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
-    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 

@@ -8,12 +8,21 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
 
-from romap.commands._common import add_out, add_plot, add_scale, add_seed, add_verb
+from romap.commands._common import (
+    add_out,
+    add_plot,
+    add_quiet,
+    add_scale,
+    add_seed,
+    add_verb,
+    check_sampler_flags,
+    note,
+    say,
+)
 from romap.errors import InputError
 from romap.evaluation.output import check_output_path
 from romap.io.formats import read_map, write_map
@@ -44,6 +53,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="sweeps per chain including burn-in; None: the model's")
     parser.add_argument("--burn-in", type=int, default=None,
                         help="sweeps discarded per chain; None: the model's")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -73,13 +83,17 @@ def run(args: argparse.Namespace) -> int:
                         ("burn_in", args.burn_in)):
         if value is not None:
             setattr(labeler, name, value)
+    check_sampler_flags(labeler.n_chains, labeler.n_sweeps, labeler.burn_in)
+    if labeler.backend == "numpy":
+        note(args, "label", "the model asks for the numpy sampler (backend \"numpy\"), which is "
+             "much slower than the numba kernel")
     seg_map = read_map(args.map, scale=args.scale)
     outside = int(np.sum(seg_map.hallways == NO_HALLWAY))
     if outside:
         # As ``romap map``: the model describes hallways; segments in none stay unlabelled.
         labelled = label_hallways(seg_map, labeler)
-        print(f"romap label: note: {outside} segments of {args.map} belong to no hallway and "
-              "stay unlabelled", file=sys.stderr)
+        note(args, "label", f"{outside} segments of {args.map} belong to no hallway and stay "
+             "unlabelled")
     else:
         labelled = labeler.predict(seg_map)
     write_map(labelled, args.out)
@@ -89,8 +103,8 @@ def run(args: argparse.Namespace) -> int:
     if labelled.has_truth and n:
         inside = labelled.hallways != NO_HALLWAY
         acc = float((labelled.labels[inside] == labelled.true_labels[inside]).mean())
-        print(f"labelled {n} segments of {args.map}: accuracy {acc:.1%} against the true labels"
-              f"{training_note(args.map, args.model)}")
+        say(args, f"labelled {n} segments of {args.map}: accuracy {acc:.1%} against the true "
+            f"labels{training_note(args.map, args.model)}")
     else:
-        print(f"labelled {n} segments of {args.map}")
+        say(args, f"labelled {n} segments of {args.map}")
     return 0

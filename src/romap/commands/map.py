@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 
-from romap.commands._common import add_out, add_seed, add_verb
+from romap.commands._common import add_out, add_quiet, add_seed, add_verb
 from romap.commands._log_options import add_log_options, log_options
 from romap.commands.extract import empty_map_note
 from romap.labels import Label
@@ -26,7 +26,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
                         help="picture format")
     add_seed(parser)
-    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 

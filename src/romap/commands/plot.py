@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from romap.commands._common import add_out, add_scale, add_verb
+from romap.commands._common import add_out, add_quiet, add_scale, add_verb, say
 from romap.errors import InputError
 from romap.io.formats import read_map
 from romap.plot import picture_format, plot_map
@@ -21,7 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "frame (metres). With true and predicted labels, each hallway gets a truth "
                       "row and a prediction row with mistakes circled.")
     parser.add_argument("map", metavar="MAP", help="segment map file (.map, .json or .csv)")
-    add_out(parser, "picture to write, .png or .svg by extension (replaced atomically)")
+    add_out(parser, "picture to write, .png, .svg or .pdf by extension (replaced atomically)")
     add_scale(parser)
     parser.add_argument("--title", default=None,
                         help="figure title; None means the name of the MAP file")
@@ -31,6 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--confidence", action="store_true",
                         help="draw each predicted segment as opaque as the marginal "
                         "probability of its label (an error if MAP has no marginals)")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -46,5 +47,5 @@ def run(args: argparse.Namespace) -> int:
     title = args.title if args.title is not None else Path(args.map).name
     plot_map(seg_map, args.out, title=title, show_truth=not args.no_truth,
              confidence_alpha=args.confidence)
-    print(f"wrote {args.out}")
+    say(args, f"wrote {args.out}")
     return 0

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import argparse
 
-from romap.commands._common import add_out, add_plot, add_seed, add_verb
+from romap.commands._common import add_out, add_plot, add_quiet, add_seed, add_verb, say
 
 #: Style of the generated hallway when ``--style`` is not given.
 DEFAULT_STYLE = "office"
@@ -66,9 +66,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "(not with --world)")
     add_seed(parser)
     add_out(parser, "output folder (created if missing)")
-    add_plot(parser, "picture of the world, trajectory and a few scans (.png or .svg), "
-             "relative to the working directory; None writes OUT/world.png")
+    add_plot(parser, "picture of the world, trajectory and a few scans, relative to the "
+             "working directory; None writes OUT/world.png")
     add_scanner_flags(parser)
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -97,12 +98,12 @@ def run(args: argparse.Namespace) -> int:
         world = generate_world(args.style or DEFAULT_STYLE, seed=args.seed, **overrides)
     files = simulate_to_dir(world, args.out, scanner=scanner, seed=args.seed, picture=picture)
     log = files.simulated.log
-    print(f"world {world.name}: {len(world.walls)} walls, {len(world.doors)} doors "
+    say(args, f"world {world.name}: {len(world.walls)} walls, {len(world.doors)} doors "
           f"({sum(d.leaves == 2 for d in world.doors)} double, "
           f"{sum(d.is_open for d in world.doors)} open), {len(world.clutter)} clutter, "
           f"{len(files.simulated.surfaces)} surfaces")
-    print(f"{len(log)} scans x {log.ranges.shape[1]} beams ({files.message}) along "
+    say(args, f"{len(log)} scans x {log.ranges.shape[1]} beams ({files.message}) along "
           f"{world.hallways[0].length:.1f} m" if world.hallways else f"{len(log)} scans")
     for path in (files.world_path, files.log_path, files.truth_path, files.picture_path):
-        print(f"wrote {path}")
+        say(args, f"wrote {path}")
     return 0

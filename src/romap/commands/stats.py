@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from romap.commands._common import add_scale, add_verb
+from romap.commands._common import add_quiet, add_scale, add_verb
 from romap.io.formats import read_map
 from romap.labels import LABEL_CODES
 from romap.segment_map import NO_HALLWAY, SegmentMap
@@ -119,6 +119,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_scale(parser)
     parser.add_argument("--json", action="store_true",
                         help="print the statistics as one JSON document instead of tables")
+    add_quiet(parser)  # the statistics are the result and still print
     parser.set_defaults(func=run)
 
 

@@ -12,7 +12,7 @@ import argparse
 import shlex
 import sys
 
-from romap.commands._common import add_out, add_scale, add_seed, add_verb
+from romap.commands._common import add_out, add_quiet, add_scale, add_seed, add_verb
 from romap.errors import RomapError
 from romap.evaluation.methods import SELECTABLE_FEATURE_SETS
 from romap.evaluation.output import check_output_path
@@ -37,7 +37,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_out(parser, "model file to write (JSON)")
     add_seed(parser)
     add_scale(parser)
-    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 

@@ -9,9 +9,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from romap.errors import InputError
 from romap.evaluation.output import write_result_bytes
 from romap.evaluation.summary import MethodSummary
+from romap.picture_names import picture_format, picture_metadata
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -25,9 +25,7 @@ def plot_evaluation(summaries: Sequence[MethodSummary], path: str | Path,
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt  # noqa: PLC0415
 
-    suffix = Path(path).suffix.lower().lstrip(".")
-    if suffix not in {"png", "svg", "pdf"}:
-        raise InputError(path, f"unknown picture type {suffix!r}, expected .png, .svg or .pdf")
+    suffix = picture_format(path)
     n = len(summaries)
     fig = plt.figure(figsize=(max(9.0, 2.6 * n), 8.0), layout="constrained")
     grid = fig.add_gridspec(2, n, height_ratios=[1.25, 1.0])
@@ -36,7 +34,7 @@ def plot_evaluation(summaries: Sequence[MethodSummary], path: str | Path,
         _confusion(fig.add_subplot(grid[1, k]), summary, show_ylabel=k == 0)
     fig.suptitle(title)
     buffer = io.BytesIO()
-    fig.savefig(buffer, format=suffix, dpi=110)
+    fig.savefig(buffer, format=suffix, dpi=110, metadata=picture_metadata(suffix))
     plt.close(fig)
     write_result_bytes(path, buffer.getvalue())
 

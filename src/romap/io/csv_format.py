@@ -22,6 +22,7 @@ from pathlib import Path
 from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
+from romap.io.numbers import parse_decimal, parse_integer
 from romap.io.records import MapBuilder, label_code, side_name
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
@@ -116,21 +117,21 @@ def _add_row(builder: MapBuilder, cells: dict[str, str], line: int) -> None:
 
     def number(name: str) -> float:
         text = cells[name].strip()
-        try:
-            return float(text)
-        except ValueError:
-            msg = f"segment {seg_id!r} column {name}: {text!r} is not a number"
-            raise InputError(path, msg, line) from None
+        value = parse_decimal(text)
+        if value is None:
+            msg = f"segment {seg_id!r} column {name}: {_shorten(text)!r} is not a decimal number"
+            raise InputError(path, msg, line)
+        return value
 
     def integer(name: str) -> int | None:
         text = cells.get(name, "").strip()
         if not text:
             return None
-        try:
-            return int(text)
-        except ValueError:
-            msg = f"segment {seg_id!r} column {name}: {text!r} is not an integer"
-            raise InputError(path, msg, line) from None
+        value = parse_integer(text)
+        if value is None:
+            msg = f"segment {seg_id!r} column {name}: {_shorten(text)!r} is not an integer"
+            raise InputError(path, msg, line)
+        return value
 
     def text_or_none(name: str) -> str | None:
         return cells.get(name, "").strip() or None
@@ -154,3 +155,7 @@ def _add_row(builder: MapBuilder, cells: dict[str, str], line: int) -> None:
             msg = (f"segment {seg_id!r} has length {given!r} but its endpoints are "
                    f"{actual!r} apart")
             raise InputError(path, msg, line)
+
+
+def _shorten(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -124,6 +124,9 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
         value = doc.get(key, default)
         if not isinstance(value, str):
             raise InputError(path, f"\"{key}\" must be a string, got {_kind(value)}", doc.line)
+        if not _is_utf8(value):
+            raise InputError(path, f"\"{key}\" holds a lone surrogate (not Unicode text)",
+                             doc.line)
         meta[key] = value
     if meta["units"] != "m":
         raise InputError(path, f"unsupported units {meta['units']!r}, expected 'm' (metres)",
@@ -214,6 +217,16 @@ def _pair(path: str | Path | None, value: object, where: str, line: int) -> list
     if not (isinstance(value, list) and len(value) == 2 and all(_is_number(v) for v in value)):
         raise InputError(path, f"{where} must be [x, y] (two numbers), got {_show(value)}", line)
     return value  # type: ignore[return-value]
+
+
+def _is_utf8(text: str) -> bool:
+    """Whether ``text`` can be written as UTF-8 (JSON's ``"\\ud800"`` decodes to a string that
+    cannot)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 def _is_int(value: object) -> bool:

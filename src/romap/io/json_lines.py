@@ -37,6 +37,17 @@ class JsonSyntaxError(ValueError):
         super().__init__(reason)
 
 
+#: Longest integer literal decoded (Python refuses to convert more than 4300 digits anyway).
+MAX_INTEGER_DIGITS = 100
+
+
+def _bounded_int(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_INTEGER_DIGITS:
+        msg = f"an integer of {len(text.lstrip('-'))} digits (at most {MAX_INTEGER_DIGITS})"
+        raise ValueError(msg)
+    return int(text)
+
+
 def _pairs_to_dict(pairs: list[tuple[str, Any]]) -> LocatedDict:
     obj = LocatedDict()
     for key, value in pairs:
@@ -48,7 +59,7 @@ def _pairs_to_dict(pairs: list[tuple[str, Any]]) -> LocatedDict:
 
 class _LocatingDecoder(json.JSONDecoder):
     def __init__(self, text: str) -> None:
-        super().__init__(object_pairs_hook=_pairs_to_dict)
+        super().__init__(object_pairs_hook=_pairs_to_dict, parse_int=_bounded_int)
         self._line_starts = [0] + [i + 1 for i, c in enumerate(text) if c == "\n"]
         self.parse_object = self._parse_object
         self.scan_once = json.scanner.py_make_scanner(self)  # type: ignore[attr-defined]

@@ -17,6 +17,7 @@ import numpy as np
 from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
+from romap.io.numbers import parse_decimal, parse_integer
 from romap.io.records import MAX_COORDINATE, MAX_COUNT
 from romap.labels import UNLABELLED, Label
 from romap.segment_map import NO_HALLWAY, NO_SIDE, SegmentMap
@@ -24,14 +25,7 @@ from romap.segment_map import NO_HALLWAY, NO_SIDE, SegmentMap
 #: Metres per unit of the paper's files, estimated from door widths (0.085 units ~ 0.85 m).
 PAPER_UNIT_METRES = 10.0
 
-_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf|infinity)"
-_LINE = re.compile(
-    rf"^\s*(?P<id>L(?P<hall>\d+)_\S+?)\s*:\s*"
-    rf"\(\s*(?P<x1>{_NUMBER})\s*,\s*(?P<y1>{_NUMBER})\s*\)\s*--\s*"
-    rf"\(\s*(?P<x2>{_NUMBER})\s*,\s*(?P<y2>{_NUMBER})\s*\)"
-    rf"(?:\s+(?P<label>\S+))?\s*$",
-    re.IGNORECASE,
-)
+_ID = re.compile(r"L([0-9]+)_\S+", re.IGNORECASE)  # linear: no nested or overlapping repeats
 _EXPECTED = "expected 'L<h>_<i>:  (x1,y1) -- (x2,y2) T'"
 _PREFIX = re.compile(r"^L(\d+)_\S", re.IGNORECASE)  # a name the reader takes hallway <h> from
 
@@ -54,26 +48,32 @@ def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PA
         line = raw.strip()
         if not line or line.startswith("#"):
             continue
-        match = _LINE.match(line)
-        if match is None:
+        fields = _split_line(line)
+        if fields is None:
             raise InputError(path, f"malformed segment line {_shorten(line)!r}, {_EXPECTED}",
                              number)
-        seg_id = match["id"]
+        seg_id, hall_text, numbers, code = fields
+        if not seg_id.isprintable():
+            raise InputError(path, f"segment id {_shorten(seg_id)!r} has a control character",
+                             number)
         if seg_id in seen:
             raise InputError(path, f"duplicate segment id {seg_id!r} (first on line "
                              f"{seen[seg_id]})", number)
         seen[seg_id] = number
-        xy = tuple(float(match[k]) for k in ("x1", "y1", "x2", "y2"))
+        xy = tuple(parse_decimal(t) for t in numbers)
+        if any(v is None for v in xy):
+            raise InputError(path, f"segment {seg_id!r} has a coordinate that is not a decimal "
+                             "number", number)
         if not all(math.isfinite(v) for v in xy):
             raise InputError(path, f"segment {seg_id!r} has a non-finite coordinate", number)
         if not all(abs(v * scale) <= MAX_COORDINATE for v in xy):
             raise InputError(path, f"segment {seg_id!r} has a coordinate beyond 1e9 m", number)
         if xy[0] == xy[2] and xy[1] == xy[3]:
             raise InputError(path, f"segment {seg_id!r} has zero length", number)
-        if int(match["hall"]) >= MAX_COUNT:
-            raise InputError(path, f"segment {seg_id!r} has hallway number out of range",
-                             number)
-        code = match["label"]
+        hall = parse_integer(hall_text)
+        if hall is None or hall >= MAX_COUNT:
+            raise InputError(path, f"segment {_shorten(seg_id)!r} has hallway number out of "
+                             "range", number)
         if code is None:
             label = UNLABELLED
         else:
@@ -84,7 +84,7 @@ def parse_paper_map(text: str, path: str | Path | None = None, scale: float = PA
                                  "expected W, D or O", number) from None
         ids.append(seg_id)
         coords.append(xy)  # type: ignore[arg-type]
-        halls.append(int(match["hall"]))
+        halls.append(hall)
         labels.append(label)
     if not ids:
         raise InputError(path, "no segments in file (empty or only comments)")
@@ -163,6 +163,33 @@ def write_paper_map(seg_map: SegmentMap, path: str | Path, scale: float = PAPER_
     """Write a map in the paper's format, atomically (errors: see :func:`format_paper_map`)."""
     text = format_paper_map(seg_map, scale, use_predicted=use_predicted, path=path)
     atomic_write_text(path, text)
+
+
+def _split_line(line: str) -> tuple[str, str, list[str], str | None] | None:
+    """``(id, hallway digits, [x1, y1, x2, y2] texts, label or None)`` of a segment line, or
+    None when it does not have that shape. String operations only: linear in the line."""
+    head, colon, rest = line.partition(":")
+    seg_id = head.strip()
+    match = _ID.fullmatch(seg_id)
+    if not colon or match is None or any(c.isspace() for c in seg_id):
+        return None
+    first, dashes, second = rest.partition("--")
+    points = [_point(first), _point(second.split(")", 1)[0] + ")" if ")" in second else "")]
+    if not dashes or points[0] is None or points[1] is None:
+        return None
+    tail = second.split(")", 1)[1].split()
+    if len(tail) > 1:
+        return None
+    return seg_id, match[1], [*points[0], *points[1]], tail[0] if tail else None
+
+
+def _point(text: str) -> list[str] | None:
+    """``["x", "y"]`` of ``(x, y)`` with optional spaces, or None."""
+    text = text.strip()
+    if not (text.startswith("(") and text.endswith(")")):
+        return None
+    parts = [p.strip() for p in text[1:-1].split(",")]
+    return parts if len(parts) == 2 else None
 
 
 def _shorten(text: str, limit: int = 60) -> str:

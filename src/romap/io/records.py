@@ -17,6 +17,7 @@ import numpy as np
 
 from romap.errors import InputError
 from romap.labels import LABEL_CODES, N_LABELS, UNLABELLED
+from romap.limits import MAX_COORDINATE  # beyond it lengths and frames overflow
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, HallwayFrame, SegmentMap
 
 #: Marginals must sum to 1 within this absolute tolerance.
@@ -26,8 +27,6 @@ AXIS_NORM_TOLERANCE = 1e-6
 #: Side names used in JSON and CSV files, and the codes they stand for.
 SIDE_NAMES = {"left": LEFT, "right": RIGHT}
 SIDE_OF_CODE = {LEFT: "left", RIGHT: "right"}
-#: Largest coordinate magnitude accepted (metres); beyond it lengths and frames overflow.
-MAX_COORDINATE = 1e9
 #: Largest hallway id or support count accepted (keeps values inside int64 arrays).
 MAX_COUNT = 2**62
 _LABEL_LIST = ", ".join(LABEL_CODES)

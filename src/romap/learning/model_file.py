@@ -20,9 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from romap import __version__
-from romap.errors import InputError
 from romap.evaluation.output import write_result_text
-from romap.io.atomic import read_text
 from romap.learning.training import DEFAULT_MCMC, RomapLearner
 
 
@@ -60,9 +58,8 @@ def save_trained(learner: RomapLearner, path: str | Path, *, files: Sequence[str
 
 def read_training_record(path: str | Path) -> dict[str, Any]:
     """The ``training`` entry of a model file (empty when the file has none)."""
-    try:
-        doc = json.loads(read_text(path))
-    except json.JSONDecodeError as err:
-        raise InputError(path, f"not valid JSON: {err.msg}", err.lineno) from None
+    from romap.learning.model_schema import read_model_document  # noqa: PLC0415
+
+    doc = read_model_document(path)
     record = doc.get("training", {}) if isinstance(doc, dict) else {}
     return dict(record) if isinstance(record, dict) else {}

@@ -1,4 +1,4 @@
-"""Pictures of labelled segment maps (PNG, SVG), drawn like the paper's Figure 1.
+"""Pictures of labelled segment maps (PNG, SVG, PDF), drawn like the paper's Figure 1.
 
 Uses matplotlib's object API with no pyplot, so no window is ever opened and no global backend
 is touched.
@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from romap.picture_names import PICTURE_FORMATS, picture_format
 from romap.plot.hallways import draw_segments, legend_handles, map_figure
-from romap.plot.save import PICTURE_FORMATS, picture_format, save_figure
+from romap.plot.save import save_figure
 from romap.plot.style import LABEL_STYLES
 from romap.segment_map import SegmentMap
 
@@ -17,7 +18,7 @@ from romap.segment_map import SegmentMap
 def plot_map(seg_map: SegmentMap, path: str | Path, *, title: str | None = None,
              show_truth: bool = True, show_prediction: bool = True,
              confidence_alpha: bool = False) -> None:
-    """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png or .svg)."""
+    """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png, .svg or .pdf)."""
     picture_format(path)  # fail on a bad extension before drawing
     fig = map_figure(seg_map, title=title, show_truth=show_truth,
                      show_prediction=show_prediction, confidence_alpha=confidence_alpha)

@@ -1,4 +1,4 @@
-"""Saving figures as PNG or SVG, atomically (rendered in memory, then temporary file + rename)."""
+"""Saving figures as PNG, SVG or PDF, atomically (rendered in memory, then temp file + rename)."""
 
 from __future__ import annotations
 
@@ -8,33 +8,21 @@ from pathlib import Path
 import matplotlib as mpl
 from matplotlib.figure import Figure
 
-from romap.errors import InputError
 from romap.io.atomic import atomic_write_bytes
+from romap.picture_names import picture_format, picture_metadata
 
-#: Picture formats by extension.
-PICTURE_FORMATS = {".png": "png", ".svg": "svg"}
 #: Resolution of PNG files (dots per inch).
 PNG_DPI = 150
 
 
-def picture_format(path: str | Path) -> str:
-    """``"png"`` or ``"svg"`` from the extension of ``path``; InputError otherwise."""
-    suffix = Path(path).suffix.lower()
-    if suffix not in PICTURE_FORMATS:
-        shown = repr(suffix) if suffix else "no extension"
-        msg = f"unknown picture extension {shown}, expected one of {', '.join(PICTURE_FORMATS)}"
-        raise InputError(path, msg)
-    return PICTURE_FORMATS[suffix]
-
-
 def save_figure(fig: Figure, path: str | Path, *, dpi: int = PNG_DPI) -> None:
-    """Write ``fig`` to ``path`` (PNG or SVG by extension) so no half-written file is left.
+    """Write ``fig`` to ``path`` (PNG, SVG or PDF by extension) so no half-written file is left.
 
     SVG output is deterministic (fixed hash salt, no date) so equal figures give equal files.
     """
     kind = picture_format(path)
     buffer = io.BytesIO()
-    metadata = {"Date": None} if kind == "svg" else {"Software": "romap"}
+    metadata = picture_metadata(kind)
     with mpl.rc_context({"svg.hashsalt": "romap", "svg.fonttype": "none"}):
         fig.savefig(buffer, format=kind, dpi=dpi, metadata=metadata, facecolor="white")
     atomic_write_bytes(path, buffer.getvalue())

@@ -18,13 +18,14 @@ from matplotlib.figure import Figure
 from romap.errors import RomapError
 from romap.io.atomic import atomic_write_bytes
 from romap.labels import Label
+from romap.picture_names import PICTURE_FORMATS, picture_format, picture_metadata
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 
 LABEL_COLOURS = {int(Label.WALL): "black", int(Label.DOOR): "red", int(Label.OTHER): "green"}
 IN_HALLWAY_COLOUR = "0.35"
 NO_HALLWAY_COLOUR = "0.75"
 #: Picture file extensions the plots can write.
-PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
+PICTURE_SUFFIXES = tuple(PICTURE_FORMATS)
 
 
 def _colours(seg_map: SegmentMap, use_truth: bool = False) -> list[str]:
@@ -39,14 +40,11 @@ def _colours(seg_map: SegmentMap, use_truth: bool = False) -> list[str]:
 
 
 def _save(fig: Figure, path: str | Path) -> None:
-    suffix = Path(path).suffix.lower()
-    if suffix not in PICTURE_SUFFIXES:
-        msg = f"{path}: cannot write a picture with extension {suffix!r}, expected one of " \
-              f"{', '.join(PICTURE_SUFFIXES)}"
-        raise RomapError(msg)
+    kind = picture_format(path)
     FigureCanvasAgg(fig)
     buffer = io.BytesIO()
-    fig.savefig(buffer, format=suffix[1:], dpi=110, bbox_inches="tight")
+    fig.savefig(buffer, format=kind, dpi=110, bbox_inches="tight",
+                metadata=picture_metadata(kind))
     atomic_write_bytes(path, buffer.getvalue())
 
 
