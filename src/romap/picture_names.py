@@ -18,8 +18,8 @@ def picture_format(path: str | Path) -> str:
     """``"png"``, ``"svg"`` or ``"pdf"`` from the extension of ``path``; InputError otherwise."""
     suffix = Path(path).suffix.lower()
     if suffix not in PICTURE_FORMATS:
-        what = f"has extension {suffix!r}" if suffix else "has no extension"
-        raise InputError(path, f"a picture name {what}, expected one of {PICTURE_CHOICES}")
+        what = f"unknown picture extension {suffix!r}" if suffix else "no picture extension"
+        raise InputError(path, f"{what}, expected one of {PICTURE_CHOICES}")
     return PICTURE_FORMATS[suffix]
 
 

@@ -163,6 +163,8 @@ class MapResult:
     map_path: Path
     overview_path: Path
     hallway_paths: list[Path]
+    n_scans: int = 0
+    skipped: dict[str, int] = field(default_factory=dict)
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -206,4 +208,5 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)
-    return MapResult(seg_map, map_path, overview, hallway_paths)
+    return MapResult(seg_map, map_path, overview, hallway_paths, n_scans=len(scan_log),
+                     skipped=dict(scan_log.skipped))

@@ -18,12 +18,18 @@ def test_map_without_model_uses_the_shipped_model(carmen_log, tmp_path,  # noqa:
     out = tmp_path / "out"
     assert main(["map", str(carmen_log), "--out", str(out)]) == 0
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["hallway_0.png", "map.json", "overview.png"]
+    assert names == [".romap-manifest.json", "hallway_0.png", "map.json", "overview.png"]
+    manifest = json.loads((out / ".romap-manifest.json").read_text())
+    assert manifest["files"] == names[1:] and manifest["complete"] is True
     doc = json.loads((out / "map.json").read_text())
     hallway_labels = [seg["label"] for seg in doc["segments"] if seg["hallway"] is not None]
     assert hallway_labels and all(code in {"W", "D", "O"} for code in hallway_labels)
     captured = capsys.readouterr()
-    assert "1 hallways, labels:" in captured.out
+    lines = captured.out.splitlines()
+    assert lines[0].endswith(" scans read, 0 log lines skipped")
+    assert lines[1].startswith("6 segments in 1 hallway: 6 labelled (")
+    assert lines[1].endswith("), 0 unlabelled (0 in no hallway)")
+    assert lines[2] == f"wrote 3 files to {out}/"
 
 
 def test_map_with_model_labels_hallways(carmen_log, tmp_path, monkeypatch) -> None:  # noqa: F811

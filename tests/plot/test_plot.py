@@ -99,7 +99,7 @@ def test_unknown_picture_extension(tmp_path: Path) -> None:
     with pytest.raises(InputError) as info:
         plot_map(parse_paper_map(TEXT, "t.map"), tmp_path / "m.jpg")
     assert str(info.value) == (f"{tmp_path / 'm.jpg'}: unknown picture extension '.jpg', "
-                               "expected one of .png, .svg")
+                               "expected one of .png, .svg, .pdf")
     assert not list(tmp_path.iterdir())
 
 

@@ -63,7 +63,12 @@ def add_plot(parser: argparse.ArgumentParser,
 
 def add_quiet(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", "-q", action="store_true",
-                        help="no progress bars, summaries or notes (errors are still printed)")
+                        help="no progress bars or summaries (notes and errors still print)")
+
+
+def add_force(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--force", action="store_true",
+                        help="replace files in --out that romap did not write there")
 
 
 def add_jobs(parser: argparse.ArgumentParser) -> None:
@@ -92,9 +97,10 @@ def check_sampler_flags(n_chains: int, n_sweeps: int, burn_in: int) -> None:
 
 
 def note(args: argparse.Namespace, verb: str, text: str) -> None:
-    """Print ``romap VERB: note: TEXT`` on stderr unless ``--quiet``."""
-    if not getattr(args, "quiet", False):
-        print(f"romap {verb}: note: {text}", file=sys.stderr)
+    """Print ``romap VERB: note: TEXT`` on stderr (also under ``--quiet``: a note says something
+    about the result the user must know)."""
+    del args
+    print(f"romap {verb}: note: {text}", file=sys.stderr)
 
 
 def say(args: argparse.Namespace, text: str) -> None:

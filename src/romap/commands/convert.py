@@ -17,6 +17,7 @@ from romap.commands._common import (
 )
 from romap.errors import RomapError
 from romap.io.formats import MAP_FORMATS, map_format, read_map, write_map
+from romap.io.output_set import OutputSet
 from romap.segment_map import SegmentMap
 
 
@@ -48,12 +49,16 @@ def run(args: argparse.Namespace) -> int:
                          f"{map_format(args.output)} (which keeps both label columns)")
     check_picture(args.plot)
     seg_map = read_map(args.input, scale=args.scale)
-    write_map(seg_map, args.output, scale=args.scale, use_predicted=args.predicted)
+    with OutputSet() as outputs:  # the map and its picture are replaced together
+        write_map(seg_map, outputs.path(args.output), scale=args.scale,
+                  use_predicted=args.predicted)
+        if args.plot is not None:
+            from romap.plot import plot_map  # noqa: PLC0415  (matplotlib only when drawing)
+
+            plot_map(seg_map, outputs.path(args.plot))
+        outputs.commit()
     say(args, f"wrote {len(seg_map)} segments to {args.output}")
     if args.plot is not None:
-        from romap.plot import plot_map  # noqa: PLC0415  (matplotlib only when drawing)
-
-        plot_map(seg_map, args.plot)
         say(args, f"wrote {args.plot}")
     if to_paper:
         dropped = dropped_labels_note(seg_map, use_predicted=args.predicted)

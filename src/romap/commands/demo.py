@@ -8,8 +8,9 @@ labelling with the shipped default model) and compares the labels with the simul
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 
-from romap.commands._common import add_out, add_quiet, add_seed, add_verb, say
+from romap.commands._common import add_force, add_out, add_quiet, add_seed, add_verb, say
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,17 +31,24 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="hallway length, metres (5 to 500)")
     parser.add_argument("--model", default=None, metavar="MODEL",
                         help="labelling model file; None uses the model shipped with romap")
+    add_force(parser)
     add_quiet(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
     from romap.sim.demo import format_report, run_demo  # noqa: PLC0415
     from romap.sim.generate import check_hallway_length  # noqa: PLC0415
 
     length = check_hallway_length(args.length, "--length")
-    result = run_demo(args.out, style=args.style, seed=args.seed, model=args.model,
-                      length=length)
+    with OutputSet(args.out, force=args.force) as outputs:
+        result = run_demo(outputs.staging_folder(), style=args.style, seed=args.seed,
+                          model=args.model, length=length)
+        outputs.commit()
+    files = outputs.final_paths(result.files, ("world_path", "log_path", "truth_path",
+                                               "picture_path"))
+    result = outputs.final_paths(replace(result, files=files), ("map_path", "picture_path"))
     for line in format_report(result):
         say(args, line)
     return 0

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from romap.commands._common import add_out, add_plot, add_quiet, add_verb
+from romap.commands._common import add_out, add_plot, add_quiet, add_verb, note, say
 from romap.commands._log_options import add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
@@ -64,17 +63,21 @@ def run(args: argparse.Namespace) -> int:
     _check_outputs(args.out, args.plot)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     seg_map = extract_map(log)
-    write_map_json(seg_map, args.out)
-    if len(seg_map) == 0:
-        print(f"romap extract: note: {empty_map_note(args.log)}", file=sys.stderr)
-    if args.plot:
-        from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
 
-        plot_overview(seg_map, args.plot, trajectory=trajectory_of(log),
-                      title=f"{Path(args.log).name}: {len(seg_map)} segments, "
-                      f"{len(seg_map.hallway_ids)} hallways")
-    if not args.quiet:
-        n_in = int((seg_map.hallways != NO_HALLWAY).sum())
-        print(f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways "
-              f"({n_in} segments in hallways) -> {args.out}")
+    with OutputSet() as outputs:  # the map and its picture are replaced together
+        write_map_json(seg_map, outputs.path(args.out))
+        if args.plot:
+            from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
+
+            plot_overview(seg_map, outputs.path(args.plot), trajectory=trajectory_of(log),
+                          title=f"{Path(args.log).name}: {len(seg_map)} segments, "
+                          f"{len(seg_map.hallway_ids)} hallways")
+        outputs.commit()
+    if len(seg_map) == 0:
+        note(args, "extract", empty_map_note(args.log))
+    n_in = int((seg_map.hallways != NO_HALLWAY).sum())
+    say(args, f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} "
+        f"hallways ({n_in} segments in hallways) -> {args.out}"
+        + (f", picture {args.plot}" if args.plot else ""))
     return 0

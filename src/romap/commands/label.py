@@ -26,6 +26,7 @@ from romap.commands._common import (
 from romap.errors import InputError
 from romap.evaluation.output import check_output_path
 from romap.io.formats import read_map, write_map
+from romap.io.output_set import OutputSet
 from romap.labeler import Labeler
 from romap.learning.defaults import default_model, default_model_info
 from romap.learning.model_file import read_training_record
@@ -96,9 +97,11 @@ def run(args: argparse.Namespace) -> int:
              "unlabelled")
     else:
         labelled = labeler.predict(seg_map)
-    write_map(labelled, args.out)
-    if args.plot is not None:
-        plot_map(labelled, args.plot)
+    with OutputSet() as outputs:  # the map and its picture are replaced together
+        write_map(labelled, outputs.path(args.out))
+        if args.plot is not None:
+            plot_map(labelled, outputs.path(args.plot))
+        outputs.commit()
     n = len(labelled) - outside
     if labelled.has_truth and n:
         inside = labelled.hallways != NO_HALLWAY

@@ -3,21 +3,30 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
-import numpy as np
-
-from romap.commands._common import add_out, add_quiet, add_seed, add_verb
+from romap.commands._common import (
+    add_force,
+    add_out,
+    add_plot,
+    add_quiet,
+    add_seed,
+    add_verb,
+    check_picture,
+    note,
+    say,
+)
 from romap.commands._log_options import add_log_options, log_options
 from romap.commands.extract import empty_map_note
-from romap.labels import Label
+from romap.commands._summary import map_summary_lines
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
         subparsers, "map", "laser log to a labelled map: extract, find hallways, label, draw",
         "Extract the segment map of a CARMEN log or ROS bag, label every hallway's segments "
-        "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
+        "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT. "
+        "The files of one run replace those of the previous run in DIR together "
+        "(DIR/.romap-manifest.json lists them).")
     add_log_options(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
                         help="trained model file (romap train); default: the default model "
@@ -25,26 +34,40 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_out(parser, "folder to write the map and pictures to")
     parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
                         help="picture format")
+    add_plot(parser, "also write the overview picture to FILE, outside DIR")
     add_seed(parser)
+    add_force(parser)
     add_quiet(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from romap import pipeline  # noqa: PLC0415  (keep `romap --help` fast)
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
 
+    check_picture(args.plot)
     # Output folder and model first: a bad --out or --model is reported before extraction.
-    pipeline.prepare_out_dir(args.out)
-    labeler = pipeline.resolve_labeler(args.model)
-    if hasattr(labeler, "seed"):
-        labeler.seed = args.seed
-    result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
-                              image_format=args.format, log_options=log_options(args))
+    with OutputSet(args.out, force=args.force) as outputs, OutputSet() as picture:
+        labeler = pipeline.resolve_labeler(args.model)
+        if hasattr(labeler, "seed"):
+            labeler.seed = args.seed
+        result = pipeline.map_log(args.log, outputs.staging_folder(), labeler,
+                                  progress=not args.quiet, image_format=args.format,
+                                  log_options=log_options(args))
+        if args.plot is not None:
+            from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
+
+            plot_overview(result.seg_map, picture.path(args.plot))
+        outputs.commit()
+        picture.commit()
     seg_map = result.seg_map
     if len(seg_map) == 0:
-        print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)
-    if not args.quiet:
-        counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}" for lab in Label)
-        summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, labels: {counts}"
-        print(f"{summary} -> {result.map_path.parent}/")
+        note(args, "map", empty_map_note(args.log))
+    for line in map_summary_lines(seg_map, n_scans=result.n_scans, skipped=result.skipped):
+        say(args, line)
+    say(args, f"wrote {len(outputs.targets)} files to {args.out}/"
+        + (f" and {args.plot}" if args.plot else ""))
+    if len(seg_map) and not (seg_map.labels >= 0).any():
+        note(args, "map", "no segment was labelled: no hallway was found (segments in no "
+             "hallway stay unlabelled)")
     return 0

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import argparse
 
-from romap.commands._common import add_out, add_plot, add_quiet, add_seed, add_verb, say
+from romap.commands._common import add_force, add_out, add_plot, add_quiet, add_seed, add_verb, say
 
 #: Style of the generated hallway when ``--style`` is not given.
 DEFAULT_STYLE = "office"
@@ -69,6 +69,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_plot(parser, "picture of the world, trajectory and a few scans, relative to the "
              "working directory; None writes OUT/world.png")
     add_scanner_flags(parser)
+    add_force(parser)
     add_quiet(parser)
     parser.set_defaults(func=run)
 
@@ -96,7 +97,17 @@ def run(args: argparse.Namespace) -> int:
             length = check_hallway_length(args.length, "--length")
             overrides["hallway_length"] = (length, length)
         world = generate_world(args.style or DEFAULT_STYLE, seed=args.seed, **overrides)
-    files = simulate_to_dir(world, args.out, scanner=scanner, seed=args.seed, picture=picture)
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
+
+    with OutputSet(args.out, force=args.force) as outputs, OutputSet() as plot:
+        where = picture if picture is True else plot.path(args.plot)
+        files = simulate_to_dir(world, outputs.staging_folder(), scanner=scanner,
+                                seed=args.seed, picture=where)
+        outputs.commit()
+        plot.commit()
+    files = plot.final_paths(outputs.final_paths(files, ("world_path", "log_path",
+                                                          "truth_path", "picture_path")),
+                             ("picture_path",))
     log = files.simulated.log
     say(args, f"world {world.name}: {len(world.walls)} walls, {len(world.doors)} doors "
           f"({sum(d.leaves == 2 for d in world.doors)} double, "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import glob
 import os
 import tempfile
 from pathlib import Path
@@ -19,7 +20,9 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     target = Path(path)
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        _remove_stale_temporaries(target)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.romap-{os.getpid()}-", suffix=".tmp",
+                                   dir=target.parent)
     except OSError as err:
         raise InputError(path, f"cannot write: {err.strerror or err}") from err
     try:
@@ -35,6 +38,35 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def temporary_owner(name: str) -> int | None:
+    """The process id in the name of a temporary file of :func:`atomic_write_bytes`
+    (``.NAME.romap-PID-XXXX.tmp``), or None for any other name."""
+    if not (name.startswith(".") and name.endswith(".tmp")):
+        return None
+    _, marker, rest = name.rpartition(".romap-")
+    pid = rest.split("-", 1)[0]
+    return int(pid) if marker and pid.isdigit() and len(pid) < 10 else None
+
+
+def _remove_stale_temporaries(target: Path) -> None:
+    """Remove temporary files for ``target`` left by writers that were killed."""
+    for entry in target.parent.glob(f".{glob.escape(target.name)}.romap-*.tmp"):
+        pid = temporary_owner(entry.name)
+        if pid is not None and pid != os.getpid() and not process_alive(pid):
+            entry.unlink(missing_ok=True)
+
+
+def process_alive(pid: int) -> bool:
+    """Whether a process with this id runs (on this machine)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def _file_mode(target: Path) -> int:

@@ -1,0 +1,29 @@
+"""Summary lines the map-making verbs print: what was read, skipped, labelled and left out."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from romap.labels import Label
+from romap.segment_map import NO_HALLWAY, SegmentMap
+
+
+def map_summary_lines(seg_map: SegmentMap, *, n_scans: int | None = None,
+                      skipped: dict[str, int] | None = None) -> list[str]:
+    """``N scans read, K lines skipped (...)`` and ``S segments in H hallways: L labelled
+    (W, D, O), U unlabelled (in no hallway)``."""
+    lines = []
+    if n_scans is not None:
+        skipped = skipped or {}
+        total = sum(skipped.values())
+        kinds = ", ".join(f"{n} {k}" for k, n in sorted(skipped.items()))
+        lines.append(f"{n_scans} scans read, {total} log lines skipped"
+                     + (f" ({kinds})" if total else ""))
+    labelled = seg_map.labels >= 0
+    counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}" for lab in Label)
+    outside = int(np.sum(seg_map.hallways == NO_HALLWAY))
+    n_halls = len(seg_map.hallway_ids)
+    lines.append(f"{len(seg_map)} segments in {n_halls} hallway{'s' * (n_halls != 1)}: "
+                 f"{int(labelled.sum())} labelled ({counts}), {int((~labelled).sum())} "
+                 f"unlabelled ({outside} in no hallway)")
+    return lines
