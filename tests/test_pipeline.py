@@ -96,7 +96,7 @@ def test_map_log_labels_hallways_and_writes_files(log, tmp_path) -> None:
     for seg in doc["segments"]:
         assert (seg["label"] is None) == (seg["hallway"] is None)
         if seg["hallway"] is None:
-            assert seg["marginals"] == pytest.approx([1 / 3] * 3)
+            assert seg["marginals"] is None  # unlabelled: no made-up probabilities
     formats = pytest.importorskip("romap.io.formats")
     back = formats.read_map(result.map_path)  # the strict reader accepts what we wrote
     np.testing.assert_array_equal(back.labels, seg_map.labels)
@@ -156,7 +156,7 @@ def test_label_hallways_leaves_loose_segments_unlabelled(tmp_path) -> None:
                                      hallways=[0, 0, NO_HALLWAY], sides=[LEFT, RIGHT, NO_SIDE])
     out = label_hallways(seg_map, LengthLabeler())
     np.testing.assert_array_equal(out.labels, [Label.WALL, Label.DOOR, UNLABELLED])
-    np.testing.assert_allclose(out.marginals[2], [1 / 3] * 3)
+    assert np.isnan(out.marginals[2]).all()  # written as null
     np.testing.assert_allclose(out.marginals[:2], np.eye(3)[[Label.WALL, Label.DOOR]])
     assert np.all(seg_map.labels == UNLABELLED)  # the input is not changed
     path = tmp_path / "m.json"

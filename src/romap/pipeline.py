@@ -113,7 +113,7 @@ def _for_hallway(labeler: SupportsPredict, h: int) -> SupportsPredict:
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
                    progress: bool = False) -> SegmentMap:
     """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled
-    (with uniform marginals when the labeller gives marginals).
+    (with NaN marginals, written as null, when the labeller gives marginals).
 
     A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels hallway ``h``
     with seed :func:`hallway_seed` ``(seed, h)``, not the same random stream for every hallway.
@@ -131,8 +131,8 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
             marginals[idx] = labelled.marginals
     in_hallway = out.hallways != NO_HALLWAY
     if np.all(np.isfinite(marginals[in_hallway])) and in_hallway.any():
-        # Map files hold marginals for all segments or none: unlabelled ones get 1/3 each.
-        out.marginals = np.where(np.isfinite(marginals), marginals, 1.0 / 3.0)
+        # Unlabelled segments keep NaN marginals (written as null): no made-up 1/3 each.
+        out.marginals = marginals
     return out
 
 

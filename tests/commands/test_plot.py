@@ -35,7 +35,8 @@ def test_bad_extension_and_bad_map(tmp_path: Path, capsys: pytest.CaptureFixture
     good.write_text("L0_0:  (0,0) -- (0.5,0) W\n")
     assert main(["plot", str(good), "--out", str(tmp_path / "m.gif")]) == 1
     assert capsys.readouterr().err == (f"romap plot: error: {tmp_path / 'm.gif'}: unknown "
-                                       "picture extension '.gif', expected one of .png, .svg, .pdf\n")
+                                       "picture extension '.gif', expected one of .png, "
+                                       ".svg, .pdf\n")
     bad = tmp_path / "bad.map"
     bad.write_text("L0_0:  (0,0) -- (0.5,inf) W\n")
     assert main(["plot", str(bad), "--out", str(tmp_path / "m.png")]) == 1

@@ -55,7 +55,8 @@ def test_simulate_a_given_world_with_another_scanner(tmp_path: Path) -> None:
     (["--length", "1e7"], "--length must be between 5 and 500 metres, got 10000000.0"),
     (["--scan-spacing", "1e-9"], "scanner: scan_spacing must be at least 0.01 m, got 1e-09"),
     (["--max-range", "inf"], "scanner: max_range must be a finite number, got inf"),
-    (["--plot", "x.jpg"], "x.jpg: unknown picture extension '.jpg', expected one of .png, .svg, .pdf"),
+    (["--plot", "x.jpg"],
+     "x.jpg: unknown picture extension '.jpg', expected one of .png, .svg, .pdf"),
 ])
 def test_errors_are_one_line_and_leave_nothing_behind(
         tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch,

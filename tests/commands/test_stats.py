@@ -85,3 +85,20 @@ def test_directory_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
     assert main(["stats", str(tmp_path)]) == 1
     assert capsys.readouterr().err == (f"romap stats: error: {tmp_path}: is a directory, "
                                        "expected a map file (.map, .json or .csv)\n")
+
+
+def test_segments_in_no_hallway_are_not_counted_as_a_hallway(tmp_path: Path,
+                                                            capsys: pytest.CaptureFixture) -> None:
+    from romap.io.json_format import write_json_map  # noqa: PLC0415
+    from romap.segment_map import NO_HALLWAY, SegmentMap  # noqa: PLC0415
+
+    seg_map = SegmentMap.from_arrays([[0, 1], [0, -1], [5, 5]], [[4, 1], [1, -1], [6, 5]],
+                                     hallways=[0, 0, NO_HALLWAY])
+    path = tmp_path / "m.json"
+    write_json_map(seg_map, path)
+    assert main(["stats", str(path)]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first == "m.json: 3 segments in 1 hallway (L0), 1 in no hallway"
+    assert main(["stats", str(path), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["n_hallways"] == 1 and [h["hallway"] for h in doc["hallways"]] == ["L0", "none"]

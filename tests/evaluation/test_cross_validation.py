@@ -96,6 +96,9 @@ def test_reports_and_plot(tmp_path: Path) -> None:
     assert "100.0%" in table1 and "pooled" in table1 and "e2" in table1
     table2 = format_table2(summaries[0])
     assert "precision" in table2 and "Wall" in table2
+    assert "repeat" not in table2.splitlines()[0]
+    title = format_table2(summaries[0], n_repeats=2, seed=7).splitlines()[0]
+    assert title.startswith("Table 2 [oracle]: confusion counts of repeat 1 of 2 (--seed 7) over")
     doc = evaluation_json(summaries[:1], summaries[1:], {"seeds": 2})
     assert doc["feature_sets"]["oracle"]["pooled_accuracy"] == 1.0
     assert set(doc["baselines"]["rand"]["per_environment"]) == {"e0", "e1", "e2"}
@@ -103,7 +106,7 @@ def test_reports_and_plot(tmp_path: Path) -> None:
     png = tmp_path / "eval.png"
     plot_evaluation(summaries, png)
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    with pytest.raises(InputError, match="picture type"):
+    with pytest.raises(InputError, match="unknown picture extension"):
         plot_evaluation(summaries, tmp_path / "eval.txt")
 
 

@@ -145,8 +145,11 @@ BAD = [
      "m.json:1: segment 's1' has a marginal outside [0, 1]"),
     (_doc([_seg(marginals="W")]), "m.json:1: segment 's1' marginals must be a list [pW, pD, pO] "
      'of numbers or null, got "W"'),
-    (_doc([_seg(marginals=[1, 0, 0]), _seg(id="s2")]),
+    (_doc([_seg(marginals=[1, 0, 0]), _seg(id="s2", label="W")]),
      "m.json:1: segment 's2' lacks marginals but segment 's1' has them; give them for every "
+     "segment or for none"),
+    (_doc([_seg(label="W"), _seg(id="s2"), _seg(id="s3", label="D", marginals=[0, 1, 0])]),
+     "m.json:1: segment 's3' has marginals but segment 's1' lacks them; give them for every "
      "segment or for none"),
     (_doc(hallways={}), 'm.json:1: "hallways" must be a list, got an object'),
     (_doc(hallways=[{**FRAME, "axis": [1, 1]}]),
@@ -186,3 +189,12 @@ def test_failed_write_leaves_old_file(tmp_path: Path) -> None:
                                "(Out of range float values are not JSON compliant)")
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]
+
+
+def test_unlabelled_segments_may_have_null_marginals() -> None:
+    text = _doc([_seg(id="s0"), _seg(label="W", marginals=[0.5, 0.25, 0.25]), _seg(id="s2")])
+    seg_map = parse_json_map(text, "m.json")
+    assert np.isnan(seg_map.marginals[[0, 2]]).all()
+    assert seg_map.marginals[1].tolist() == [0.5, 0.25, 0.25]
+    again = json.loads(format_json_map(seg_map))
+    assert [s["marginals"] for s in again["segments"]] == [None, [0.5, 0.25, 0.25], None]

@@ -62,7 +62,7 @@ def test_files_romap_did_not_write_are_refused_without_force(tmp_path: Path) -> 
     out.mkdir()
     (out / "map.json").write_text("mine")
     (out / "notes.txt").write_text("mine")
-    with pytest.raises(InputError, match="was not written by romap .* use --force"):
+    with pytest.raises(InputError, match=r"was not written by romap .* use --force"):
         _run(out, {"map.json": "romap"})
     assert (out / "map.json").read_text() == "mine"
     _run(out, {"map.json": "romap"}, force=True)

@@ -26,6 +26,7 @@ from romap.evaluation.methods import (
 from romap.evaluation.output import check_output_path, write_result_text
 from romap.evaluation.report import evaluation_json, format_table1, format_table2
 from romap.evaluation.summary import summarize
+from romap.limits import MAX_SEED
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -62,6 +63,9 @@ def run(args: argparse.Namespace) -> int:
         if value < 1:
             msg = f"{flag} must be at least 1, got {value}"
             raise RomapError(msg)
+    if args.seed + args.seeds - 1 > MAX_SEED:
+        msg = f"--seed + --seeds - 1 must be at most {MAX_SEED}, got {args.seed + args.seeds - 1}"
+        raise RomapError(msg)
     if not args.features and not args.baselines:
         msg = "nothing to evaluate: give at least one feature set or baseline"
         raise RomapError(msg)
@@ -92,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
     print(format_table1(summaries, n_repeats=args.seeds))
     print()
     for summary in romap_rows or summaries:
-        print(format_table2(summary))
+        print(format_table2(summary, n_repeats=args.seeds, seed=args.seed))
         print()
     counts = ", ".join(f"{e.name}: {len(e.hallways)} hallways, {e.n_segments} segments"
                        for e in environments)

@@ -16,8 +16,8 @@ from romap.commands._common import (
     say,
 )
 from romap.commands._log_options import add_log_options, log_options
-from romap.commands.extract import empty_map_note
 from romap.commands._summary import map_summary_lines
+from romap.commands.extract import empty_map_note
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

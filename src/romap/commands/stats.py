@@ -35,7 +35,9 @@ def map_stats(seg_map: SegmentMap, name: str | None = None) -> dict[str, Any]:
 
     ``name`` is reported as the map's file (default ``seg_map.source``).
 
-    ``std`` is the population standard deviation. Label kinds without any label are left out.
+    ``std`` is the population standard deviation. ``hallways`` has one entry per hallway plus
+    one named ``none`` for segments in no hallway (not counted in ``n_hallways``). Label kinds
+    without any label are left out.
     """
     kinds = [(kind, getattr(seg_map, attr)) for kind, attr in _KINDS
              if np.any(getattr(seg_map, attr) >= 0)]
@@ -53,7 +55,8 @@ def map_stats(seg_map: SegmentMap, name: str | None = None) -> dict[str, Any]:
             entry[kind] = _counts(labels[mask])
         hallways.append(entry)
     stats: dict[str, Any] = {"file": seg_map.source if name is None else name,
-                             "segments": len(seg_map), "hallways": hallways}
+                             "segments": len(seg_map), "n_hallways": len(seg_map.hallway_ids),
+                             "hallways": hallways}
     for kind, labels in kinds:
         stats[f"{kind}_labels"] = _counts(labels)
         stats[f"{kind}_lengths_m"] = {code: _lengths(lengths[labels == k])
@@ -76,8 +79,13 @@ def _num(value: float | None, digits: int = 3) -> str:
 
 def format_stats(stats: dict[str, Any]) -> str:
     """The human-readable report of :func:`map_stats`."""
-    names = [h["hallway"] for h in stats["hallways"]]
-    hall_text = f"{len(names)} hallway{'s' * (len(names) != 1)} ({', '.join(names)})"
+    names = [h["hallway"] for h in stats["hallways"] if h["hallway"] != "none"]
+    hall_text = f"{len(names)} hallway{'s' * (len(names) != 1)}"
+    if names:
+        hall_text += f" ({', '.join(names)})"
+    outside = sum(h["segments"] for h in stats["hallways"] if h["hallway"] == "none")
+    if outside:
+        hall_text += f", {outside} in no hallway"
     lines = [f"{Path(stats['file']).name or 'map'}: {stats['segments']} segments in {hall_text}"]
     kinds = [kind for kind, _ in _KINDS if f"{kind}_labels" in stats]
     codes = [*LABEL_CODES, "none"]

@@ -45,8 +45,12 @@ def format_table1(summaries: Sequence[MethodSummary], *, n_repeats: int = 1) -> 
     return title + "\n" + _grid(header, rows, rule_before=len(envs))
 
 
-def format_table2(summary: MethodSummary) -> str:
-    """Table 2: confusion counts of one method with per-class precision and recall."""
+def format_table2(summary: MethodSummary, *, n_repeats: int = 1, seed: int | None = None
+                  ) -> str:
+    """Table 2: confusion counts of one method with per-class precision and recall.
+
+    With several repeats the counts are those of repeat 0 (``--seed``), and the title says so;
+    the mean over repeats is in the JSON output (``confusion_mean_over_seeds``)."""
     names = [label.name.capitalize() for label in Label]
     header = ["truth \\ inferred", *names, "recall"]
     rows = [[names[t], *[str(int(v)) for v in summary.confusion[t]],
@@ -54,7 +58,11 @@ def format_table2(summary: MethodSummary) -> str:
     rows.append(["precision", *[_pct(v, None, False) for v in summary.precision], ""])
     total = int(summary.confusion.sum())
     correct = int(summary.confusion.trace())
-    title = (f"Table 2 [{summary.name}]: confusion counts over all test environments, "
+    which = ""
+    if n_repeats > 1:
+        seed_text = "" if seed is None else f" (--seed {seed})"
+        which = f" of repeat 1 of {n_repeats}{seed_text}"
+    title = (f"Table 2 [{summary.name}]: confusion counts{which} over all test environments, "
              f"accuracy {correct}/{total} = {_pct(summary.pooled_per_repeat[0], None, False)}")
     return title + "\n" + _grid(header, rows, rule_before=len(names))
 

@@ -23,7 +23,7 @@ from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.numbers import parse_decimal, parse_integer
-from romap.io.records import MapBuilder, label_code, side_name
+from romap.io.records import MapBuilder, label_code, marginals_of, side_name
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
 COLUMNS = ("id", "x1", "y1", "x2", "y2", "hallway", "side", "length", "true_label", "label",
@@ -46,8 +46,7 @@ def format_csv_map(seg_map: SegmentMap) -> str:
     lengths = seg_map.lengths
     for i, seg_id in enumerate(seg_map.ids):
         hall = int(seg_map.hallways[i])
-        probs = ([None] * 3 if seg_map.marginals is None
-                 else [float(p) for p in seg_map.marginals[i]])
+        probs = marginals_of(seg_map, i) or [None] * 3
         row = [
             seg_id, *(float(v) for v in seg_map.starts[i]), *(float(v) for v in seg_map.ends[i]),
             None if hall == NO_HALLWAY else hall, side_name(seg_map.sides[i]), float(lengths[i]),

@@ -20,6 +20,7 @@ from romap.io.records import (
     MapBuilder,
     check_frame,
     label_code,
+    marginals_of,
     side_name,
 )
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
@@ -53,8 +54,7 @@ def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
             "side": side_name(seg_map.sides[i]),
             "label": label_code(seg_map.labels[i]),
             "true_label": label_code(seg_map.true_labels[i]),
-            "marginals": (None if seg_map.marginals is None
-                          else [float(p) for p in seg_map.marginals[i]]),
+            "marginals": marginals_of(seg_map, i),
             "support": None if seg_map.support is None else int(seg_map.support[i]),
             "scan_support": (None if seg_map.scan_support is None
                              else int(seg_map.scan_support[i])),

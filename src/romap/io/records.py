@@ -30,6 +30,7 @@ SIDE_OF_CODE = {LEFT: "left", RIGHT: "right"}
 #: Largest hallway id or support count accepted (keeps values inside int64 arrays).
 MAX_COUNT = 2**62
 _LABEL_LIST = ", ".join(LABEL_CODES)
+_UNSEEN = object()  # no segment so far says whether the map has marginals
 
 
 def side_name(code: int) -> str | None:
@@ -40,6 +41,14 @@ def side_name(code: int) -> str | None:
 def label_code(value: int) -> str | None:
     """``"W"``/``"D"``/``"O"`` or None for a label value."""
     return None if int(value) < 0 else LABEL_CODES[int(value)]
+
+
+def marginals_of(seg_map: SegmentMap, i: int) -> list[float] | None:
+    """Segment ``i``'s marginals as written to a file, or None (null) when the map has none or
+    the segment was not labelled (NaN)."""
+    if seg_map.marginals is None or not np.all(np.isfinite(seg_map.marginals[i])):
+        return None
+    return [float(p) for p in seg_map.marginals[i]]
 
 
 def to_float(value: float | int) -> float:
@@ -112,8 +121,10 @@ class MapBuilder:
             if count is not None and not 0 <= count < MAX_COUNT:
                 msg = f"segment {seg_id!r} has {name} {count}, expected an integer >= 0"
                 raise self.fail(msg, line)
-        self._check_all_or_none(seg_id, line, marginals=probs, support=support,
-                                scan_support=scan_support)
+        # Marginals may be left out (null) for a segment without a predicted label only.
+        self._check_all_or_none(seg_id, line, support=support, scan_support=scan_support,
+                                **({} if label is None and probs is None else
+                                   {"marginals": probs}))
         self.first_line[seg_id] = line
         self.ids.append(seg_id)
         self.coords.append(xy)  # type: ignore[arg-type]
@@ -151,9 +162,13 @@ class MapBuilder:
     def _check_all_or_none(self, seg_id: str, line: int | None, **values: object) -> None:
         if not self.ids:
             return
-        previous = {"marginals": self.marginals[0], "support": self.support[0],
+        given = [m for m, code in zip(self.marginals, self.labels, strict=True)
+                 if m is not None or code >= 0]
+        previous = {"marginals": given[0] if given else _UNSEEN, "support": self.support[0],
                     "scan_support": self.scan_support[0]}
         for name, value in values.items():
+            if previous[name] is _UNSEEN:
+                continue
             if (value is None) != (previous[name] is None):
                 msg = (f"segment {seg_id!r} {'lacks' if value is None else 'has'} {name} but "
                        f"segment {self.ids[0]!r} {'has' if value is None else 'lacks'} them; "
@@ -166,14 +181,16 @@ class MapBuilder:
         if not self.ids:
             raise self.fail("no segments in file", None)
         arr = np.asarray(self.coords, dtype=float).reshape(-1, 4)
-        has_marginals = self.marginals[0] is not None
+        has_marginals = any(m is not None for m in self.marginals)
+        no_marginals = (np.nan, np.nan, np.nan)
         return SegmentMap(
             starts=arr[:, :2], ends=arr[:, 2:], ids=list(self.ids),
             hallways=np.asarray(self.hallways, dtype=np.int64),
             sides=np.asarray(self.sides, dtype=np.int8),
             true_labels=np.asarray(self.true_labels, dtype=np.int8),
             labels=np.asarray(self.labels, dtype=np.int8),
-            marginals=np.asarray(self.marginals, dtype=float) if has_marginals else None,
+            marginals=(np.asarray([no_marginals if m is None else m for m in self.marginals],
+                                  dtype=float) if has_marginals else None),
             frames=dict(frames or {}),
             support=None if self.support[0] is None else np.asarray(self.support),
             scan_support=(None if self.scan_support[0] is None
