@@ -18,6 +18,12 @@ MAX_CHAIN_SWEEPS = 2_000_000
 MAX_COORDINATE = 1e9
 #: Largest number of beams in one laser scan (CARMEN line or ROS LaserScan message).
 MAX_BEAMS = 100_000
+#: Largest pose coordinate (metres) in a robot log: trajectories are resampled along the path,
+#: so memory grows with the distance travelled (100 km is far beyond any building).
+MAX_POSE_COORDINATE = 1e5
+#: Scans are padded to the widest one; the padded arrays may hold at most this many times the
+#: beams of the log (plus a few MB), else the log is refused.
+MAX_PADDING_FACTOR = 4
 #: Longest text line (characters) of a CARMEN log or a map file: a longer line is refused
 #: without being held in memory whole.
 MAX_LINE_CHARS = 4_000_000

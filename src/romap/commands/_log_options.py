@@ -42,7 +42,8 @@ def log_options(args: argparse.Namespace) -> dict[str, object]:
     options = {key: getattr(args, key) for key in
                ("lenient", "laser", "max_range", "scan_topic", "odom_topic", "use_tf",
                 "trajectory", "base_frame")}
-    return {k: v for k, v in options.items() if v not in (None, False)}
+    # ``is``, not ``in``: 0 == False, and --laser 0 / --max-range 0 must reach the reader.
+    return {k: v for k, v in options.items() if v is not None and v is not False}
 
 
 def read_args_log(args: argparse.Namespace, path: str | None = None, *,

@@ -17,6 +17,7 @@ from tqdm import tqdm
 
 from romap.errors import InputError
 from romap.io.atomic import open_for_reading
+from romap.limits import MAX_LINE_CHARS
 
 _PROGRESS_EVERY = 4096  # lines between progress-bar updates
 _COMPRESSED = ((b"\x1f\x8b", gzip.open), (b"BZh", bz2.open), (b"\xfd7zXZ", lzma.open))
@@ -37,6 +38,21 @@ def _open_stream(path: Path) -> Iterator[tuple[BinaryIO, Iterable[bytes]]]:
         yield raw, raw
 
 
+def _skip_long_line(path: Path, stream: BinaryIO, number: int, lenient: bool,
+                    skipped: Counter[str] | None) -> None:
+    """Refuse line ``number`` (longer than :data:`MAX_LINE_CHARS`), or with ``lenient`` read
+    past its end in bounded pieces and count it as ``<line too long>``."""
+    if not lenient:
+        msg = f"line longer than {MAX_LINE_CHARS} characters (romap's limit)"
+        raise InputError(path, msg, number)
+    while True:
+        piece = stream.readline(MAX_LINE_CHARS)
+        if not piece or piece.endswith(b"\n"):
+            break
+    if skipped is not None:
+        skipped["<line too long>"] += 1
+
+
 def log_lines(path: Path, *, progress: bool = False, lenient: bool = False,
               skipped: Counter[str] | None = None) -> Iterator[bytes]:
     """The lines of a possibly compressed file, with an optional progress bar (stderr) over
@@ -49,12 +65,15 @@ def log_lines(path: Path, *, progress: bool = False, lenient: bool = False,
                        desc=path.name, leave=False)
         try:
             count = 0
-            iterator = iter(stream)
             while True:
                 try:
-                    line = next(iterator)
-                except StopIteration:
-                    break
+                    line = stream.readline(MAX_LINE_CHARS + 1)
+                    if not line:
+                        break
+                    if len(line) > MAX_LINE_CHARS and not line.endswith(b"\n"):
+                        _skip_long_line(path, stream, count + 1, lenient, skipped)
+                        count += 1
+                        continue
                 except _STREAM_ERRORS as err:
                     if not lenient:
                         msg = f"corrupt or truncated compressed data after line {count}: {err}"

@@ -14,6 +14,7 @@ from tqdm import tqdm
 
 from romap.errors import InputError, RomapError
 from romap.io._planar_tf import wrap
+from romap.io.scan_bounds import check_beams
 from romap.io.trajectory import quaternion_yaw
 
 LASERSCAN = "sensor_msgs/msg/LaserScan"
@@ -71,6 +72,10 @@ def open_bag(path: Path) -> Iterator[Any]:
         raise InputError(path, _describe(err)) from None
     try:
         yield reader
+    except RomapError:
+        raise
+    except _LIBRARY_ERRORS as err:  # e.g. a metadata.yaml value rosbags parses lazily
+        raise InputError(path, _describe(err)) from None
     finally:
         reader.close()
 
@@ -124,8 +129,12 @@ def scan_arrays(msg: Any, stamp: float) -> tuple[float, str, np.ndarray, np.ndar
 
     No return: not finite, below ``range_min`` or at/above ``range_max`` (REP 117).
     """
+    too_many = check_beams(len(msg.ranges))
+    if too_many is not None:
+        raise ValueError(too_many)
     ranges = np.array(msg.ranges, dtype=float)
     angles = float(msg.angle_min) + float(msg.angle_increment) * np.arange(len(ranges))
+    ranges[~np.isfinite(angles)] = np.nan  # a NaN angle_increment: no usable beam
     lo, hi = float(msg.range_min), float(msg.range_max)
     with np.errstate(invalid="ignore"):
         bad = ~np.isfinite(ranges) | (ranges < max(lo, 0.0)) | (ranges <= 0)

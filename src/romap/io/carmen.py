@@ -31,7 +31,12 @@ from romap.io._carmen_messages import (
 from romap.io._carmen_ranges import no_return_thresholds
 from romap.io._compressed import log_lines
 from romap.io._planar_tf import interpolate_poses, time_span, within, wrap
+from romap.io.scan_bounds import padded_scans
+from romap.limits import MAX_BEAMS
 from romap.scan_log import ScanLog
+
+#: Fields of a laser line besides its ranges, at most (ROBOTLASER has about 20).
+_MAX_NON_BEAM_FIELDS = 64
 
 __all__ = ["interpolate_poses", "mount", "read_carmen"]
 
@@ -77,6 +82,10 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
         name = tokens[0]
         try:
             if name in LASER_MESSAGES:
+                if len(tokens) > MAX_BEAMS + _MAX_NON_BEAM_FIELDS:
+                    msg = (f"{len(tokens)} fields, more than a scan of {MAX_BEAMS} beams "
+                           "(romap's limit) has")
+                    raise MalformedLineError(msg)
                 record = parse_laser(tokens)
                 records.setdefault(name, []).append(record)
                 continue
@@ -155,17 +164,14 @@ def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
     else:
         laser_poses = np.array([r.laser_pose for r in scans], dtype=float)
         robot = np.array([r.robot_pose for r in scans], dtype=float)
-    width = max(len(r.ranges) for r in scans)
-    ranges = np.full((len(scans), width), np.nan)
-    angles = np.full((len(scans), width), np.nan)
     cache: dict[tuple[int, float, float], np.ndarray] = {}
-    for i, r in enumerate(scans):
-        n = len(r.ranges)
-        ranges[i, :n] = r.ranges
-        key = (n, r.start_angle, r.resolution)
+    for r in scans:
+        key = (len(r.ranges), r.start_angle, r.resolution)
         if key not in cache:
-            cache[key] = r.start_angle + r.resolution * np.arange(n)
-        angles[i, :n] = cache[key]
+            cache[key] = r.start_angle + r.resolution * np.arange(len(r.ranges))
+    ranges, angles = padded_scans(path, [r.ranges for r in scans],
+                                  [cache[(len(r.ranges), r.start_angle, r.resolution)]
+                                   for r in scans])
     thresholds = no_return_thresholds(ranges, np.array([r.max_range for r in scans]), max_range)
     with np.errstate(invalid="ignore"):
         ranges[~(np.isfinite(ranges) & (ranges > 0) & (ranges < thresholds[:, None]))] = np.nan

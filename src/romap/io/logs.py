@@ -11,6 +11,7 @@ from pathlib import Path
 from romap.errors import InputError
 from romap.io.carmen import read_carmen
 from romap.io.rosbag import read_rosbag
+from romap.io.scan_bounds import check_log_range
 from romap.scan_log import ScanLog
 
 _ROS_OPTIONS = ("scan_topic", "odom_topic", "use_tf", "trajectory", "base_frame")
@@ -47,5 +48,7 @@ def read_log(path: str | Path, *, progress: bool = False, **options: object) -> 
                                    f"{kind}")
     given = {k: v for k, v in options.items() if k in allowed}
     if ros:
-        return read_rosbag(path, progress=progress, **given)  # type: ignore[arg-type]
-    return read_carmen(path, progress=progress, **given)  # type: ignore[arg-type]
+        log = read_rosbag(path, progress=progress, **given)  # type: ignore[arg-type]
+    else:
+        log = read_carmen(path, progress=progress, **given)  # type: ignore[arg-type]
+    return check_log_range(log)

@@ -19,6 +19,7 @@ import numpy as np
 from romap.errors import InputError, RomapError
 from romap.io import _rosbag_source as src
 from romap.io._planar_tf import FrameTree, compose, interpolate_poses, time_span, within
+from romap.io.scan_bounds import padded_scans
 from romap.io.trajectory import read_tum
 from romap.scan_log import ScanLog
 
@@ -117,13 +118,19 @@ def _collect(path: Path, out: _Collected, topic: str, stamp: float, msg: Any, *,
              msgtype: str) -> None:
     """Add one message (scan, odometry or tf) to ``out``."""
     if topic == out.scan_topic:
-        t, frame, ranges, angles, max_range = src.scan_arrays(msg, stamp)
+        try:
+            t, frame, ranges, angles, max_range = src.scan_arrays(msg, stamp)
+        except ValueError as err:
+            raise InputError(path, f"topic {topic!r}: {err}") from None
         out.times.append(t)
         out.frames.append(frame)
         out.ranges.append(ranges)
         out.angles.append(angles)
         out.max_ranges.append(max_range)
     elif msgtype == src.ODOMETRY:
+        q = msg.pose.pose.orientation
+        if q.x == q.y == q.z == q.w == 0:  # as the TUM reader: no rotation is given
+            raise InputError(path, f"topic {topic!r}: odometry quaternion is zero")
         t, frame, child, pose = src.odometry_pose(msg, stamp)
         if not np.isfinite([t, *pose]).all():
             out.bad[f"{topic}:non-finite"] = out.bad.get(f"{topic}:non-finite", 0) + 1
@@ -154,11 +161,7 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
     skipped = {**skipped, **c.bad}
     c = _within_poses(path, c, p, odometry, skipped)
     times = np.array(c.times)
-    width = max(len(r) for r in c.ranges)
-    ranges = np.full((len(times), width), np.nan)
-    angles = np.full((len(times), width), np.nan)
-    for i, (r, a) in enumerate(zip(c.ranges, c.angles, strict=True)):
-        ranges[i, : len(r)], angles[i, : len(a)] = r, a
+    ranges, angles = padded_scans(path, c.ranges, c.angles)
     laser_frames = sorted(set(c.frames))
     frames = np.array(c.frames)
     laser = np.zeros((len(times), 3))
@@ -170,6 +173,9 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
         odometry = np.column_stack([times, robot])
     else:
         base = p.base_frame or c.odom_child or BASE_FRAMES[0]
+        if p.base_frame is not None and p.base_frame != c.odom_child and base not in c.tree:
+            raise InputError(path, f"base frame {p.base_frame!r} is neither the odometry's "
+                             f"child frame ({c.odom_child or 'none'!r}) nor a tf frame")
         robot = interpolate_poses(odometry, times)
         for frame in laser_frames:
             sel = frames == frame

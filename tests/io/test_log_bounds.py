@@ -1,0 +1,77 @@
+"""Bounded memory and clear errors for robot logs (issue 15, section 2): beams per scan, padding
+to the widest scan, line length, pose range, and options that used to be ignored."""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from romap.commands._log_options import add_log_options, read_args_log
+from romap.errors import InputError
+from romap.io import _compressed, read_log
+from romap.io.carmen import read_carmen
+from romap.limits import MAX_BEAMS, MAX_POSE_COORDINATE
+from tests.io.test_carmen import flaser
+
+
+def _log(tmp_path: Path, lines: list[str], name: str = "log.txt") -> Path:
+    path = tmp_path / name
+    data = ("\n".join(lines) + "\n").encode()
+    path.write_bytes(gzip.compress(data) if name.endswith(".gz") else data)
+    return path
+
+
+def test_one_wide_scan_among_narrow_ones_is_refused_not_padded(tmp_path: Path) -> None:
+    lines = [flaser([1.0], t=float(k)) for k in range(2000)] + [flaser([1.0] * 5000, t=2000.0)]
+    with pytest.raises(InputError, match=r"scan 2001 has 5000 beams but the scans have 3 on "
+                       r"average; padding all 2001 scans to it would take 0\.1 GiB"):
+        read_carmen(_log(tmp_path, lines))
+
+
+def test_scans_of_similar_width_are_padded(tmp_path: Path) -> None:
+    lines = [flaser([1.0] * (180 + k % 2 * 180), t=float(k)) for k in range(10)]
+    log = read_carmen(_log(tmp_path, lines))
+    assert log.ranges.shape == (10, 360) and np.isnan(log.ranges[0, 180:]).all()
+
+
+def test_a_scan_of_more_beams_than_the_limit_is_refused(tmp_path: Path) -> None:
+    path = _log(tmp_path, [flaser([1.0] * (MAX_BEAMS + 65))])
+    with pytest.raises(InputError, match=rf"log.txt:1: FLASER: {MAX_BEAMS + 76} fields, more "
+                       rf"than a scan of {MAX_BEAMS} beams"):
+        read_carmen(path)
+
+
+@pytest.mark.parametrize("name", ["log.txt", "log.txt.gz"])
+def test_a_line_longer_than_the_limit_is_never_held_whole(tmp_path: Path, name: str,
+                                                           monkeypatch: pytest.MonkeyPatch
+                                                           ) -> None:
+    monkeypatch.setattr(_compressed, "MAX_LINE_CHARS", 1000)
+    lines = [flaser([1.0, 2.0], t=1.0), "FLASER 1 " + "1" * 5000, flaser([1.0, 2.0], t=2.0)]
+    path = _log(tmp_path, lines, name)
+    with pytest.raises(InputError, match=rf"{name}:2: line longer than 1000 characters"):
+        read_carmen(path)
+    log = read_carmen(path, lenient=True)
+    assert len(log) == 2 and log.skipped == {"<line too long>": 1}
+
+
+def test_poses_beyond_the_coordinate_limit_are_refused(tmp_path: Path) -> None:
+    far = MAX_POSE_COORDINATE * 10
+    path = _log(tmp_path, [flaser([1.0], t=1.0), flaser([1.0], pose=(far, 0, 0), t=2.0)])
+    with pytest.raises(InputError, match=r"laser pose 2 at \(1e\+06, 0\) m is beyond"):
+        read_log(path)
+
+
+@pytest.mark.parametrize(("flag", "message"), [
+    (["--laser", "0"], r"no scans of laser 0"),
+    (["--max-range", "0"], r"max_range must be a positive number of metres, got 0.0"),
+])
+def test_zero_options_reach_the_reader(tmp_path: Path, flag: list[str], message: str) -> None:
+    parser = argparse.ArgumentParser()
+    add_log_options(parser)
+    path = _log(tmp_path, [flaser([1.0, 2.0], t=1.0), flaser([1.0, 2.0], t=2.0)])
+    with pytest.raises(InputError, match=message):
+        read_args_log(parser.parse_args([str(path), *flag]), progress=False)
