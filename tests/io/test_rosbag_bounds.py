@@ -11,10 +11,10 @@ import pytest
 
 pytest.importorskip("rosbags")
 
-from romap.errors import InputError  # noqa: E402
-from romap.io.rosbag import read_rosbag  # noqa: E402
-from romap.limits import MAX_BEAMS  # noqa: E402
-from tests.io.test_rosbag import Bag, base  # noqa: E402
+from romap.errors import InputError
+from romap.io.rosbag import read_rosbag
+from romap.limits import MAX_BEAMS
+from tests.io.test_rosbag import Bag, base
 
 
 def _bag(tmp_path: Path, *, zero_quaternion: bool = False, ranges: list[float] | None = None,
