@@ -23,8 +23,10 @@ from romap.errors import RomapError
 
 #: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal).
 VERBS: dict[str, str] = {
+    "batch": "map many logs (local process pool or Dask cluster)",
     "convert": "convert a segment map between formats",
     "demo": "simulate a hallway, map and label it, print accuracy",
+    "doors": "list the doors of a labelled map (centre, width, normal)",
     "evaluate": "leave-one-environment-out evaluation (paper Tables 1 and 2)",
     "extract": "extract a segment map with hallways from a laser log",
     "label": "label the segments of a map as Wall/Door/Other",
@@ -62,7 +64,7 @@ def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
         prog="romap",
         description="Relational object maps: label the line segments of laser maps as "
         "Wall, Door or Other.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter, allow_abbrev=False,
     )
     parser.add_argument("--version", action="version", version=f"romap {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
@@ -79,7 +81,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     verb = chosen_verb(argv)
     parser = build_parser(verb if verb in VERBS else "")
-    args = parser.parse_args(argv)
+    args, extra = parser.parse_known_args(argv)
+    if extra:  # show the verb's usage, not the top-level one
+        getattr(args, "verb_parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
     try:
         return int(args.func(args) or 0)
     except RomapError as err:

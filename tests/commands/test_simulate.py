@@ -105,7 +105,7 @@ def test_flags_of_generated_worlds_are_refused_with_world(
 
 @pytest.mark.parametrize(("change", "message"), [
     (lambda d: d["walls"][0]["points"][0].__setitem__(0, 10**400),
-     "expected a finite number, got an integer of 401 digits"),
+     "an integer of 401 digits"),
     (lambda d: d.__setitem__("door", d.pop("doors")), "unknown key 'door' in the world object"),
 ])
 def test_bad_world_files_are_one_line_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str],

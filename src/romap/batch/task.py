@@ -86,7 +86,7 @@ def map_one(task: MapTask) -> LogOutcome:
     else:
         seg_map = result.seg_map
         outcome.status = "ok"
-        outcome.scans = result.scans
+        outcome.scans = result.n_scans
         outcome.segments = len(seg_map)
         outcome.labelled_share = (float((seg_map.labels >= 0).mean()) if len(seg_map)
                                   else 0.0)

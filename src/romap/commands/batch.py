@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from romap.commands._common import add_jobs, add_out, add_seed, add_verb
+from romap.commands._common import add_jobs, add_out, add_quiet, add_seed, add_verb
 from romap.commands._log_options import LOG_HELP, add_log_options, log_options
 from romap.errors import InputError
 from romap.io.atomic import read_text
@@ -38,7 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="skip logs whose folder already holds a complete map of the same "
                         "log file (same path, size and modification time)")
     add_seed(parser)
-    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
+    add_quiet(parser)
     add_log_options(parser, positional=False)
     parser.set_defaults(func=run)
 

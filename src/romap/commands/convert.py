@@ -3,14 +3,22 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 import numpy as np
 
-from romap.commands._common import add_scale, add_verb
+from romap.commands._common import (
+    add_plot,
+    add_quiet,
+    add_scale,
+    add_verb,
+    check_picture,
+    note,
+    say,
+)
 from romap.errors import RomapError
 from romap.export import EXPORT_FORMATS, export_map, is_export
 from romap.io.formats import MAP_FORMATS, map_format, read_map, write_map
+from romap.io.output_set import OutputSet
 from romap.segment_map import SegmentMap
 
 
@@ -32,6 +40,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="when writing a .map file, write the predicted labels instead of "
                         "the true ones (only with a .map OUT; a note on stderr says which "
                         "labels a .map OUT leaves out)")
+    add_plot(parser, "also write a picture of the converted map to FILE")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -48,13 +58,23 @@ def run(args: argparse.Namespace) -> int:
     if args.predicted and not to_paper:
         raise RomapError(f"--predicted applies only when writing a .map file, not "
                          f"{map_format(args.output)} (which keeps both label columns)")
+    check_picture(args.plot)
     seg_map = read_map(args.input, scale=args.scale)
-    write_map(seg_map, args.output, scale=args.scale, use_predicted=args.predicted)
-    print(f"wrote {len(seg_map)} segments to {args.output}")
+    with OutputSet() as outputs:  # the map and its picture are replaced together
+        write_map(seg_map, outputs.path(args.output), scale=args.scale,
+                  use_predicted=args.predicted)
+        if args.plot is not None:
+            from romap.plot import plot_map  # noqa: PLC0415  (matplotlib only when drawing)
+
+            plot_map(seg_map, outputs.path(args.plot))
+        outputs.commit()
+    say(args, f"wrote {len(seg_map)} segments to {args.output}")
+    if args.plot is not None:
+        say(args, f"wrote {args.plot}")
     if to_paper:
-        note = dropped_labels_note(seg_map, use_predicted=args.predicted)
-        if note:
-            print(f"romap convert: note: {args.output}: {note}", file=sys.stderr)
+        dropped = dropped_labels_note(seg_map, use_predicted=args.predicted)
+        if dropped:
+            note(args, "convert", f"{args.output}: {dropped}")
     return 0
 
 

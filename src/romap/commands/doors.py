@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from romap.commands._common import add_scale, add_verb
+from romap.commands._common import add_quiet, add_scale, add_verb, say
 from romap.errors import RomapError
 from romap.io.formats import read_map
 
@@ -23,6 +23,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--truth", action="store_true",
                         help="list the true doors instead of the predicted ones")
     add_scale(parser)
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -41,5 +42,5 @@ def run(args: argparse.Namespace) -> int:
         print(doors_to_csv(doors), end="")
     else:
         write_doors(doors, args.out, source=str(args.map), frame=seg_map.frame)
-        print(f"wrote {len(doors)} doors to {args.out}")
+        say(args, f"wrote {len(doors)} doors to {args.out}")
     return 0

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from romap.commands._common import add_out, add_plot, add_points, add_verb
+from romap.commands._common import add_out, add_plot, add_points, add_quiet, add_verb, note, say
 from romap.commands._log_options import add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
@@ -22,7 +21,7 @@ def empty_map_note(log: str) -> str:
 def _check_outputs(out: str, plot: str | None) -> None:
     """Fail on a bad output or picture extension before the (long) extraction."""
     from romap.errors import RomapError  # noqa: PLC0415
-    from romap.plot.save import PICTURE_FORMATS  # noqa: PLC0415
+    from romap.picture_names import PICTURE_FORMATS  # noqa: PLC0415
 
     try:
         from romap.io.formats import map_format  # noqa: PLC0415
@@ -50,7 +49,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
     add_points(parser)
-    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -65,18 +64,22 @@ def run(args: argparse.Namespace) -> int:
     _check_outputs(args.out, args.plot)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     seg_map = extract_map(log)
-    write_map_json(seg_map, args.out)
-    if len(seg_map) == 0:
-        print(f"romap extract: note: {empty_map_note(args.log)}", file=sys.stderr)
-    if args.plot:
-        from romap.plot.overview import plot_overview  # noqa: PLC0415
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
 
-        plot_overview(seg_map, args.plot, trajectory=trajectory_of(log),
-                      points=log.all_points() if args.points else None,
-                      title=f"{Path(args.log).name}: {len(seg_map)} segments, "
-                      f"{len(seg_map.hallway_ids)} hallways")
-    if not args.quiet:
-        n_in = int((seg_map.hallways != NO_HALLWAY).sum())
-        print(f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways "
-              f"({n_in} segments in hallways) -> {args.out}")
+    with OutputSet() as outputs:  # the map and its picture are replaced together
+        write_map_json(seg_map, outputs.path(args.out))
+        if args.plot:
+            from romap.plot.overview import plot_overview  # noqa: PLC0415
+
+            plot_overview(seg_map, outputs.path(args.plot), trajectory=trajectory_of(log),
+                          points=log.all_points() if args.points else None,
+                          title=f"{Path(args.log).name}: {len(seg_map)} segments, "
+                          f"{len(seg_map.hallway_ids)} hallways")
+        outputs.commit()
+    if len(seg_map) == 0:
+        note(args, "extract", empty_map_note(args.log))
+    n_in = int((seg_map.hallways != NO_HALLWAY).sum())
+    say(args, f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} "
+        f"hallways ({n_in} segments in hallways) -> {args.out}"
+        + (f", picture {args.plot}" if args.plot else ""))
     return 0

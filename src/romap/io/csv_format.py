@@ -22,7 +22,8 @@ from pathlib import Path
 from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
-from romap.io.records import MapBuilder, label_code, side_name
+from romap.io.numbers import parse_decimal, parse_integer
+from romap.io.records import MapBuilder, label_code, marginals_of, side_name
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
 COLUMNS = ("id", "x1", "y1", "x2", "y2", "hallway", "side", "length", "true_label", "label",
@@ -45,8 +46,7 @@ def format_csv_map(seg_map: SegmentMap) -> str:
     lengths = seg_map.lengths
     for i, seg_id in enumerate(seg_map.ids):
         hall = int(seg_map.hallways[i])
-        probs = ([None] * 3 if seg_map.marginals is None
-                 else [float(p) for p in seg_map.marginals[i]])
+        probs = marginals_of(seg_map, i) or [None] * 3
         row = [
             seg_id, *(float(v) for v in seg_map.starts[i]), *(float(v) for v in seg_map.ends[i]),
             None if hall == NO_HALLWAY else hall, side_name(seg_map.sides[i]), float(lengths[i]),
@@ -116,21 +116,21 @@ def _add_row(builder: MapBuilder, cells: dict[str, str], line: int) -> None:
 
     def number(name: str) -> float:
         text = cells[name].strip()
-        try:
-            return float(text)
-        except ValueError:
-            msg = f"segment {seg_id!r} column {name}: {text!r} is not a number"
-            raise InputError(path, msg, line) from None
+        value = parse_decimal(text)
+        if value is None:
+            msg = f"segment {seg_id!r} column {name}: {_shorten(text)!r} is not a decimal number"
+            raise InputError(path, msg, line)
+        return value
 
     def integer(name: str) -> int | None:
         text = cells.get(name, "").strip()
         if not text:
             return None
-        try:
-            return int(text)
-        except ValueError:
-            msg = f"segment {seg_id!r} column {name}: {text!r} is not an integer"
-            raise InputError(path, msg, line) from None
+        value = parse_integer(text)
+        if value is None:
+            msg = f"segment {seg_id!r} column {name}: {_shorten(text)!r} is not an integer"
+            raise InputError(path, msg, line)
+        return value
 
     def text_or_none(name: str) -> str | None:
         return cells.get(name, "").strip() or None
@@ -154,3 +154,7 @@ def _add_row(builder: MapBuilder, cells: dict[str, str], line: int) -> None:
             msg = (f"segment {seg_id!r} has length {given!r} but its endpoints are "
                    f"{actual!r} apart")
             raise InputError(path, msg, line)
+
+
+def _shorten(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -20,6 +20,7 @@ from romap.io.records import (
     MapBuilder,
     check_frame,
     label_code,
+    marginals_of,
     side_name,
 )
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
@@ -53,8 +54,7 @@ def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
             "side": side_name(seg_map.sides[i]),
             "label": label_code(seg_map.labels[i]),
             "true_label": label_code(seg_map.true_labels[i]),
-            "marginals": (None if seg_map.marginals is None
-                          else [float(p) for p in seg_map.marginals[i]]),
+            "marginals": marginals_of(seg_map, i),
             "support": None if seg_map.support is None else int(seg_map.support[i]),
             "scan_support": (None if seg_map.scan_support is None
                              else int(seg_map.scan_support[i])),
@@ -124,6 +124,9 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
         value = doc.get(key, default)
         if not isinstance(value, str):
             raise InputError(path, f"\"{key}\" must be a string, got {_kind(value)}", doc.line)
+        if not _is_utf8(value):
+            raise InputError(path, f"\"{key}\" holds a lone surrogate (not Unicode text)",
+                             doc.line)
         meta[key] = value
     if meta["units"] != "m":
         raise InputError(path, f"unsupported units {meta['units']!r}, expected 'm' (metres)",
@@ -214,6 +217,16 @@ def _pair(path: str | Path | None, value: object, where: str, line: int) -> list
     if not (isinstance(value, list) and len(value) == 2 and all(_is_number(v) for v in value)):
         raise InputError(path, f"{where} must be [x, y] (two numbers), got {_show(value)}", line)
     return value  # type: ignore[return-value]
+
+
+def _is_utf8(text: str) -> bool:
+    """Whether ``text`` can be written as UTF-8 (JSON's ``"\\ud800"`` decodes to a string that
+    cannot)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 def _is_int(value: object) -> bool:

@@ -1,4 +1,4 @@
-"""Pictures of labelled segment maps (PNG, SVG), drawn like the paper's Figure 1.
+"""Pictures of labelled segment maps (PNG, SVG, PDF), drawn like the paper's Figure 1.
 
 Uses matplotlib's object API with no pyplot, so no window is ever opened and no global backend
 is touched.
@@ -10,7 +10,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from romap._lazy import lazy_exports
-from romap.plot.save import PICTURE_FORMATS, picture_format, save_figure
+from romap.picture_names import PICTURE_FORMATS, picture_format
+from romap.plot.save import save_figure
 
 if TYPE_CHECKING:
     from romap.plot.hallways import draw_segments, legend_handles, map_figure
@@ -30,7 +31,7 @@ __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
 def plot_map(seg_map: SegmentMap, path: str | Path, *, title: str | None = None,
              show_truth: bool = True, show_prediction: bool = True,
              confidence_alpha: bool = False) -> None:
-    """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png or .svg)."""
+    """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png, .svg or .pdf)."""
     from romap.plot.hallways import map_figure  # noqa: PLC0415  (matplotlib on demand)
 
     picture_format(path)  # fail on a bad extension before drawing
