@@ -155,13 +155,18 @@ def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) ->
              f"width {seg_map.frames[h].width:.2f} m")
 
 
+#: What ``map_log(pictures=...)`` draws: everything, only the overview, or nothing.
+PICTURE_CHOICES = ("all", "overview", "none")
+
+
 @dataclass
 class MapResult:
-    """What ``map_log`` produced: the map and the files written."""
+    """What ``map_log`` produced: the map and the files written (``overview_path`` None and
+    ``hallway_paths`` empty when pictures were not asked for)."""
 
     seg_map: SegmentMap
     map_path: Path
-    overview_path: Path
+    overview_path: Path | None
     hallway_paths: list[Path]
 
 
@@ -181,15 +186,20 @@ def prepare_out_dir(out_dir: str | Path) -> Path:
 def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
-            image_format: str = "png", log_options: dict[str, Any] | None = None) -> MapResult:
+            image_format: str = "png", log_options: dict[str, Any] | None = None,
+            pictures: str = "all") -> MapResult:
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
+
+    ``pictures`` (one of :data:`PICTURE_CHOICES`): ``all``, ``overview`` (no hallway pictures,
+    which cost most of the drawing on a building with many hallways) or ``none``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
     ``log_options`` go to the log reader (:func:`load_log`).
     """
-    from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
-
+    if pictures not in PICTURE_CHOICES:
+        msg = f"pictures must be one of {', '.join(PICTURE_CHOICES)}, got {pictures!r}"
+        raise ValueError(msg)
     out = prepare_out_dir(out_dir)
     labeler = resolve_labeler(model)
     scan_log = load_log(log, progress=progress, **(log_options or {}))
@@ -198,11 +208,15 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     map_path = out / "map.json"
     write_map_json(seg_map, map_path)
     overview = out / f"overview.{image_format}"
+    hallway_paths: list[Path] = []
+    if pictures == "none":
+        return MapResult(seg_map, map_path, None, hallway_paths)
+    from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
+
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
                   title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
                   f"{len(seg_map.hallway_ids)} hallways")
-    hallway_paths = []
-    for h in seg_map.hallway_ids:
+    for h in seg_map.hallway_ids if pictures == "all" else ():
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)

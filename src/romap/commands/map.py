@@ -25,6 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_out(parser, "folder to write the map and pictures to")
     parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
                         help="picture format")
+    parser.add_argument("--pictures", choices=("all", "overview", "none"), default="all",
+                        help="pictures to draw: all, the overview only (no hallway_H pictures; "
+                        "faster on large buildings) or none")
     add_seed(parser)
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
     parser.set_defaults(func=run)
@@ -39,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
     if hasattr(labeler, "seed"):
         labeler.seed = args.seed
     result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
-                              image_format=args.format, log_options=log_options(args))
+                              image_format=args.format, log_options=log_options(args),
+                              pictures=args.pictures)
     seg_map = result.seg_map
     if len(seg_map) == 0:
         print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)
