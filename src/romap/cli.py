@@ -23,6 +23,7 @@ from romap.errors import RomapError
 
 #: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal).
 VERBS: dict[str, str] = {
+    "batch": "map many logs (local pool or Dask cluster) with a summary",
     "convert": "convert a segment map between formats",
     "demo": "simulate a hallway, map and label it, print accuracy",
     "evaluate": "leave-one-environment-out evaluation (paper Tables 1 and 2)",

@@ -168,6 +168,7 @@ class MapResult:
     map_path: Path
     overview_path: Path | None
     hallway_paths: list[Path]
+    n_scans: int = 0
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -210,7 +211,7 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     overview = out / f"overview.{image_format}"
     hallway_paths: list[Path] = []
     if pictures == "none":
-        return MapResult(seg_map, map_path, None, hallway_paths)
+        return MapResult(seg_map, map_path, None, hallway_paths, len(scan_log))
     from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
 
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
@@ -220,4 +221,4 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)
-    return MapResult(seg_map, map_path, overview, hallway_paths)
+    return MapResult(seg_map, map_path, overview, hallway_paths, len(scan_log))
