@@ -71,3 +71,20 @@ def test_bad_arguments() -> None:
         run_in_order(square_with_pid, [1], 0)
     with pytest.raises(ValueError, match="unknown pool backend"):
         run_in_order(square_with_pid, [1, 2], 2, backend="threads")
+
+
+def test_dask_local_cluster_gives_the_serial_folds() -> None:
+    pytest.importorskip("distributed")
+    from romap.evaluation.cross_validation import cross_validate  # noqa: PLC0415
+    from tests.evaluation.synthetic import synthetic_environments  # noqa: PLC0415
+    from tests.evaluation.test_cross_validation import RandomGuesser  # noqa: PLC0415
+
+    envs = synthetic_environments(3)
+    serial = cross_validate({"rand": RandomGuesser}, envs, n_repeats=2, base_seed=5, jobs=1)
+    on_dask = cross_validate({"rand": RandomGuesser}, envs, n_repeats=2, base_seed=5, jobs=2,
+                             scheduler="local")
+    assert [(f.fold, f.repeat, f.seed) for f in on_dask.folds] == [
+        (f.fold, f.repeat, f.seed) for f in serial.folds]
+    for a, b in zip(serial.folds, on_dask.folds, strict=True):
+        for pa, pb in zip(a.predicted, b.predicted, strict=True):
+            assert pa.tolist() == pb.tolist()

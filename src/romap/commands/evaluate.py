@@ -51,6 +51,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", default=None, metavar="OUT", help="write the results as JSON")
     add_seed(parser)
     add_jobs(parser)
+    parser.add_argument("--scheduler", default=None, metavar="local|ADDRESS",
+                        help="Dask: 'local' starts a LocalCluster of --jobs workers, an address "
+                        "(tcp://host:8786) uses a running cluster; None: a local process pool")
     add_plot(parser, "write confusion matrices and per-environment bars to FILE (.png/.svg)")
     add_scale(parser)
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
@@ -85,7 +88,8 @@ def run(args: argparse.Namespace) -> int:
     methods.update({b: baseline_factory(b) for b in baselines})
     start = time.perf_counter()
     result = cross_validate(methods, environments, n_repeats=args.seeds, base_seed=args.seed,
-                            jobs=args.jobs, progress=not args.quiet)
+                            jobs=args.jobs, progress=not args.quiet,
+                            scheduler=args.scheduler)
     wall = time.perf_counter() - start
     summaries = [summarize(result, m) for m in methods]
     romap_rows = summaries[:len(args.features)]

@@ -150,7 +150,7 @@ def run_fold(method: str, factory: EstimatorFactory, environments: Sequence[Envi
 
 def cross_validate(methods: Mapping[str, EstimatorFactory], environments: Sequence[Environment],
                    *, n_repeats: int = 1, base_seed: int = 0, jobs: int = 1,
-                   progress: bool = False) -> CVResult:
+                   progress: bool = False, scheduler: str | None = None) -> CVResult:
     """Leave-one-environment-out CV of every method, ``n_repeats`` times with different seeds.
 
     Args:
@@ -160,6 +160,8 @@ def cross_validate(methods: Mapping[str, EstimatorFactory], environments: Sequen
         base_seed: seed from which every fold seed is derived (:func:`fold_seed`).
         jobs: worker processes (1 = run in this process); results do not depend on it.
         progress: show a tqdm bar on stderr.
+        scheduler: a Dask cluster for the folds (``"local"`` or a scheduler's address), None
+            for the local pool (see :mod:`romap.evaluation.pool`).
     """
     if len(environments) < 2:
         msg = f"leave-one-out needs at least 2 environments, got {len(environments)}"
@@ -167,7 +169,7 @@ def cross_validate(methods: Mapping[str, EstimatorFactory], environments: Sequen
     tasks = [(name, factory, rep, test) for name, factory in methods.items()
              for rep in range(n_repeats) for test in range(len(environments))]
     result = CVResult(list(methods), [e.name for e in environments], n_repeats, base_seed)
-    outputs = _run_tasks(tasks, environments, base_seed, jobs)
+    outputs = _run_tasks(tasks, environments, base_seed, jobs, scheduler)
     if progress:
         from tqdm import tqdm  # noqa: PLC0415 - only needed with a progress bar
 
@@ -188,9 +190,9 @@ PRELOAD = ("romap.learning.training",)
 
 
 def _run_tasks(tasks: list[tuple[str, EstimatorFactory, int, int]],
-               environments: Sequence[Environment], base_seed: int, jobs: int
-               ) -> Iterator[FoldResult]:
+               environments: Sequence[Environment], base_seed: int, jobs: int,
+               scheduler: str | None = None) -> Iterator[FoldResult]:
     from romap.evaluation.pool import run_in_order  # noqa: PLC0415
 
     return run_in_order(partial(_run_task, environments=environments, base_seed=base_seed),
-                        tasks, jobs, preload=PRELOAD)
+                        tasks, jobs, preload=PRELOAD, scheduler=scheduler)

@@ -15,6 +15,9 @@ Backends (``backend=`` or the ``ROMAP_POOL`` environment variable):
   libraries (Accelerate, Objective-C runtime) are not fork-safe, which is why Python's own
   default there is ``spawn``; Windows cannot fork.
 
+``scheduler=`` sends the tasks to a Dask cluster instead: ``local`` starts a LocalCluster of
+``jobs`` single-threaded workers, anything else is a running scheduler's address.
+
 Results never depend on the backend or the number of jobs: every task carries its own seed.
 """
 
@@ -77,17 +80,44 @@ def _loky(func: Callable[[Any], Any], items: Sequence[Any], jobs: int) -> Iterat
     yield from Parallel(n_jobs=jobs, return_as="generator")(delayed(func)(x) for x in items)
 
 
+def _dask(func: Callable[[Any], Any], items: Sequence[Any], jobs: int,
+          address: str) -> Iterator[Any]:
+    try:
+        from dask.distributed import Client, LocalCluster  # noqa: PLC0415
+    except ImportError:
+        from romap.errors import RomapError  # noqa: PLC0415
+
+        msg = ("--scheduler needs Dask's distributed scheduler, which is not installed "
+               "(pip install 'romap[dask]')")
+        raise RomapError(msg) from None
+    cluster = (LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
+                            dashboard_address=None) if address == "local" else None)
+    client = Client(cluster if cluster is not None else address)
+    try:
+        futures = client.map(func, list(items), pure=False)
+        for future in futures:
+            yield future.result()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 def run_in_order(func: Callable[[Any], Any], items: Sequence[Any], jobs: int, *,
-                 backend: str | None = None, preload: Sequence[str] = ()) -> Iterator[Any]:
+                 backend: str | None = None, preload: Sequence[str] = (),
+                 scheduler: str | None = None) -> Iterator[Any]:
     """``func(item)`` for every item, yielded in the order of ``items`` as they finish.
 
     ``jobs`` worker processes (1: in this process, no pool). ``preload`` names modules the
     forked workers should start with (imported here first, once). ``func`` and the items must
-    be picklable for the ``loky`` backend; ``fork`` needs neither.
+    be picklable for the ``loky`` backend and Dask; ``fork`` needs neither. ``scheduler``:
+    a Dask cluster (``local`` or an address) runs the tasks instead of a local pool.
     """
     if jobs < 1:
         msg = f"jobs must be at least 1, got {jobs}"
         raise ValueError(msg)
+    if scheduler is not None:
+        return _dask(func, items, jobs, scheduler)
     if jobs == 1 or len(items) <= 1:
         return (func(x) for x in items)
     kind = backend or default_backend()
