@@ -37,6 +37,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="picture format")
     add_points(parser)
     add_plot(parser, "also write the overview picture to FILE, outside DIR")
+    parser.add_argument("--pictures", choices=("all", "overview", "none"), default="all",
+                        help="pictures to draw: all, the overview only (no hallway_H pictures; "
+                        "faster on large buildings) or none")
     add_seed(parser)
     add_force(parser)
     add_quiet(parser)
@@ -55,7 +58,8 @@ def run(args: argparse.Namespace) -> int:
             labeler.seed = args.seed
         result = pipeline.map_log(args.log, outputs.staging_folder(), labeler,
                                   progress=not args.quiet, image_format=args.format,
-                                  log_options=log_options(args), points=args.points)
+                                  log_options=log_options(args), points=args.points,
+                                  pictures=args.pictures)
         if args.plot is not None:
             from romap.plot.overview import plot_overview  # noqa: PLC0415
 
