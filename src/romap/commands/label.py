@@ -16,6 +16,8 @@ import numpy as np
 from romap.commands._common import add_out, add_plot, add_scale, add_seed, add_verb
 from romap.errors import InputError
 from romap.evaluation.output import check_output_path
+from romap.inference.convergence import convergence_notes
+from romap.inference.gibbs import DECISIONS
 from romap.io.formats import read_map, write_map
 from romap.labeler import Labeler
 from romap.learning.defaults import default_model, default_model_info
@@ -44,6 +46,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="sweeps per chain including burn-in; None: the model's")
     parser.add_argument("--burn-in", type=int, default=None,
                         help="sweeps discarded per chain; None: the model's")
+    parser.add_argument("--block-every", type=int, default=None, metavar="SWEEPS",
+                        help="sweeps between block-move passes (0: none); None: the model's")
+    parser.add_argument("--anneal", type=int, default=None, metavar="SWEEPS",
+                        help="burn-in sweeps at rising inverse temperature; None: the model's")
+    parser.add_argument("--temps", type=int, default=None,
+                        help="parallel-tempering replicas per chain (1: none); None: the "
+                        "model's")
+    parser.add_argument("--decision", choices=DECISIONS, default=None,
+                        help="final labels: most frequent (counts) or the best kept state; "
+                        "None: the model's")
     parser.set_defaults(func=run)
 
 
@@ -70,18 +82,19 @@ def run(args: argparse.Namespace) -> int:
     labeler = Labeler.load(args.model) if args.model is not None else default_model()
     labeler.seed = args.seed
     for name, value in (("n_chains", args.chains), ("n_sweeps", args.sweeps),
-                        ("burn_in", args.burn_in)):
+                        ("burn_in", args.burn_in), ("block_every", args.block_every),
+                        ("anneal", args.anneal), ("n_temps", args.temps),
+                        ("decision", args.decision)):
         if value is not None:
             setattr(labeler, name, value)
     seg_map = read_map(args.map, scale=args.scale)
     outside = int(np.sum(seg_map.hallways == NO_HALLWAY))
-    if outside:
+    with convergence_notes("label"):
         # As ``romap map``: the model describes hallways; segments in none stay unlabelled.
-        labelled = label_hallways(seg_map, labeler)
+        labelled = label_hallways(seg_map, labeler) if outside else labeler.predict(seg_map)
+    if outside:
         print(f"romap label: note: {outside} segments of {args.map} belong to no hallway and "
               "stay unlabelled", file=sys.stderr)
-    else:
-        labelled = labeler.predict(seg_map)
     write_map(labelled, args.out)
     if args.plot is not None:
         plot_map(labelled, args.plot)

@@ -10,6 +10,7 @@ import numpy as np
 from romap.commands._common import add_out, add_seed, add_verb
 from romap.commands._log_options import add_log_options, log_options
 from romap.commands.extract import empty_map_note
+from romap.inference.convergence import convergence_notes
 from romap.labels import Label
 
 
@@ -38,8 +39,9 @@ def run(args: argparse.Namespace) -> int:
     labeler = pipeline.resolve_labeler(args.model)
     if hasattr(labeler, "seed"):
         labeler.seed = args.seed
-    result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
-                              image_format=args.format, log_options=log_options(args))
+    with convergence_notes("map"):
+        result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
+                                  image_format=args.format, log_options=log_options(args))
     seg_map = result.seg_map
     if len(seg_map) == 0:
         print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)

@@ -17,7 +17,10 @@ exceeds :data:`RHAT_THRESHOLD`.
 
 from __future__ import annotations
 
+import sys
 import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -71,3 +74,17 @@ def warn_if_unconverged(rhat: np.ndarray, where: str = "") -> None:
     message = convergence_message(rhat, where)
     if message is not None:
         warnings.warn(message, SamplerConvergenceWarning, stacklevel=3)
+
+
+@contextmanager
+def convergence_notes(verb: str) -> Iterator[None]:
+    """Print every :class:`SamplerConvergenceWarning` raised inside as one stderr line
+    ``romap VERB: warning: ...`` (the CLI's form); other warnings are shown as usual."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SamplerConvergenceWarning)
+        yield
+    for w in caught:
+        if issubclass(w.category, SamplerConvergenceWarning):
+            print(f"romap {verb}: warning: {w.message}", file=sys.stderr)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
