@@ -7,7 +7,8 @@ Per log it prints the labelled segments, the share whose labels agree, the large
 number of marginal differences above 0.05, and how many hallways failed the R-hat check
 (seed 0). ``--before-src PATH`` first runs the same comparison in a subprocess on another
 source tree (e.g. ``/work/main/src``, the sampler before this change), so before and after
-come from the same run. ``--compare DIR0 DIR1`` compares two ``romap map`` output folders.
+come from the same run. Times are CPU seconds per labelling of the whole log (the machine may be
+shared), after one untimed warm-up labelling (numba compilation). ``--compare DIR0 DIR1`` compares two ``romap map`` output folders.
 
 Run: ``PYTHONPATH=src python benchmarks/seed_agreement.py --before-src ../main/src``
 """
@@ -71,18 +72,18 @@ def labeler_for(args: argparse.Namespace):
 
 
 def label_twice(seg_map, args: argparse.Namespace) -> dict:
-    """Label with seeds 0 and 1; agreement, seconds per labelling, unconverged hallways."""
+    """Label with seeds 0 and 1; agreement, CPU seconds per labelling, unconverged hallways."""
     from romap.pipeline import label_hallways  # noqa: PLC0415
 
     out, failed, seconds = [], 0, 0.0
     for seed in (0, 1):
         labeler = labeler_for(args)
         labeler.seed = seed
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             labelled = label_hallways(seg_map, labeler)
-        seconds += time.perf_counter() - t0
+        seconds += time.process_time() - t0
         if seed == 0:
             failed = sum("R-hat" in str(w.message) for w in caught)
         out.append(labelled)
@@ -95,7 +96,19 @@ def label_twice(seg_map, args: argparse.Namespace) -> dict:
     return row
 
 
+def warm_up(args: argparse.Namespace) -> None:
+    """Label a small synthetic hallway once, so numba compilation is not timed."""
+    from romap.segment_map import SegmentMap  # noqa: PLC0415
+
+    starts = [[0, 1], [2.2, 1], [3.2, 1.1], [0, -1], [2.5, -1]]
+    ends = [[2, 1], [3.1, 1], [5, 1], [2.4, -1], [5, -1]]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        labeler_for(args).predict(SegmentMap.from_arrays(starts, ends, sides=[1, 1, 1, -1, -1]))
+
+
 def run_logs(args: argparse.Namespace) -> dict:
+    warm_up(args)
     rows = {}
     for log in sorted(Path(args.logs).glob("*.log*")):
         rows[log.name.split(".")[0]] = label_twice(extracted(log, args.cache), args)
@@ -105,7 +118,7 @@ def run_logs(args: argparse.Namespace) -> dict:
 def print_table(title: str, rows: dict) -> None:
     print(f"\n{title}")
     print(f"{'log':18} {'hallways':>8} {'segments':>8} {'agree':>7} {'max|dm|':>8} "
-          f"{'>0.05':>6} {'R-hat fail':>10} {'s/label':>8}")
+          f"{'>0.05':>6} {'R-hat fail':>10} {'CPU s':>8}")
     for name, r in rows.items():
         print(f"{name:18} {r['hallways']:8d} {r['segments']:8d} {100 * r['agree']:6.1f}% "
               f"{r['max_marginal_diff']:8.3f} {r['over_tolerance']:6d} "
