@@ -7,8 +7,9 @@ Per log it prints the labelled segments, the share whose labels agree, the large
 number of marginal differences above 0.05, and how many hallways failed the R-hat check
 (seed 0). ``--before-src PATH`` first runs the same comparison in a subprocess on another
 source tree (e.g. ``/work/main/src``, the sampler before this change), so before and after
-come from the same run. Times are CPU seconds per labelling of the whole log (the machine may be
-shared), after one untimed warm-up labelling (numba compilation). ``--compare DIR0 DIR1`` compares two ``romap map`` output folders.
+come from the same run. Times are CPU seconds per labelling of the whole log (the machine may
+be shared), after one untimed warm-up labelling (numba compilation). ``--compare DIR0 DIR1``
+compares two ``romap map`` output folders.
 
 Run: ``PYTHONPATH=src python benchmarks/seed_agreement.py --before-src ../main/src``
 """
