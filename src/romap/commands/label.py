@@ -25,6 +25,8 @@ from romap.commands._common import (
 )
 from romap.errors import InputError
 from romap.evaluation.output import check_output_path
+from romap.inference.convergence import convergence_notes
+from romap.inference.gibbs import DECISIONS
 from romap.io.formats import read_map, write_map
 from romap.io.output_set import OutputSet
 from romap.labeler import Labeler
@@ -54,6 +56,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="sweeps per chain including burn-in; None: the model's")
     parser.add_argument("--burn-in", type=int, default=None,
                         help="sweeps discarded per chain; None: the model's")
+    parser.add_argument("--block-every", type=int, default=None, metavar="SWEEPS",
+                        help="sweeps between block-move passes (0: none); None: the model's")
+    parser.add_argument("--anneal", type=int, default=None, metavar="SWEEPS",
+                        help="burn-in sweeps at rising inverse temperature; None: the model's")
+    parser.add_argument("--temps", type=int, default=None,
+                        help="parallel-tempering replicas per chain (1: none); None: the "
+                        "model's")
+    parser.add_argument("--decision", choices=DECISIONS, default=None,
+                        help="final labels: most frequent (counts) or the best kept state; "
+                        "None: the model's")
     add_quiet(parser)
     parser.set_defaults(func=run)
 
@@ -81,7 +93,9 @@ def run(args: argparse.Namespace) -> int:
     labeler = Labeler.load(args.model) if args.model is not None else default_model()
     labeler.seed = args.seed
     for name, value in (("n_chains", args.chains), ("n_sweeps", args.sweeps),
-                        ("burn_in", args.burn_in)):
+                        ("burn_in", args.burn_in), ("block_every", args.block_every),
+                        ("anneal", args.anneal), ("n_temps", args.temps),
+                        ("decision", args.decision)):
         if value is not None:
             setattr(labeler, name, value)
     check_sampler_flags(labeler.n_chains, labeler.n_sweeps, labeler.burn_in)
@@ -90,13 +104,12 @@ def run(args: argparse.Namespace) -> int:
              "much slower than the numba kernel")
     seg_map = read_map(args.map, scale=args.scale)
     outside = int(np.sum(seg_map.hallways == NO_HALLWAY))
-    if outside:
+    with convergence_notes("label"):
         # As ``romap map``: the model describes hallways; segments in none stay unlabelled.
-        labelled = label_hallways(seg_map, labeler)
+        labelled = label_hallways(seg_map, labeler) if outside else labeler.predict(seg_map)
+    if outside:
         note(args, "label", f"{outside} segments of {args.map} belong to no hallway and stay "
              "unlabelled")
-    else:
-        labelled = labeler.predict(seg_map)
     with OutputSet() as outputs:  # the map and its picture are replaced together
         write_map(labelled, outputs.path(args.out))
         if args.plot is not None:

@@ -19,6 +19,7 @@ from romap.commands._common import (
 from romap.commands._log_options import add_log_options, log_options
 from romap.commands._summary import map_summary_lines
 from romap.commands.extract import empty_map_note
+from romap.inference.convergence import convergence_notes
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -56,10 +57,11 @@ def run(args: argparse.Namespace) -> int:
         labeler = pipeline.resolve_labeler(args.model)
         if hasattr(labeler, "seed"):
             labeler.seed = args.seed
-        result = pipeline.map_log(args.log, outputs.staging_folder(), labeler,
-                                  progress=not args.quiet, image_format=args.format,
-                                  log_options=log_options(args), points=args.points,
-                                  pictures=args.pictures)
+        with convergence_notes("map"):
+            result = pipeline.map_log(args.log, outputs.staging_folder(), labeler,
+                                      progress=not args.quiet, image_format=args.format,
+                                      log_options=log_options(args), points=args.points,
+                                      pictures=args.pictures)
         if args.plot is not None:
             from romap.plot.overview import plot_overview  # noqa: PLC0415
 
