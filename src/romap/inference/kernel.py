@@ -32,7 +32,6 @@ from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import energy as _energy
 from romap.inference.kernel_terms import fbin as _fbin
 from romap.inference.kernel_terms import fold as _fold
-from romap.inference.kernel_terms import ind_loglik as _ind_loglik
 from romap.inference.kernel_terms import list_add as _list_add
 from romap.inference.kernel_terms import list_remove as _list_remove
 from romap.inference.kernel_terms import local_features as _local_features
@@ -157,18 +156,32 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
                         alo, ainv, atop = p[8], p[9], p[10] - 1.0
                         imu, iinv, iw, ic, inu = p[2], p[3], p[12], p[4], p[15]
-                        # phase 1 (no reductions, vectorisable): bins and terms of every entry
-                        for j in range(2):
-                            for t in range(counts[s, j]):
-                                da = anx * lgeo[s, j, 0, t] + any_ * lgeo[s, j, 1, t] - ac
-                                db = anx * lgeo[s, j, 2, t] + any_ * lgeo[s, j, 3, t] - ac
-                                fb[j, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
-                                               + _fbin(_fold(lgeo[s, j, 4, t] - apsi), alo,
-                                                       ainv, atop))
-                                ind = min(abs(da), abs(db))
-                                z = (ind - imu) * iinv
-                                fb[j, 1, t] = ind
-                                fb[j, 2, t] = iw * (_ind_loglik(z, inu) + ic)
+                        # phase 1 (no reductions, vectorisable): bins of every entry, and
+                        # the indentation and its term for Doors only
+                        for t in range(counts[s, 0]):  # Doors
+                            da = anx * lgeo[s, 0, 0, t] + any_ * lgeo[s, 0, 1, t] - ac
+                            db = anx * lgeo[s, 0, 2, t] + any_ * lgeo[s, 0, 3, t] - ac
+                            fb[0, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
+                                           + _fbin(_fold(lgeo[s, 0, 4, t] - apsi), alo, ainv,
+                                                   atop))
+                            ind = min(abs(da), abs(db))
+                            fb[0, 1, t] = ind
+                            fb[0, 2, t] = (ind - imu) * iinv
+                        if inu > 0.0:  # Student-t indentation (the switch once, not per Door)
+                            for t in range(counts[s, 0]):
+                                z = fb[0, 2, t]
+                                fb[0, 2, t] = iw * (-0.5 * (inu + 1.0) * math.log1p(z * z / inu)
+                                                    + ic)
+                        else:
+                            for t in range(counts[s, 0]):
+                                z = fb[0, 2, t]
+                                fb[0, 2, t] = iw * (-0.5 * z * z + ic)
+                        for t in range(counts[s, 1]):  # Others: bins only
+                            da = anx * lgeo[s, 1, 0, t] + any_ * lgeo[s, 1, 1, t] - ac
+                            db = anx * lgeo[s, 1, 2, t] + any_ * lgeo[s, 1, 3, t] - ac
+                            fb[1, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
+                                           + _fbin(_fold(lgeo[s, 1, 4, t] - apsi), alo, ainv,
+                                                   atop))
                         # phase 2: the sums in list order, k's own entry skipped
                         skip = pos[k] if cur == 1 else -1
                         for t in range(counts[s, 0]):  # Doors
@@ -256,7 +269,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
             trace[sweep, i] = labels[i]
         out = feats[sweep]
         if reuse and sweep > 0 and not changed:
-            out[:] = feats[sweep - 1]  # same labels, same state: the same features
+            for q in range(out.shape[0]):  # same labels, same state: the same features
+                out[q] = feats[sweep - 1, q]
             continue
         _local_features(labels, len_table, pairs, side, out)
         if use_walls:
