@@ -39,6 +39,8 @@ from romap.model import RomapModel, build_instances  # noqa: E402
 from romap.segment_map import SegmentMap  # noqa: E402
 
 SEGMENTS = ROOT.parent / "shared" / "data" / "radish-segments"
+FREIBURG_079 = ROOT.parent / "shared" / "data" / "radish-logs" / "corrected" / (
+    "freiburg-079-corrected.log.gz")
 
 
 def pl_model(features: str) -> RomapModel:
@@ -113,6 +115,39 @@ def reuse_table(model, inst, repeats: int, result: dict) -> None:
                                   "ms_reuse_off": round(off * 1e3, 2)}
 
 
+def largest_hallway(seg_map: SegmentMap):
+    """The instance of the map's hallway with the most segments."""
+    insts = [i for i in build_instances(seg_map) if i.hallway >= 0]
+    return max(insts, key=lambda i: i.n)
+
+
+def real_cases(repeats: int, result: dict) -> None:
+    """What users run: the shipped default model on the largest hallway of l.map and of the
+    Freiburg 079 log (extracted with the default pipeline), in ns per single-site update."""
+    from romap.learning.defaults import default_model  # noqa: PLC0415
+    from romap.pipeline import extract_map  # noqa: PLC0415
+
+    model = default_model()._fitted_model()  # noqa: SLF001  (the bench measures the kernel)
+    cases = []
+    if SEGMENTS.is_dir():
+        cases.append(("l.map largest hallway", largest_hallway(read_paper_map(SEGMENTS / "l.map"))))
+    if FREIBURG_079.is_file():
+        cases.append(("Freiburg 079 largest hallway", largest_hallway(extract_map(FREIBURG_079))))
+    print("\nreal cases, shipped default model, 1,000 sweeps from random labels")
+    print("  case                          segments  changes/sweep  ns/update reuse on  off")
+    rows = {}
+    for name, inst in cases:
+        on, _ = kernel_time(model, inst, 1000, repeats, reuse=True)
+        off, _ = kernel_time(model, inst, 1000, repeats, reuse=False)
+        rate = changes_per_sweep(model, inst, 1000)
+        per = 1e9 / (1000 * inst.n)
+        print(f"  {name:29s} {inst.n:8d} {rate:14.2f} {on * per:13.0f} {off * per:8.0f}")
+        rows[name] = {"segments": inst.n, "changes_per_sweep": round(rate, 2),
+                      "ns_per_update_reuse_on": round(on * per, 1),
+                      "ns_per_update_reuse_off": round(off * per, 1)}
+    result["real_cases"] = rows
+
+
 def many_hallways(rng: np.random.Generator, n_hallways: int, per: int) -> SegmentMap:
     maps = [synthetic_map(rng, per) for _ in range(n_hallways)]
     starts = np.concatenate([m.starts + np.array([0.0, 40.0 * h]) for h, m in enumerate(maps)])
@@ -157,6 +192,7 @@ def main() -> None:
 
     model = pl_model("all")
     reuse_table(model, inst100, repeats, result)
+    real_cases(repeats, result)
     n_ref = 3 if args.quick else 5
     rng_u = np.random.default_rng(1)
     labels = rng_u.integers(0, 3, inst100.n)
