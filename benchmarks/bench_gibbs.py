@@ -127,7 +127,7 @@ def real_cases(repeats: int, result: dict) -> None:
     from romap.learning.defaults import default_model  # noqa: PLC0415
     from romap.pipeline import extract_map  # noqa: PLC0415
 
-    model = default_model()._fitted_model()  # noqa: SLF001  (the bench measures the kernel)
+    model = default_model()._fitted_model()
     cases = []
     if SEGMENTS.is_dir():
         cases.append(("l.map largest hallway", largest_hallway(read_paper_map(SEGMENTS / "l.map"))))
