@@ -14,7 +14,7 @@ from tests.model.factories import synthetic_map
 def assert_kernel_matches_reference(model: RomapModel, rng: np.random.Generator, n_segments: int,
                                     n_sweeps: int) -> np.ndarray:
     """Sweep a random labelling of a synthetic hallway with both samplers; assert identical label
-    traces and final labels and features equal to 1e-9. Returns the reference's label trace."""
+    traces and final labels and features equal to 1e-9 relative. Returns the reference's label trace."""
     inst = build_instances(synthetic_map(rng, n_segments))[0]
     labels = rng.integers(0, 3, inst.n)
     uniforms = rng.random((n_sweeps, inst.n))
@@ -23,5 +23,6 @@ def assert_kernel_matches_reference(model: RomapModel, rng: np.random.Generator,
     trace_ker, feats_ker = KernelSweeper(model, inst)(ker_labels, uniforms)
     np.testing.assert_array_equal(trace_ref, trace_ker)
     np.testing.assert_array_equal(ref_labels, ker_labels)
-    np.testing.assert_allclose(feats_ker, feats_ref, rtol=0, atol=1e-9)
+    # relative: the sums hold terms up to ~1e6 (random labels put Walls metres off their line)
+    np.testing.assert_allclose(feats_ker, feats_ref, rtol=1e-9, atol=1e-9)
     return trace_ref

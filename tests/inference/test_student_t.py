@@ -59,7 +59,8 @@ def test_kernel_equals_reference(seed: int) -> None:
     trace_ref, feats_ref = reference_sweeps(model, inst, ref_labels, uniforms)
     trace_ker, feats_ker = KernelSweeper(model, inst)(ker_labels, uniforms)
     np.testing.assert_array_equal(trace_ref, trace_ker)
-    np.testing.assert_allclose(feats_ker, feats_ref, rtol=0, atol=1e-9)
+    # relative: the sums hold terms up to ~1e6 (random labels put Walls metres off their line)
+    np.testing.assert_allclose(feats_ker, feats_ref, rtol=1e-9, atol=1e-9)
     assert len({tuple(t) for t in trace_ref}) > 1
 
 

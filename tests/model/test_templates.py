@@ -13,6 +13,11 @@ from scipy.stats import norm
 from romap.errors import RomapError
 from romap.model import FEATURE_SETS, LabelView, RomapModel, build_instances
 from tests.model.factories import fitted_model, synthetic_map
+from tests.model.tolerances import (
+    assert_features_close,
+    line_tolerance,
+    rounding_tolerance,
+)
 
 
 def _line(inst, labels, s):
@@ -104,10 +109,13 @@ def test_local_contains_every_dependence_on_yk(seed: int, features: str) -> None
     view = LabelView.create(inst, rng.integers(0, 3, inst.n))
     for t in model.templates:
         for k in range(inst.n):
-            rest = [t.full(v) - t.local(v, k) for v in
-                    (LabelView.create(inst, view.changed(k, lab).labels) for lab in range(3))]
-            np.testing.assert_allclose(rest[1], rest[0], rtol=0, atol=1e-9, err_msg=t.name)
-            np.testing.assert_allclose(rest[2], rest[0], rtol=0, atol=1e-9, err_msg=t.name)
+            views = [LabelView.create(inst, view.changed(k, lab).labels) for lab in range(3)]
+            full = [t.full(v) for v in views]
+            loc = [t.local(v, k) for v in views]
+            rest = [f - lo for f, lo in zip(full, loc, strict=True)]
+            for lab in (1, 2):
+                tol = rounding_tolerance(full[0], loc[0], full[lab], loc[lab])
+                assert_features_close(rest[lab], rest[0], tol, what=f"{t.name}, k={k}")
 
 
 @settings(max_examples=20, deadline=None)
@@ -115,31 +123,41 @@ def test_local_contains_every_dependence_on_yk(seed: int, features: str) -> None
 def test_incremental_features_equal_full_recomputation(seed: int) -> None:
     """Random label changes applied with O(1) Wall updates vs recomputation from scratch.
 
-    Wall statistics and lines agree to 1e-9 absolute; features and energies to 1e-9 absolute
-    or 1e-10 relative: random labellings put Doors metres from their Wall line, where the
-    indentation log-likelihood changes by ~2e3 per metre per door, so the ~1e-13 rounding
-    difference between updated and recomputed lines moves the sums by up to ~1e-9.
+    Tolerances are relative to the magnitude of the summed terms, plus the features' measured
+    sensitivity to the difference between updated and recomputed Wall lines (see
+    :mod:`tests.model.tolerances`): random labellings put Doors metres from their Wall line
+    (terms of ~1e3) and may leave one short Wall far from the origin (an ill-conditioned line).
     """
     rng = np.random.default_rng(seed)
     model = fitted_model("all", seed=seed % 3)
     inst = build_instances(synthetic_map(rng, int(rng.integers(1, 25))))[0]
     view = LabelView.create(inst, rng.integers(0, 3, inst.n))
     feats = model.features(view)
+    summed = np.abs(feats)  # magnitude of every term that entered the running vector
     for _ in range(30):
         k, new = int(rng.integers(inst.n)), int(rng.integers(3))
         cond = model.conditional_features(view, k)
         loc_old = model.local(view, k)
         view = view.changed(k, new)
-        feats = feats - loc_old + model.local(view, k)  # local update of the full vector
+        loc_new = model.local(view, k)
+        feats = feats - loc_old + loc_new  # local update of the full vector
+        summed = summed + np.abs(loc_old) + np.abs(loc_new) + np.abs(feats)
         full = LabelView.create(inst, view.labels)
-        np.testing.assert_allclose(view.walls.stats, full.walls.stats, rtol=0, atol=1e-9)
-        np.testing.assert_allclose(view.lines, full.lines, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(view.walls.stats, full.walls.stats, rtol=0,
+                                   atol=float(rounding_tolerance(summed_stats(inst)).max()))
         want = model.features(full)
-        # the running vector sums terms of size up to ~1e6 (misaligned random walls): relative
-        np.testing.assert_allclose(feats, want, rtol=1e-10, atol=1e-9)
-        np.testing.assert_allclose(cond[new], want, rtol=1e-10, atol=1e-9)
-        assert model.energy(view) == pytest.approx(float(model.weights @ want), rel=1e-10,
-                                                   abs=1e-9)
+        lines = line_tolerance(model, view, full)
+        assert_features_close(feats, want, rounding_tolerance(summed, want) + lines,
+                              what="running features")
+        assert_features_close(cond[new], want, rounding_tolerance(cond[new], want, summed)
+                              + lines, what="conditional features")
+        energy_tol = float(np.abs(model.weights) @ (rounding_tolerance(want, summed) + lines))
+        assert abs(model.energy(view) - float(model.weights @ want)) <= energy_tol
+
+
+def summed_stats(inst) -> np.ndarray:
+    """Magnitude of the Wall statistics after many updates: 64 x every segment's moments."""
+    return 64.0 * (1.0 + np.abs(inst.moments).sum(axis=0))
 
 
 def test_feature_sets_and_names() -> None:

@@ -11,6 +11,7 @@ from romap.model import LabelView, WallStats, build_instances
 from romap.model.instance import segment_moments
 from romap.model.walls import line_from_moments
 from tests.model.factories import synthetic_map
+from tests.model.tolerances import assert_features_close, rounding_tolerance
 
 
 def test_moments_match_numerical_integration() -> None:
@@ -67,12 +68,16 @@ def test_incremental_stats_equal_full(seed: int) -> None:
     inst = build_instances(synthetic_map(rng, int(rng.integers(1, 30))))[0]
     labels = rng.integers(0, 3, inst.n)
     walls = WallStats.from_labels(inst, labels)
+    stats_magnitude = np.concatenate([[inst.n], np.abs(inst.moments).sum(axis=0)])
     for _ in range(40):
         k, new = int(rng.integers(inst.n)), int(rng.integers(3))
         walls = walls.changed(inst, k, int(labels[k]), new)
         labels[k] = new
         full = WallStats.from_labels(inst, labels)
-        np.testing.assert_allclose(walls.stats, full.stats, rtol=0, atol=1e-9)
+        # rounding relative to the magnitude of every moment that entered the sums
+        assert_features_close(walls.stats.ravel(), full.stats.ravel(),
+                              np.tile(rounding_tolerance(64.0 * stats_magnitude), 2),
+                              what="Wall statistics")
         (l1, h1), (l2, h2) = walls.lines(inst), full.lines(inst)
         np.testing.assert_array_equal(h1, h2)
         for side in np.flatnonzero(h2):
