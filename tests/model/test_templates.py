@@ -22,7 +22,7 @@ from tests.model.tolerances import (
 
 def _line(inst, labels, s):
     """TLS line of side s by eigen-decomposition of the exact scatter (independent code)."""
-    walls = [i for i in range(inst.n) if inst.side[i] == s and labels[i] == 0]
+    walls = [i for i in range(inst.n) if inst.group[i] == s and labels[i] == 0]
     if not walls:
         return None
     t = (np.arange(2000) + 0.5) / 2000
@@ -42,7 +42,7 @@ def _line(inst, labels, s):
 def _brute(model: RomapModel, inst, labels) -> dict[str, float]:
     """Features by explicit loops over cliques, from the fitted sub-model parameters."""
     f: dict[str, float] = dict.fromkeys(model.feature_names, 0.0)
-    lines = {s: _line(inst, labels, s) for s in (0, 1)}
+    lines = {s: _line(inst, labels, s) for s in range(inst.n_groups)}
     length = model.template("length").models
     align = model.template("wall_alignment").std
     ind_model = model.template("door_indentation").model
@@ -55,7 +55,7 @@ def _brute(model: RomapModel, inst, labels) -> dict[str, float]:
         f[f"bias:{codes[y]}"] += 1
         f[f"length:{codes[y]}"] += norm.logpdf(np.log(inst.lengths[i]), length[y].mean,
                                                length[y].std)
-        s = int(inst.side[i])
+        s = int(inst.group[i])
         line = lines.get(s) if s >= 0 else None
         if line is None:
             if y > 0:

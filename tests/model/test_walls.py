@@ -76,7 +76,7 @@ def test_incremental_stats_equal_full(seed: int) -> None:
         full = WallStats.from_labels(inst, labels)
         # rounding relative to the magnitude of every moment that entered the sums
         assert_features_close(walls.stats.ravel(), full.stats.ravel(),
-                              np.tile(rounding_tolerance(64.0 * stats_magnitude), 2),
+                              np.tile(rounding_tolerance(64.0 * stats_magnitude), len(full.stats)),
                               what="Wall statistics")
         (l1, h1), (l2, h2) = walls.lines(inst), full.lines(inst)
         np.testing.assert_array_equal(h1, h2)

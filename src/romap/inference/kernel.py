@@ -1,20 +1,23 @@
 """The numba Gibbs kernel for the built-in templates (same samples as the numpy reference).
 
-A step at segment ``k`` on side ``s`` evaluates ``p(y_k | y_-k)`` for W, D, O. The alternatives
-that flip ``k``'s Wall membership move the side's Wall line, so every wall-dependent term of the
-side is re-evaluated under the moved line: the Walls' alignment terms in O(1) from a quadratic
-form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors and Others by one pass
-over the side's current Doors and Others (kept in per-side lists). Terms under the current
-line come from per-side caches (energy, door count, Σ indentation, Σ indentation²) updated on
-acceptance. Statistics, lists and caches are rebuilt from scratch after every sweep, in the
-same pass that computes the state's feature vector, so no rounding drift accumulates.
+A step at segment ``k`` in Wall-object group ``s`` (a hallway side, a run of one, or a room's
+wall line: :mod:`romap.model.wall_groups`) evaluates ``p(y_k | y_-k)`` for W, D, O. The
+alternatives that flip ``k``'s Wall membership move the group's Wall line, so every
+wall-dependent term of the group is re-evaluated under the moved line: the Walls' alignment
+terms in O(1) from a quadratic form in extra statistics (``Σ ∫ p p^T dl / L`` etc.), the Doors
+and Others by one pass over the group's current Doors and Others (kept in per-group lists).
+Groups have bounded extent, so that pass is bounded and a sweep is linear in the unit's size.
+Terms under the current line come from per-group caches (energy, door count, Σ indentation,
+Σ indentation²) updated on acceptance; the unit-wide indentation variance reads their running
+sums over groups. Statistics, lists and caches are rebuilt from scratch after every sweep, in
+the same pass that computes the state's feature vector, so no rounding drift accumulates.
 
 A chain near equilibrium rarely changes a label (about 0.5 changes per sweep of 100 segments
-with learned weights), so most steps see exactly the side state of their previous visit: each
-segment's side terms for its three labels are memoised with a per-side version number and reused
-while the version is unchanged (bit for bit the values recomputation would give); a sweep that
-changes no label repeats the previous feature vector instead of resynchronising. Compiled with
-``cache=True`` so a second process starts fast.
+with learned weights), so most steps see exactly the group state of their previous visit: each
+segment's group terms for its three labels are memoised with a per-group version number and
+reused while the version is unchanged (bit for bit the values recomputation would give); a
+sweep that changes no label repeats the previous feature vector instead of resynchronising.
+Compiled with ``cache=True`` so a second process starts fast.
 """
 
 # numba kernels take flat positional arrays by design.
@@ -59,43 +62,47 @@ _PAIR = layout.PAIR_INDEX
 
 
 @njit(cache=True, error_model="numpy")
-def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments, pairs,
-               nbr_ptr, nbr_idx, side_ptr, members, p, dlogp, alogp, ew, sv, use_walls,
+def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moments, pairs,
+               nbr_ptr, nbr_idx, gptr, members, p, dlogp, alogp, ew, sv, use_walls,
                reuse, trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
     ``w`` kernel-layout weights; ``p`` scalar parameters (see
     :func:`romap.inference.kernel_terms.seg`); ``moments`` (n, 11)
-    per-segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy, x̄, ȳ, ∫xx/L, ∫xy/L, ∫yy/L]`` (a side's statistics
+    per-segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy, x̄, ȳ, ∫xx/L, ∫xy/L, ∫yy/L]`` (a group's statistics
     row is the count followed by their sums); ``ew`` weighted histogram tables (distance D,
-    angle D, distance O, angle O).
+    angle D, distance O, angle O). ``group`` (n,) Wall-object group or -1, ``gptr``/``members``
+    the groups' CSR member lists, ``outward`` (G, 2) their normals. A group's Door and Other
+    lists live in ``lists[j, gptr[g]:gptr[g + 1]]`` (capacity = its member count).
 
-    ``reuse``: memoise the side terms of each segment's three labels (``memo[k]``, the rows
-    ``new_cache``) with the version of its side when they were computed (``seen[k]``).
-    ``version[s]`` increases on every accepted label change on side ``s`` and at the
-    resynchronisation after a sweep with such a change (it may change the bits of the side's
-    statistics, lists and cache), so while it is unchanged the side's labels and arrays are bit
+    ``reuse``: memoise the group terms of each segment's three labels (``memo[k]``, the rows
+    ``new_cache``) with the version of its group when they were computed (``seen[k]``).
+    ``version[s]`` increases on every accepted label change in Wall-object group ``s`` and at the
+    resynchronisation after a sweep with such a change (it may change the bits of the group's
+    statistics, lists and cache), so while it is unchanged the group's labels and arrays are bit
     for bit the same and so is a recomputed row. A sweep without any label change copies the
     previous feature vector (same labels, same state). ``reuse=False`` recomputes everything
     every step; both give identical samples and features.
     """
     n = labels.shape[0]
-    stats = np.zeros((2, N_STATS))
+    ng = max(outward.shape[0], 1)
+    stats = np.zeros((ng, N_STATS))
     excl = np.zeros(N_STATS)
     alt = np.zeros(N_STATS)
-    lines = np.zeros((2, 4))
+    lines = np.zeros((ng, 4))
     aline = np.zeros(4)
-    has = np.zeros(2, dtype=np.bool_)
-    cache = np.zeros((2, 4))
+    has = np.zeros(ng, dtype=np.bool_)
+    cache = np.zeros((ng, 4))
+    tot = np.zeros(4)  # Σ over groups of cache[:, 1:4] (door counts and indentation sums)
     new_cache = np.zeros((3, 4))
-    lists = np.zeros((2, 2, max(n, 1)), dtype=np.int64)
-    lgeo = np.zeros((2, 2, 5, max(n, 1)))
-    counts = np.zeros((2, 2), dtype=np.int64)
+    lists = np.zeros((2, max(n, 1)), dtype=np.int64)
+    lgeo = np.zeros((2, 5, max(n, 1)))
+    counts = np.zeros((ng, 2), dtype=np.int64)
     pos = np.full(n, -1, dtype=np.int64)
     e = np.zeros(3)
-    version = np.zeros(2, dtype=np.int64)
-    dirty = np.zeros(2, dtype=np.bool_)
-    seen = np.full(n, -1, dtype=np.int64)  # version of side[k] when memo[k] was computed
+    version = np.zeros(ng, dtype=np.int64)
+    dirty = np.zeros(ng, dtype=np.bool_)
+    seen = np.full(n, -1, dtype=np.int64)  # version of group[k] when memo[k] was computed
     memo = np.zeros((n, 3, 4))
     stamp = 0  # increases on every label change anywhere and on every resynchronisation
     seen_all = np.full(n, -1, dtype=np.int64)  # stamp when cdf[k] was computed
@@ -111,13 +118,13 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
-        _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
-              stats, lines, has, cache, lists, counts, pos, lgeo, scratch)
+        _sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp,
+              stats, lines, has, cache, tot, lists, counts, pos, lgeo, scratch)
     for sweep in range(uniforms.shape[0]):
         changed = False
         for k in range(n):
             cur = labels[k]
-            s = side[k]
+            s = group[k]
             if reuse and seen_all[k] == stamp:  # nothing changed since k's last visit
                 new = _pick(cdf[k, 0], cdf[k, 1], cdf[k, 2], uniforms[sweep, k])
             else:
@@ -132,13 +139,13 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     e[1] += p[13]
                     e[2] += p[14]
                 elif use_walls and reuse and seen[k] == version[s]:
-                    o = 1 - s
                     for lab in range(3):
                         for q in range(4):
                             new_cache[lab, q] = memo[k, lab, q]
                         e[lab] += new_cache[lab, 0] + wv * _variance(
-                            new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
-                            new_cache[lab, 3] + cache[o, 3], sv)
+                            new_cache[lab, 1] + (tot[1] - cache[s, 1]),
+                            new_cache[lab, 2] + (tot[2] - cache[s, 2]),
+                            new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
                 elif use_walls:
                     sign = -1.0 if cur == 0 else 1.0
                     alt_has = _moved_line(stats, s, moments, k, sign, outward, alt, aline)
@@ -152,6 +159,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     # Doors and Others other than k under the moved line: one pass
                     nd = s1 = s2 = 0.0
                     if alt_has:
+                        base = gptr[s]
                         anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                         dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
                         alo, ainv, atop = p[8], p[9], p[10] - 1.0
@@ -159,10 +167,10 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         # phase 1 (no reductions, vectorisable): bins of every entry, and
                         # the indentation and its term for Doors only
                         for t in range(counts[s, 0]):  # Doors
-                            da = anx * lgeo[s, 0, 0, t] + any_ * lgeo[s, 0, 1, t] - ac
-                            db = anx * lgeo[s, 0, 2, t] + any_ * lgeo[s, 0, 3, t] - ac
+                            da = anx * lgeo[0, 0, base + t] + any_ * lgeo[0, 1, base + t] - ac
+                            db = anx * lgeo[0, 2, base + t] + any_ * lgeo[0, 3, base + t] - ac
                             fb[0, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
-                                           + _fbin(_fold(lgeo[s, 0, 4, t] - apsi), alo, ainv,
+                                           + _fbin(_fold(lgeo[0, 4, base + t] - apsi), alo, ainv,
                                                    atop))
                             ind = min(abs(da), abs(db))
                             fb[0, 1, t] = ind
@@ -177,10 +185,10 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                                 z = fb[0, 2, t]
                                 fb[0, 2, t] = iw * (-0.5 * z * z + ic)
                         for t in range(counts[s, 1]):  # Others: bins only
-                            da = anx * lgeo[s, 1, 0, t] + any_ * lgeo[s, 1, 1, t] - ac
-                            db = anx * lgeo[s, 1, 2, t] + any_ * lgeo[s, 1, 3, t] - ac
+                            da = anx * lgeo[1, 0, base + t] + any_ * lgeo[1, 1, base + t] - ac
+                            db = anx * lgeo[1, 2, base + t] + any_ * lgeo[1, 3, base + t] - ac
                             fb[1, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
-                                           + _fbin(_fold(lgeo[s, 1, 4, t] - apsi), alo, ainv,
+                                           + _fbin(_fold(lgeo[1, 4, base + t] - apsi), alo, ainv,
                                                    atop))
                         # phase 2: the sums in list order, k's own entry skipped
                         skip = pos[k] if cur == 1 else -1
@@ -211,7 +219,6 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                     nc = cache[s, 1] - door
                     c1 = cache[s, 2] - door * ind
                     c2 = cache[s, 3] - door * ind * ind
-                    o = 1 - s
                     for lab in range(3):
                         if lab == cur:
                             for q in range(4):
@@ -236,8 +243,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         for q in range(4):
                             memo[k, lab, q] = new_cache[lab, q]
                         e[lab] += new_cache[lab, 0] + wv * _variance(
-                            new_cache[lab, 1] + cache[o, 1], new_cache[lab, 2] + cache[o, 2],
-                            new_cache[lab, 3] + cache[o, 3], sv)
+                            new_cache[lab, 1] + (tot[1] - cache[s, 1]),
+                            new_cache[lab, 2] + (tot[2] - cache[s, 2]),
+                            new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
                     seen[k] = version[s]
                 c0, c1, c2 = _cdf(e[0], e[1], e[2])
                 cdf[k, 0], cdf[k, 1], cdf[k, 2] = c0, c1, c2
@@ -259,9 +267,11 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
                         for q in range(4):
                             lines[s, q] = aline[q]
                     if cur != 0:
-                        _list_remove(s, cur - 1, k, lists, counts, pos, lgeo)
+                        _list_remove(s, cur - 1, k, gptr[s], lists, counts, pos, lgeo)
                     if new != 0:
-                        _list_add(s, new - 1, k, a, b, phi, lists, counts, pos, lgeo)
+                        _list_add(s, new - 1, k, gptr[s], a, b, phi, lists, counts, pos, lgeo)
+                    for q in range(1, 4):
+                        tot[q] += memo[k, new, q] - cache[s, q]
                     for q in range(4):
                         cache[s, q] = memo[k, new, q]
         # resynchronise (no drift) and record the state's features in the same pass
@@ -272,13 +282,12 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
             for q in range(out.shape[0]):  # same labels, same state: the same features
                 out[q] = feats[sweep - 1, q]
             continue
-        _local_features(labels, len_table, pairs, side, out)
+        _local_features(labels, len_table, pairs, group, out)
         if use_walls:
-            _sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp,
-                  stats, lines, has, cache, lists, counts, pos, lgeo, out)
-            out[20] = _variance(cache[0, 1] + cache[1, 1], cache[0, 2] + cache[1, 2],
-                                cache[0, 3] + cache[1, 3], sv)
-            for q in range(2):
+            _sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp,
+                  stats, lines, has, cache, tot, lists, counts, pos, lgeo, out)
+            out[20] = _variance(tot[1], tot[2], tot[3], sv)
+            for q in range(ng):
                 if dirty[q]:
                     version[q] += 1
                     dirty[q] = False
@@ -288,7 +297,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, side, outward, moments
 class KernelSweeper:
     """Packs a model and one hallway into arrays and runs :func:`run_sweeps` on them.
 
-    ``reuse`` (default True): memoise side terms between visits (see :func:`run_sweeps`);
+    ``reuse`` (default True): memoise group terms between visits (see :func:`run_sweeps`);
     False recomputes every step (same samples; for tests and benchmarks).
     """
 
@@ -354,8 +363,8 @@ class KernelSweeper:
         feats = np.zeros((n_sweeps, layout.N_KERNEL))
         lab = np.ascontiguousarray(labels, dtype=np.int64)
         run_sweeps(lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
-                   inst.a, inst.b, inst.phi, inst.side, inst.outward, self.moments, inst.pairs,
-                   inst.nbr_ptr, inst.nbr_idx, inst.side_ptr, inst.side_members, self.p,
+                   inst.a, inst.b, inst.phi, inst.group, inst.outward, self.moments, inst.pairs,
+                   inst.nbr_ptr, inst.nbr_idx, inst.group_ptr, inst.group_members, self.p,
                    self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, self.reuse,
                    trace, feats)
         labels[:] = lab

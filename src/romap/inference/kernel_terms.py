@@ -1,8 +1,8 @@
-"""Scalar and per-side helpers of the numba Gibbs kernel (:mod:`romap.inference.kernel`).
+"""Scalar and per-group helpers of the numba Gibbs kernel (:mod:`romap.inference.kernel`).
 
 Per-segment wall-dependent terms (:func:`seg`, :func:`energy`), histogram bins and angle folding
-with the numpy model's bits (:func:`bin_of`, :func:`fbin`, :func:`fold`), the per-side lists of
-Doors and Others, and :func:`sync`, the from-scratch rebuild of the side statistics, lines,
+with the numpy model's bits (:func:`bin_of`, :func:`fbin`, :func:`fold`), the per-group lists of
+Doors and Others, and :func:`sync`, the from-scratch rebuild of the group statistics, lines,
 lists and energy caches that also writes the state's wall-dependent features.
 """
 
@@ -21,9 +21,9 @@ from romap.model.walls import line_from_moments
 
 line = njit(cache=True)(line_from_moments)
 PAIR = layout.PAIR_INDEX
-#: Returned as the distance bin of a Door/Other whose side has no Wall object.
+#: Returned as the distance bin of a Door/Other whose group has no Wall object.
 NO_WALL = -2
-#: Columns of the kernel's side statistics: the Wall-line moments (as in ``WallStats``), then
+#: Columns of the kernel's group statistics: the Wall-line moments (as in ``WallStats``), then
 #: the 1/L-weighted moments ``Σ mid``, ``Σ ∫pp^T dl / L`` for the alignment quadratic form.
 N_STATS = 12
 
@@ -118,8 +118,8 @@ def line_psi(st, ox, oy, out):
 
 @njit(cache=True, error_model="numpy")
 def moved_line(stats, s, moments, k, sign, outward, alt, aline):
-    """Side ``s``'s statistics with segment ``k`` added (``sign`` 1) or removed (-1) into ``alt``,
-    and that side's line into ``aline``; returns whether the side still has a Wall object."""
+    """Group ``s``'s statistics with segment ``k`` added (``sign`` 1) or removed (-1) into ``alt``,
+    and that group's line into ``aline``; returns whether the group still has a Wall object."""
     alt[0] = stats[s, 0] + sign
     for q in range(moments.shape[1]):
         alt[1 + q] = stats[s, 1 + q] + sign * moments[k, q]
@@ -130,62 +130,68 @@ def moved_line(stats, s, moments, k, sign, outward, alt, aline):
 
 
 @njit(cache=True, error_model="numpy")
-def local_features(labels, len_table, pairs, side, out):
+def local_features(labels, len_table, pairs, group, out):
     """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
-    sideless segments); :func:`sync` adds the rest."""
-    out[:] = 0.0
+    segments in no Wall-object group); :func:`sync` adds the rest."""
+    for q in range(out.shape[0]):
+        out[q] = 0.0
     for i in range(labels.shape[0]):
         out[labels[i]] += 1.0
         out[3 + labels[i]] += len_table[i, labels[i]]
-        if side[i] < 0 and labels[i] > 0:
+        if group[i] < 0 and labels[i] > 0:
             out[17 + labels[i]] += 1.0
     for q in range(pairs.shape[0]):
         out[6 + PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
 
 
 @njit(cache=True, error_model="numpy")
-def list_add(s, j, i, a, b, phi, lists, counts, pos, lgeo):
-    """Append segment ``i`` to side ``s``'s list of kind ``j`` (0 Doors, 1 Others); the list
-    carries the geometry in columns ``lgeo[s, j, :, t]`` = (ax, ay, bx, by, phi)."""
+def list_add(s, j, i, base, a, b, phi, lists, counts, pos, lgeo):
+    """Append segment ``i`` to group ``s``'s list of kind ``j`` (0 Doors, 1 Others), stored from
+    ``base`` (the group's first member slot); the list carries the geometry in columns
+    ``lgeo[j, :, base + t]`` = (ax, ay, bx, by, phi)."""
     t = counts[s, j]
-    lists[s, j, t] = i
+    lists[j, base + t] = i
     pos[i] = t
-    lgeo[s, j, 0, t] = a[i, 0]
-    lgeo[s, j, 1, t] = a[i, 1]
-    lgeo[s, j, 2, t] = b[i, 0]
-    lgeo[s, j, 3, t] = b[i, 1]
-    lgeo[s, j, 4, t] = phi[i]
+    lgeo[j, 0, base + t] = a[i, 0]
+    lgeo[j, 1, base + t] = a[i, 1]
+    lgeo[j, 2, base + t] = b[i, 0]
+    lgeo[j, 3, base + t] = b[i, 1]
+    lgeo[j, 4, base + t] = phi[i]
     counts[s, j] = t + 1
 
 
 @njit(cache=True, error_model="numpy")
-def list_remove(s, j, i, lists, counts, pos, lgeo):
+def list_remove(s, j, i, base, lists, counts, pos, lgeo):
     """Remove segment ``i`` from its list (the last entry takes its place)."""
     t = pos[i]
     last = counts[s, j] - 1
-    moved = lists[s, j, last]
-    lists[s, j, t] = moved
+    moved = lists[j, base + last]
+    lists[j, base + t] = moved
     for q in range(5):
-        lgeo[s, j, q, t] = lgeo[s, j, q, last]
+        lgeo[j, q, base + t] = lgeo[j, q, base + last]
     pos[moved] = t
     pos[i] = -1
     counts[s, j] = last
 
 
 @njit(cache=True, error_model="numpy")
-def sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
-          lines, has, cache, lists, counts, pos, lgeo, out):
+def sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
+          lines, has, cache, tot, lists, counts, pos, lgeo, out):
     """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
     wall-dependent features (except the variance) to the kernel-layout vector ``out``.
 
-    ``cache[s]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²), computed
-    segment by segment (the step uses the O(1) quadratic form only for moved lines).
+    ``cache[g]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²) of group ``g``,
+    computed segment by segment (the step uses the O(1) quadratic form only for moved lines);
+    ``tot`` their sums over the groups.
     """
-    for s in range(2):
-        stats[s, :] = 0.0
+    for q in range(4):
+        tot[q] = 0.0
+    for s in range(outward.shape[0]):
+        for q in range(stats.shape[1]):
+            stats[s, q] = 0.0
         counts[s, 0] = 0
         counts[s, 1] = 0
-        for t in range(side_ptr[s], side_ptr[s + 1]):
+        for t in range(gptr[s], gptr[s + 1]):
             i = members[t]
             if labels[i] == 0:
                 stats[s, 0] += 1.0
@@ -193,12 +199,12 @@ def sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, a
                     stats[s, 1 + q] += moments[i, q]
                 pos[i] = -1
             else:
-                list_add(s, labels[i] - 1, i, a, b, phi, lists, counts, pos, lgeo)
+                list_add(s, labels[i] - 1, i, gptr[s], a, b, phi, lists, counts, pos, lgeo)
         has[s] = stats[s, 0] > 0.5
         if has[s]:
             line_psi(stats[s], outward[s, 0], outward[s, 1], lines[s])
         e = nd = s1 = s2 = 0.0
-        for t in range(side_ptr[s], side_ptr[s + 1]):
+        for t in range(gptr[s], gptr[s + 1]):
             i = members[t]
             li = labels[i]
             al, il, ind, dbin, abin = seg(li, has[s], a[i, 0], a[i, 1], b[i, 0], b[i, 1],
@@ -219,6 +225,9 @@ def sync(labels, moments, outward, side_ptr, members, a, b, phi, p, ew, dlogp, a
                     s1 += ind
                     s2 += ind * ind
         cache[s, 0], cache[s, 1], cache[s, 2], cache[s, 3] = e, nd, s1, s2
+        tot[1] += nd
+        tot[2] += s1
+        tot[3] += s2
 
 
 @njit(cache=True, error_model="numpy")

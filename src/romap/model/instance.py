@@ -7,7 +7,9 @@ Wall-line sufficient statistics well conditioned.
 
 A hallway whose segments all have ``NO_SIDE`` gets its sides from its frame (given or
 estimated); otherwise the map's sides are used as they are, and segments with ``NO_SIDE`` have no
-Wall object. Segments that belong to no hallway (``NO_HALLWAY``) are grouped into one extra
+Wall object. Segments aggregate into Wall objects by *group* (:mod:`romap.model.wall_groups`):
+the map's ``wall_groups`` when given, else the sides, cut into runs of bounded extent. Segments
+that belong to no hallway (``NO_HALLWAY``) are grouped into one extra
 instance whose segments have no side: they get local and neighbourhood features only (plus the
 "no wall" indicator), never Wall-object features.
 """
@@ -20,6 +22,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from romap.hallways.frames import estimate_frame, sides_in_frame
+from romap.model.wall_groups import wall_groups
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, SegmentMap
 
 #: Two segments are neighbours when an endpoint of one is within this distance of an endpoint
@@ -44,11 +47,12 @@ class HallwayInstance:
             ``rotation @ (p - offset)``, so sides are ``v > 0`` / ``v < 0`` and walls are
             nearly horizontal (well-conditioned line statistics).
         side: (n,) int64 side index, 0 = LEFT, 1 = RIGHT, -1 = no side.
-        outward: (2, 2) unit normal pointing away from the hallway centre for each side.
+        group: (n,) int64 Wall-object group, 0..G-1, or -1 (no Wall object).
+        outward: (G, 2) unit normal pointing away from the unit's centre for each group.
         moments: (n, 6) per-segment integrals along the segment ``[L, ∫x, ∫y, ∫xx, ∫xy, ∫yy]``.
         pairs: (P, 2) neighbour pairs i < j.
         nbr_ptr, nbr_idx: CSR neighbour lists (each pair appears in both lists).
-        side_ptr, side_members: CSR lists of the segments on side 0 and side 1.
+        group_ptr, group_members: CSR lists of each group's segments.
     """
 
     hallway: int
@@ -62,22 +66,28 @@ class HallwayInstance:
     phi: np.ndarray
     rotation: np.ndarray
     side: np.ndarray
+    group: np.ndarray
     outward: np.ndarray
     moments: np.ndarray
     pairs: np.ndarray
     nbr_ptr: np.ndarray
     nbr_idx: np.ndarray
-    side_ptr: np.ndarray
-    side_members: np.ndarray
+    group_ptr: np.ndarray
+    group_members: np.ndarray
 
     @property
     def n(self) -> int:
         """Number of segments."""
         return len(self.index)
 
-    def members(self, s: int) -> np.ndarray:
-        """Segments on side ``s`` (0 or 1)."""
-        return self.side_members[self.side_ptr[s] : self.side_ptr[s + 1]]
+    @property
+    def n_groups(self) -> int:
+        """Number of Wall-object groups."""
+        return len(self.outward)
+
+    def members(self, g: int) -> np.ndarray:
+        """Segments of Wall-object group ``g``."""
+        return self.group_members[self.group_ptr[g] : self.group_ptr[g + 1]]
 
     def neighbours(self, k: int) -> np.ndarray:
         """Neighbours of segment ``k``."""
@@ -145,26 +155,21 @@ def build_instance(seg_map: SegmentMap, index: np.ndarray, hallway: int) -> Hall
         rotation = np.array([frame.axis, frame.normal], dtype=float)
         if np.all(raw == NO_SIDE):  # the map gives no sides for this hallway: use the frame
             side = np.where(sides_in_frame(frame, starts, ends) == LEFT, 0, 1).astype(np.int64)
-    # left of the axis is +v: outward is +v on the left side and -v on the right side
-    outward = np.array([[0.0, 1.0], [0.0, -1.0]])
     a, b = (starts - offset) @ rotation.T, (ends - offset) @ rotation.T
     vec = b - a
     lengths = np.hypot(vec[:, 0], vec[:, 1])
     dirs = vec / np.maximum(lengths, 1e-300)[:, None]
     pairs = neighbour_pairs(a, b)
     nbr_ptr, nbr_idx = _csr(n, pairs)
-    order = np.argsort(side, kind="stable")
-    sorted_side = side[order]
-    side_ptr = np.array(
-        [np.searchsorted(sorted_side, 0), np.searchsorted(sorted_side, 1),
-         np.searchsorted(sorted_side, 2)], dtype=np.int64,
-    )
+    raw = None if seg_map.wall_groups is None or hallway == NO_HALLWAY else (
+        seg_map.wall_groups[index])
+    groups = wall_groups(a, b, side, raw)
     return HallwayInstance(
         hallway=int(hallway), index=index, a=a, b=b, offset=offset, lengths=lengths,
         log_lengths=np.log(np.maximum(lengths, 1e-300)), dirs=dirs,
         phi=np.arctan2(dirs[:, 1], dirs[:, 0]), rotation=rotation, side=side,
-        outward=outward, moments=segment_moments(a, b), pairs=pairs, nbr_ptr=nbr_ptr,
-        nbr_idx=nbr_idx, side_ptr=side_ptr, side_members=order.astype(np.int64),
+        group=groups.group, outward=groups.outward, moments=segment_moments(a, b), pairs=pairs,
+        nbr_ptr=nbr_ptr, nbr_idx=nbr_idx, group_ptr=groups.ptr, group_members=groups.members,
     )
 
 

@@ -1,9 +1,10 @@
 """Templates that read the Wall objects: alignment, door indentation, distance/angle to the
 wall, the "no wall" state, and the global variance of door indentations.
 
-"The Wall object" of a segment is always the one on the segment's own side of the hallway (its
-closest Wall object except for segments near the centre line); this keeps every wall-dependent
-feature local to a side. Segments without a side, or whose side has no Wall segment, take the
+"The Wall object" of a segment is always the one of the segment's own Wall-object group (its side
+of the hallway, or a run of it, or a room's wall line: :mod:`romap.model.wall_groups`), its
+closest Wall object except for segments near the centre line; this keeps every wall-dependent
+feature local to a group. Segments in no group, or whose group has no Wall segment, take the
 :class:`NoWall` indicator instead of the distance-based features.
 """
 
@@ -30,10 +31,10 @@ ANGLE_RANGE = (0.0, math.pi / 2, 9)
 
 
 class SideTemplate(Template):
-    """A template summing per-segment terms that read the segment's own side's Wall line.
+    """A template summing per-segment terms that read the segment's own group's Wall line.
 
     Subclasses implement :meth:`terms` for a subset of segments; ``local`` sums them over the
-    side of ``k`` (the line, and hence every term on that side, may move when ``y_k`` does).
+    group of ``k`` (the line, and hence every term of that group, may move when ``y_k`` does).
     """
 
     wall_dependent = True
@@ -220,7 +221,7 @@ class WallRelation(SideTemplate):
 @register_template
 class NoWall(SideTemplate):
     """The defined state of a missing Wall object: counts of Doors and Others that have no Wall
-    line to relate to (no side, or no Wall segment on their side)."""
+    line to relate to (no group, or no Wall segment in their group)."""
 
     name = "no_wall"
     kernel_slot = layout.NO_WALL
@@ -229,8 +230,7 @@ class NoWall(SideTemplate):
         return ["no_wall:D", "no_wall:O"]
 
     def terms(self, view: LabelView, idx: np.ndarray) -> np.ndarray:
-        side = view.inst.side[idx]
-        has = (side >= 0) & view.has_wall[np.maximum(side, 0)]
+        has = view.geometry(idx).has
         lab = view.labels[idx]
         return np.stack([(~has & (lab == DOOR)), (~has & (lab == OTHER))], axis=1).astype(float)
 

@@ -1,7 +1,7 @@
 """A labelling of one hallway with its Wall objects: what every template reads.
 
 :class:`LabelView` bundles the instance, a label vector and the Wall statistics and lines that
-follow from it, plus the per-segment geometry relative to the Wall line of the segment's side
+follow from it, plus the per-segment geometry relative to the Wall line of the segment's group
 (signed endpoint distances, indentation, angle), computed on demand for a subset of segments.
 """
 
@@ -17,9 +17,9 @@ from romap.model.walls import WallStats
 
 @dataclass
 class SideGeometry:
-    """Geometry of segments ``idx`` relative to the Wall line of their own side.
+    """Geometry of segments ``idx`` relative to the Wall line of their own group.
 
-    ``has`` is False for segments without a side or whose side has no Wall object; all other
+    ``has`` is False for segments in no group or whose group has no Wall object; all other
     arrays are then 0 for that segment. Distances in metres, positive away from the hallway
     centre; ``angle`` in radians in [0, pi/2].
     """
@@ -76,27 +76,31 @@ class LabelView:
         return LabelView(self.inst, labels, walls, lines, has)
 
     def scope(self, k: int) -> np.ndarray:
-        """Segments whose wall-dependent features can change with ``y_k``: k's side, or k."""
-        s = int(self.inst.side[k])
+        """Segments whose wall-dependent features can change with ``y_k``: k's group, or k."""
+        s = int(self.inst.group[k])
         return self.inst.members(s) if s >= 0 else np.array([k], dtype=np.int64)
 
+    def _own_line(self, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Whether each segment's group has a Wall object, and that object's line rows."""
+        group = self.inst.group[idx]
+        if self.inst.n_groups == 0:
+            return np.zeros(len(idx), dtype=bool), np.zeros((len(idx), 3))
+        safe = np.maximum(group, 0)
+        return (group >= 0) & self.has_wall[safe], self.lines[safe]
+
     def geometry(self, idx: np.ndarray) -> SideGeometry:
-        """Distances of segments ``idx`` to their own side's Wall line."""
+        """Distances of segments ``idx`` to their own group's Wall line."""
         idx = np.asarray(idx, dtype=np.int64)
-        side = self.inst.side[idx]
-        has = (side >= 0) & self.has_wall[np.maximum(side, 0)]
-        line = self.lines[np.maximum(side, 0)]
+        has, line = self._own_line(idx)
         a, b = self.inst.a[idx], self.inst.b[idx]
         da = np.where(has, a[:, 0] * line[:, 0] + a[:, 1] * line[:, 1] - line[:, 2], 0.0)
         db = np.where(has, b[:, 0] * line[:, 0] + b[:, 1] * line[:, 1] - line[:, 2], 0.0)
         return SideGeometry(idx, has, da, db)
 
     def angles(self, idx: np.ndarray) -> np.ndarray:
-        """Angle (rad, [0, pi/2]) between each segment and its side's Wall line (0 if none)."""
+        """Angle (rad, [0, pi/2]) between each segment and its group's Wall line (0 if none)."""
         idx = np.asarray(idx, dtype=np.int64)
-        side = self.inst.side[idx]
-        has = (side >= 0) & self.has_wall[np.maximum(side, 0)]
-        line = self.lines[np.maximum(side, 0)]
+        has, line = self._own_line(idx)
         psi = np.arctan2(line[:, 0], -line[:, 1])
         return np.where(has, fold_angle(self.inst.phi[idx] - psi), 0.0)
 

@@ -1,4 +1,7 @@
-"""Wall objects by physical aggregation: one line per hallway side through its Wall segments.
+"""Wall objects by physical aggregation: one line per Wall-object group through its Wall segments.
+
+A group is a hallway side (or a room's wall line), cut into runs of bounded extent
+(:mod:`romap.model.wall_groups`).
 
 The line is the length-weighted total-least-squares fit to the Wall segments of a side using the
 exact integral of each segment's second moments (every point of a segment counts, so a segment
@@ -69,19 +72,19 @@ def line_from_stats(st: np.ndarray, ox: float, oy: float) -> tuple[float, float,
 
 @dataclass
 class WallStats:
-    """Sufficient statistics of the two Wall objects of a hallway, shape (2, ``N_STATS``)."""
+    """Sufficient statistics of the Wall objects of a unit, shape (G, ``N_STATS``)."""
 
     stats: np.ndarray
 
     @classmethod
     def from_labels(cls, inst: HallwayInstance, labels: np.ndarray) -> WallStats:
         """Full recomputation from a labelling."""
-        stats = np.zeros((2, N_STATS))
-        for s in (0, 1):
-            members = inst.members(s)
+        stats = np.zeros((inst.n_groups, N_STATS))
+        for g in range(inst.n_groups):
+            members = inst.members(g)
             walls = members[labels[members] == WALL]
-            stats[s, 0] = len(walls)
-            stats[s, 1:] = inst.moments[walls].sum(axis=0)
+            stats[g, 0] = len(walls)
+            stats[g, 1:] = inst.moments[walls].sum(axis=0)
         return cls(stats)
 
     def copy(self) -> WallStats:
@@ -89,7 +92,7 @@ class WallStats:
 
     def changed(self, inst: HallwayInstance, k: int, old: int, new: int) -> WallStats:
         """Statistics after segment ``k`` changes label ``old`` -> ``new`` (O(1); self kept)."""
-        s = int(inst.side[k])
+        s = int(inst.group[k])
         if s < 0 or (old == WALL) == (new == WALL):
             return self
         out = self.copy()
@@ -99,17 +102,18 @@ class WallStats:
         return out
 
     def has_wall(self, s: int) -> bool:
-        """True when side ``s`` has at least one Wall segment."""
+        """True when group ``s`` has at least one Wall segment."""
         return bool(self.stats[s, 0] > 0.5)
 
     def lines(self, inst: HallwayInstance) -> tuple[np.ndarray, np.ndarray]:
-        """(2, 3) rows ``[nx, ny, c]`` per side and (2,) bool "side has a Wall object".
+        """(G, 3) rows ``[nx, ny, c]`` per group and (G,) bool "group has a Wall object".
 
-        Rows of sides without a Wall object are zero and must not be used as lines.
+        Rows of groups without a Wall object are zero and must not be used as lines.
         """
-        out = np.zeros((2, 3))
-        has = np.array([self.has_wall(0), self.has_wall(1)])
-        for s in (0, 1):
+        n_groups = len(self.stats)
+        out = np.zeros((n_groups, 3))
+        has = np.array([self.has_wall(g) for g in range(n_groups)], dtype=bool)
+        for s in range(n_groups):
             if has[s]:
                 out[s] = line_from_stats(self.stats[s], *inst.outward[s])
         return out, has
