@@ -38,7 +38,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 success, 1 bad input, 2 bad usage)."""
-    parser = build_parser()
+    try:
+        parser = build_parser()  # imports every verb: Ctrl-C here gets the same one line
+    except KeyboardInterrupt:
+        print("romap: interrupted", file=sys.stderr)
+        return 130
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)

@@ -15,7 +15,8 @@ from tests.model.factories import synthetic_map
 def assert_kernel_matches_reference(model: RomapModel, rng: np.random.Generator, n_segments: int,
                                     n_sweeps: int) -> np.ndarray:
     """Sweep a random labelling of a synthetic hallway with both samplers; assert identical label
-    traces and final labels and features equal to 1e-9 relative. Returns the reference's label trace."""
+    traces and final labels and features equal to 1e-9 relative. Returns the reference's label
+    trace."""
     inst = build_instances(synthetic_map(rng, n_segments))[0]
     return assert_kernel_matches_reference_on(model, inst, rng, n_sweeps)
 

@@ -26,6 +26,9 @@ Compiled with ``cache=True`` so a second process starts fast.
 from __future__ import annotations
 
 import math
+import os
+import sys
+import threading
 
 import numpy as np
 from numba import njit
@@ -55,6 +58,11 @@ from romap.model.templates_wall import (
     WallRelation,
 )
 from romap.model.view import LabelView
+
+#: Seconds of compiling (or loading) before the one-line notice appears.
+NOTICE_AFTER_S = 1.0
+COMPILE_NOTICE = ("romap: compiling the labelling kernel (first run after installing, "
+                  "cached for later runs) ...")
 
 _cdf = njit(cache=True)(label_cdf)
 _pick = njit(cache=True)(draw_from_cdf)
@@ -362,10 +370,41 @@ class KernelSweeper:
         trace = np.zeros((n_sweeps, inst.n), dtype=np.int8)
         feats = np.zeros((n_sweeps, layout.N_KERNEL))
         lab = np.ascontiguousarray(labels, dtype=np.int64)
-        run_sweeps(lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
-                   inst.a, inst.b, inst.phi, inst.group, inst.outward, self.moments, inst.pairs,
-                   inst.nbr_ptr, inst.nbr_idx, inst.group_ptr, inst.group_members, self.p,
-                   self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, self.reuse,
-                   trace, feats)
+        args = (lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
+                inst.a, inst.b, inst.phi, inst.group, inst.outward, self.moments, inst.pairs,
+                inst.nbr_ptr, inst.nbr_idx, inst.group_ptr, inst.group_members, self.p,
+                self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, self.reuse,
+                trace, feats)
+        ensure_compiled(args)
+        run_sweeps(*args)
         labels[:] = lab
         return trace, feats[:, self.index]
+
+
+def _notice_wanted() -> bool:
+    """Print the compile notice on a terminal, or when ``ROMAP_COMPILE_NOTICE`` is 1 (0: never)."""
+    setting = os.environ.get("ROMAP_COMPILE_NOTICE", "")
+    if setting in ("0", "1"):
+        return setting == "1"
+    return bool(getattr(sys.stderr, "isatty", lambda: False)())
+
+
+def ensure_compiled(args: tuple) -> None:
+    """Compile or load :func:`run_sweeps` for these argument types with zero sweeps, printing
+    one line to stderr if that takes longer than :data:`NOTICE_AFTER_S` (a cold cache)."""
+    if run_sweeps.signatures:
+        return
+    timer = None
+    if _notice_wanted():
+        timer = threading.Timer(NOTICE_AFTER_S, print, (COMPILE_NOTICE,),
+                                {"file": sys.stderr, "flush": True})
+        timer.daemon = True
+        timer.start()
+    try:
+        empty = list(args)
+        empty[0] = args[0].copy()
+        empty[1], empty[-2], empty[-1] = args[1][:0], args[-2][:0], args[-1][:0]
+        run_sweeps(*empty)
+    finally:
+        if timer is not None:
+            timer.cancel()

@@ -16,9 +16,11 @@ import math
 import numpy as np
 from numba import njit
 
+from romap import numba_cache
 from romap.model import layout
 from romap.model.walls import line_from_moments
 
+numba_cache.configure()  # before any cache=True kernel is defined
 line = njit(cache=True)(line_from_moments)
 PAIR = layout.PAIR_INDEX
 #: Returned as the distance bin of a Door/Other whose group has no Wall object.
