@@ -18,6 +18,7 @@ import numpy as np
 
 from romap.io import read_map
 from romap.labeler import Labeler
+from romap.labels import Label
 from romap.pipeline import label_hallways
 from romap.sim import generate_world
 from romap.sim.demo import extract_with_truth
@@ -54,13 +55,17 @@ def main() -> None:
         labeler = Labeler(features=feats, sigma=args.sigma).fit(train)
         row = []
         for style in STYLES:
-            right = total = 0
+            right = total = doors = found = 0
             for seed in SEEDS:
                 out = label_hallways(maps[style, seed], labeler)
                 ok = (out.labels >= 0) & (out.true_labels >= 0)
                 right += int(np.sum(out.labels[ok] == out.true_labels[ok]))
                 total += int(ok.sum())
-            row.append(f"{style} {100.0 * right / max(total, 1):.1f}% ({right}/{total})")
+                door = ok & (out.true_labels == Label.DOOR)
+                doors += int(door.sum())
+                found += int(np.sum(out.labels[door] == Label.DOOR))
+            row.append(f"{style} {100.0 * right / max(total, 1):.1f}% ({right}/{total}), "
+                       f"doors found {found}/{doors}")
         print(f"{feats}: " + ", ".join(row), flush=True)
 
 

@@ -24,8 +24,8 @@ class _SlowDispatcher:
 
 def _args() -> tuple:
     labels = np.zeros(3, dtype=np.int64)
-    return (labels, np.zeros((5, 3)), *([None] * 20), np.zeros((5, 3), np.int8),
-            np.zeros((5, 21)))
+    return (labels, np.zeros((5, 3)), *([None] * 21), np.zeros((5, 3), np.int8),
+            np.zeros((5, 23)))
 
 
 @pytest.mark.parametrize(("setting", "compiled", "printed"),

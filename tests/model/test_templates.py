@@ -119,8 +119,8 @@ def test_local_contains_every_dependence_on_yk(seed: int, features: str) -> None
 
 
 @settings(max_examples=20, deadline=None)
-@given(st.integers(0, 2**32 - 1))
-def test_incremental_features_equal_full_recomputation(seed: int) -> None:
+@given(st.integers(0, 2**32 - 1), st.sampled_from(["all", "rows"]))
+def test_incremental_features_equal_full_recomputation(seed: int, features: str) -> None:
     """Random label changes applied with O(1) Wall updates vs recomputation from scratch.
 
     Tolerances are relative to the magnitude of the summed terms, plus the features' measured
@@ -129,7 +129,7 @@ def test_incremental_features_equal_full_recomputation(seed: int) -> None:
     (terms of ~1e3) and may leave one short Wall far from the origin (an ill-conditioned line).
     """
     rng = np.random.default_rng(seed)
-    model = fitted_model("all", seed=seed % 3)
+    model = fitted_model(features, seed=seed % 3)
     inst = build_instances(synthetic_map(rng, int(rng.integers(1, 25))))[0]
     view = LabelView.create(inst, rng.integers(0, 3, inst.n))
     feats = model.features(view)

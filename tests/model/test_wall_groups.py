@@ -87,11 +87,11 @@ def test_group_without_wall_is_defined() -> None:
     assert f["no_wall:O"] == inst.n - 1 - in_walled_group
 
 
-@pytest.mark.parametrize("seed", [0, 1])
-def test_kernel_matches_reference_on_runs_and_rooms(seed: int,
+@pytest.mark.parametrize(("seed", "features"), [(0, "all"), (1, "all"), (4, "rows")])
+def test_kernel_matches_reference_on_runs_and_rooms(seed: int, features: str,
                                                     monkeypatch: pytest.MonkeyPatch) -> None:
     rng = np.random.default_rng(seed)
-    model = fitted_model("all", seed=seed, scale=1.0)
+    model = fitted_model(features, seed=seed, scale=1.0)
     (room,) = build_instances(_room(rng))
     trace = assert_kernel_matches_reference_on(model, room, rng, 6)
     assert len({tuple(t) for t in trace}) > 1
@@ -102,10 +102,11 @@ def test_kernel_matches_reference_on_runs_and_rooms(seed: int,
     assert len({tuple(t) for t in trace}) > 1
 
 
-def test_conditionals_match_enumeration_with_groups() -> None:
+@pytest.mark.parametrize("features", ["all", "rows"])
+def test_conditionals_match_enumeration_with_groups(features: str) -> None:
     """p(y_k | y_-k) from the local features equals the ratio of enumerated joint scores."""
     rng = np.random.default_rng(4)
-    model = fitted_model("all", seed=1, scale=0.5)
+    model = fitted_model(features, seed=1, scale=0.5)
     m = _room(rng)
     keep = np.array([0, 1, 3, 4, 7, 8, 12])  # seven segments in four groups (one without)
     (inst,) = build_instances(m.subset(keep))

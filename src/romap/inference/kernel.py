@@ -42,6 +42,7 @@ from romap.inference.kernel_terms import list_add as _list_add
 from romap.inference.kernel_terms import list_remove as _list_remove
 from romap.inference.kernel_terms import local_features as _local_features
 from romap.inference.kernel_terms import moved_line as _moved_line
+from romap.inference.kernel_terms import rows_energy as _rows_energy
 from romap.inference.kernel_terms import seg as _seg
 from romap.inference.kernel_terms import sync as _sync
 from romap.inference.kernel_terms import variance as _variance
@@ -51,6 +52,7 @@ from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
 from romap.model.submodels import StudentT
 from romap.model.templates_local import SegmentLength
+from romap.model.templates_rows import DoorRows
 from romap.model.templates_wall import (
     DoorIndentation,
     IndentationVariance,
@@ -70,8 +72,8 @@ _PAIR = layout.PAIR_INDEX
 
 
 @njit(cache=True, error_model="numpy")
-def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moments, pairs,
-               nbr_ptr, nbr_idx, gptr, members, p, dlogp, alogp, ew, sv, use_walls,
+def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward, moments,
+               pairs, nbr_ptr, nbr_idx, gptr, members, p, dlogp, alogp, ew, sv, use_walls,
                reuse, trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
@@ -102,6 +104,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moment
     has = np.zeros(ng, dtype=np.bool_)
     cache = np.zeros((ng, 4))
     tot = np.zeros(4)  # Σ over groups of cache[:, 1:4] (door counts and indentation sums)
+    wstats = np.zeros((ng, 3))  # per group: Doors, Σ log-length, Σ log-length² (door rows)
     new_cache = np.zeros((3, 4))
     lists = np.zeros((2, max(n, 1)), dtype=np.int64)
     lgeo = np.zeros((2, 5, max(n, 1)))
@@ -126,8 +129,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moment
     wv = w[20]
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
-        _sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp,
-              stats, lines, has, cache, tot, lists, counts, pos, lgeo, scratch)
+        _sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp, alogp,
+              stats, lines, has, cache, tot, wstats, lists, counts, pos, lgeo, scratch)
     for sweep in range(uniforms.shape[0]):
         changed = False
         for k in range(n):
@@ -154,6 +157,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moment
                             new_cache[lab, 1] + (tot[1] - cache[s, 1]),
                             new_cache[lab, 2] + (tot[2] - cache[s, 2]),
                             new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
+                        e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab], wstats[s],
+                                               w, p)
                 elif use_walls:
                     sign = -1.0 if cur == 0 else 1.0
                     alt_has = _moved_line(stats, s, moments, k, sign, outward, alt, aline)
@@ -254,6 +259,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moment
                             new_cache[lab, 1] + (tot[1] - cache[s, 1]),
                             new_cache[lab, 2] + (tot[2] - cache[s, 2]),
                             new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
+                        e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab], wstats[s],
+                                               w, p)
                     seen[k] = version[s]
                 c0, c1, c2 = _cdf(e[0], e[1], e[2])
                 cdf[k, 0], cdf[k, 1], cdf[k, 2] = c0, c1, c2
@@ -278,6 +285,12 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moment
                         _list_remove(s, cur - 1, k, gptr[s], lists, counts, pos, lgeo)
                     if new != 0:
                         _list_add(s, new - 1, k, gptr[s], a, b, phi, lists, counts, pos, lgeo)
+                    if cur == 1 or new == 1:  # the group's door-rows width statistics
+                        dn = 1.0 if new == 1 else -1.0
+                        x = loglen[k]
+                        wstats[s, 0] += dn
+                        wstats[s, 1] += dn * x
+                        wstats[s, 2] += dn * x * x
                     for q in range(1, 4):
                         tot[q] += memo[k, new, q] - cache[s, q]
                     for q in range(4):
@@ -292,8 +305,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, group, outward, moment
             continue
         _local_features(labels, len_table, pairs, group, out)
         if use_walls:
-            _sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp,
-                  stats, lines, has, cache, tot, lists, counts, pos, lgeo, out)
+            _sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp,
+                  alogp, stats, lines, has, cache, tot, wstats, lists, counts, pos, lgeo, out)
             out[20] = _variance(tot[1], tot[2], tot[3], sv)
             for q in range(ng):
                 if dirty[q]:
@@ -325,6 +338,7 @@ class KernelSweeper:
         self.use_walls = model.wall_dependent
         self.len_table = np.zeros((inst.n, 3))
         align_std, ind_mean, ind_std, self.sv = 0.03, 0.1, 0.1, 0.05
+        row_ind_std, row_width_std = 0.05, 0.1
         ind_nu, ind_const = 0.0, -math.log(ind_std) - 0.5 * math.log(2 * math.pi)
         dlo, dwidth, alo, awidth = -2.0, 0.1, 0.0, 0.2
         self.dlogp, self.alogp = np.zeros((2, 1)), np.zeros((2, 1))
@@ -341,6 +355,8 @@ class KernelSweeper:
                     ind_nu, ind_const = t.model.nu, t.model.log_const()
             elif isinstance(t, IndentationVariance):
                 self.sv = t.std
+            elif isinstance(t, DoorRows):
+                row_ind_std, row_width_std = t.indentation_std, t.width_std
             elif isinstance(t, WallRelation):
                 dlo, dwidth = t.distance[0].lo, t.distance[0].width
                 alo, awidth = t.angle[0].lo, t.angle[0].width
@@ -352,7 +368,7 @@ class KernelSweeper:
                   1.0 / float(dwidth), float(self.dlogp.shape[1]), float(alo),
                   1.0 / float(awidth),
                   float(self.alogp.shape[1]), float(w[12]), float(w[13]), float(w[18]),
-                  float(w[19]), float(ind_nu))
+                  float(w[19]), float(ind_nu), float(row_ind_std), float(row_width_std))
         width = max(self.dlogp.shape[1], self.alogp.shape[1])
         ew = np.zeros((4, width))
         for j in range(2):
@@ -371,10 +387,10 @@ class KernelSweeper:
         feats = np.zeros((n_sweeps, layout.N_KERNEL))
         lab = np.ascontiguousarray(labels, dtype=np.int64)
         args = (lab, np.ascontiguousarray(uniforms, dtype=float), self.w, self.len_table,
-                inst.a, inst.b, inst.phi, inst.group, inst.outward, self.moments, inst.pairs,
-                inst.nbr_ptr, inst.nbr_idx, inst.group_ptr, inst.group_members, self.p,
-                self.dlogp, self.alogp, self.ew, self.sv, self.use_walls, self.reuse,
-                trace, feats)
+                inst.a, inst.b, inst.phi, inst.log_lengths, inst.group, inst.outward,
+                self.moments, inst.pairs, inst.nbr_ptr, inst.nbr_idx, inst.group_ptr,
+                inst.group_members, self.p, self.dlogp, self.alogp, self.ew, self.sv,
+                self.use_walls, self.reuse, trace, feats)
         ensure_compiled(args)
         run_sweeps(*args)
         labels[:] = lab

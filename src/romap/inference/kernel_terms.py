@@ -69,7 +69,8 @@ def seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
 
     ``p`` = (align std, align const, ind mean, 1 / ind std, ind const, dist lo,
     1 / dist width, dist bins, angle lo, 1 / angle width, angle bins, then the four weights read
-    by :func:`energy`, then the indentation's Student-t dof or 0 for a Gaussian).
+    by :func:`energy`, then the indentation's Student-t dof or 0 for a Gaussian, then the door
+    rows' within-row stds of indentation and log-length).
     """
     if lab == 0:
         if not has:
@@ -109,6 +110,19 @@ def variance(n, s1, s2, std):
     if n < 0.5:
         return 0.0
     return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
+
+
+@njit(cache=True, error_model="numpy")
+def rows_energy(lab, cur, x, nc, wst, w, p):
+    """Door-rows energy of a group with segment ``k`` (log-length ``x``, label ``cur``) set to
+    ``lab``: ``nc`` the group's (energy, doors with a wall, Σ ind, Σ ind²) under ``lab``,
+    ``wst`` its (doors, Σ log-length, Σ log-length²) under ``cur``; weights ``w[21:23]``,
+    within-row stds ``p[16:18]``."""
+    if w[21] == 0.0 and w[22] == 0.0:
+        return 0.0
+    dn = (1.0 if lab == 1 else 0.0) - (1.0 if cur == 1 else 0.0)
+    e = w[21] * variance(nc[1], nc[2], nc[3], p[16])
+    return e + w[22] * variance(wst[0] + dn, wst[1] + dn * x, wst[2] + dn * x * x, p[17])
 
 
 @njit(cache=True, error_model="numpy")
@@ -177,14 +191,15 @@ def list_remove(s, j, i, base, lists, counts, pos, lgeo):
 
 
 @njit(cache=True, error_model="numpy")
-def sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp, stats,
-          lines, has, cache, tot, lists, counts, pos, lgeo, out):
+def sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp, alogp,
+          stats, lines, has, cache, tot, wstats, lists, counts, pos, lgeo, out):
     """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
     wall-dependent features (except the variance) to the kernel-layout vector ``out``.
 
     ``cache[g]`` = (wall-dependent energy, doors with a wall, Σ ind, Σ ind²) of group ``g``,
     computed segment by segment (the step uses the O(1) quadratic form only for moved lines);
-    ``tot`` their sums over the groups.
+    ``tot`` their sums over the groups; ``wstats[g]`` = (Doors, Σ log-length, Σ log-length²)
+    of group ``g``; the door-rows features go to ``out[21:23]``.
     """
     for q in range(4):
         tot[q] = 0.0
@@ -193,6 +208,7 @@ def sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp
             stats[s, q] = 0.0
         counts[s, 0] = 0
         counts[s, 1] = 0
+        wstats[s, 0] = wstats[s, 1] = wstats[s, 2] = 0.0
         for t in range(gptr[s], gptr[s + 1]):
             i = members[t]
             if labels[i] == 0:
@@ -202,6 +218,10 @@ def sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp
                 pos[i] = -1
             else:
                 list_add(s, labels[i] - 1, i, gptr[s], a, b, phi, lists, counts, pos, lgeo)
+                if labels[i] == 1:
+                    wstats[s, 0] += 1.0
+                    wstats[s, 1] += loglen[i]
+                    wstats[s, 2] += loglen[i] * loglen[i]
         has[s] = stats[s, 0] > 0.5
         if has[s]:
             line_psi(stats[s], outward[s, 0], outward[s, 1], lines[s])
@@ -230,6 +250,8 @@ def sync(labels, moments, outward, gptr, members, a, b, phi, p, ew, dlogp, alogp
         tot[1] += nd
         tot[2] += s1
         tot[3] += s2
+        out[21] += variance(nd, s1, s2, p[16])
+        out[22] += variance(wstats[s, 0], wstats[s, 1], wstats[s, 2], p[17])
 
 
 @njit(cache=True, error_model="numpy")

@@ -3,7 +3,11 @@
 Importing this package registers the built-in templates (see :data:`FEATURE_SETS`).
 """
 
-from romap.model import templates_local, templates_wall  # noqa: F401  (register templates)
+from romap.model import (  # noqa: F401  (register templates)
+    templates_local,
+    templates_rows,
+    templates_wall,
+)
 from romap.model.instance import HallwayInstance, build_instance, build_instances
 from romap.model.model import FEATURE_SETS, RomapModel, hallway_views, training_views
 from romap.model.template import Template, register_template, registered_templates

@@ -16,7 +16,8 @@ INDENTATION = 13  # 1
 RELATION = 14  # 4: distance D, angle D, distance O, angle O
 NO_WALL = 18  # 2: D, O
 VARIANCE = 20  # 1
-N_KERNEL = 21
+DOOR_ROWS = 21  # 2: row indentation, row width
+N_KERNEL = 23
 
 PAIR_NAMES = ("WW", "WD", "WO", "DD", "DO", "OO")
 #: Index of the unordered label pair (l1, l2) in ``PAIR_NAMES``.

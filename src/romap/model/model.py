@@ -27,6 +27,11 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     # docs/evaluation.md, "Robustness to unseen door types")
     "all_t": ("bias", "length_t", "neighbors", "wall_alignment", "door_indentation_t",
               "wall_relation", "no_wall", "indentation_variance"),
+    # not in the paper: ``all`` with relational door rows (per Wall-object group spread of the
+    # Doors' indentations and widths) in place of the hallway-wide indentation variance
+    # (templates_rows; docs/model.md, "Door rows")
+    "rows": ("bias", "length", "neighbors", "wall_alignment", "door_indentation",
+             "wall_relation", "no_wall", "door_rows"),
 }
 
 
