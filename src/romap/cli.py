@@ -80,7 +80,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 success, 1 bad input, 2 bad usage)."""
     argv = list(sys.argv[1:] if argv is None else argv)
     verb = chosen_verb(argv)
-    parser = build_parser(verb if verb in VERBS else "")
+    try:
+        parser = build_parser(verb if verb in VERBS else "")  # Ctrl-C here: the same one line
+    except KeyboardInterrupt:
+        print("romap: interrupted", file=sys.stderr)
+        return 130
     args, extra = parser.parse_known_args(argv)
     if extra:  # show the verb's usage, not the top-level one
         getattr(args, "verb_parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
