@@ -12,8 +12,11 @@ LOG_HELP = ("robot log: CARMEN log file (.log, .log.gz, ...) or ROS bag (.bag fi
             "folder)")
 
 
-def add_log_options(parser: argparse.ArgumentParser) -> None:
-    """Add the LOG argument and the options of :func:`read_args_log` to ``parser``."""
+def add_log_options(parser: argparse.ArgumentParser, *,
+                    trajectory_flag: str = "--trajectory") -> None:
+    """Add the LOG argument and the options of :func:`read_args_log` to ``parser``
+    (``trajectory_flag`` names the ROS-bag TUM input option, for verbs that write a
+    ``--trajectory`` of their own)."""
     parser.add_argument("log", metavar="LOG", help=LOG_HELP)
     group = parser.add_argument_group("reading the log (CARMEN log or ROS bag)")
     group.add_argument("--lenient", action="store_true",
@@ -29,7 +32,7 @@ def add_log_options(parser: argparse.ArgumentParser) -> None:
                        help="ROS bag: nav_msgs/Odometry topic giving the robot pose")
     group.add_argument("--tf", action="store_true", dest="use_tf",
                        help="ROS bag: take poses from /tf (map/odom -> base -> laser)")
-    group.add_argument("--trajectory", default=None, metavar="TUM",
+    group.add_argument(trajectory_flag, default=None, metavar="TUM", dest="trajectory",
                        help="ROS bag: robot poses from a TUM trajectory file (t x y z qx qy qz "
                        "qw)")
     group.add_argument("--base-frame", default=None,
@@ -43,6 +46,13 @@ def log_options(args: argparse.Namespace) -> dict[str, object]:
                ("lenient", "laser", "max_range", "scan_topic", "odom_topic", "use_tf",
                 "trajectory", "base_frame")}
     return {k: v for k, v in options.items() if v not in (None, False)}
+
+
+def add_align_option(parser: argparse.ArgumentParser) -> None:
+    """Add ``--align``: correct the log's poses with :func:`romap.align.align_log` first."""
+    parser.add_argument("--align", action="store_true",
+                        help="align the scans first (raw odometry to corrected poses, as "
+                        "'romap align'; needs romap[slam])")
 
 
 def read_args_log(args: argparse.Namespace, path: str | None = None, *,

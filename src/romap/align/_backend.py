@@ -1,0 +1,22 @@
+"""The optional libraries scan alignment runs on (``pip install 'romap[slam]'``), imported on
+demand so that the base install works and a missing extra is one line naming the fix."""
+
+from __future__ import annotations
+
+import importlib
+from types import ModuleType
+
+from romap.errors import RomapError
+
+INSTALL_HINT = "pip install 'romap[slam]'"
+_PACKAGES = {"small_gicp": "small-gicp", "gtsam": "gtsam"}
+
+
+def require(module: str) -> ModuleType:
+    """Import ``module`` (``small_gicp`` or ``gtsam``); RomapError naming the install command."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        package = _PACKAGES.get(module, module)
+        msg = f"scan alignment needs the optional package {package!r}: {INSTALL_HINT}"
+        raise RomapError(msg) from None

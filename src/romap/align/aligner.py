@@ -1,0 +1,181 @@
+"""``align_log``: raw odometry to corrected poses. Tracking by scan-to-map registration, loop
+closures verified by registration, pose-graph optimisation (small_gicp and gtsam)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from romap.align import geometry
+from romap.align.frontend import Track, TrackingParams, fill_poses, scan_points, track
+from romap.align.loops import LoopClosure, LoopParams, find_loops
+from romap.align.pose_graph import Edge, GraphParams, optimise
+from romap.align.registration import RegistrationParams
+from romap.errors import InputError, RomapError
+from romap.scan_log import ScanLog
+
+
+@dataclass(frozen=True)
+class AlignParams:
+    """Settings of every stage of :func:`align_log` (metres, radians).
+
+    Attributes:
+        tracking, tracking_registration: scan-to-map tracking (fine pass only: odometry is a
+            good guess between neighbouring scans).
+        loops, loop_registration: loop-closure search and verification (coarse and fine pass).
+        graph: pose-graph optimisation.
+        rounds: search-verify-optimise rounds (later rounds search around optimised poses).
+        min_points: a scan with fewer returns is not registered and keeps its odometry motion.
+        max_unregistered: share of scans whose registration may fail before alignment is
+            declared diverged (an error, not a wrong map).
+        tracked_sigmas: standard deviation of a registered step between neighbouring scans.
+        odometry_sigmas: of an unregistered step (odometry only), per metre of the step and
+            at least a tenth of that.
+        loop_sigmas: standard deviation of a loop closure.
+    """
+
+    tracking: TrackingParams = field(default_factory=TrackingParams)
+    tracking_registration: RegistrationParams = field(
+        default_factory=lambda: RegistrationParams(coarse_iterations=0))
+    loops: LoopParams = field(default_factory=LoopParams)
+    loop_registration: RegistrationParams = field(
+        default_factory=lambda: RegistrationParams(resolution=0.1))
+    graph: GraphParams = field(default_factory=GraphParams)
+    rounds: int = 2
+    min_points: int = 20
+    max_unregistered: float = 0.5
+    tracked_sigmas: tuple[float, float, float] = (0.02, 0.02, 0.005)
+    odometry_sigmas: tuple[float, float, float] = (0.2, 0.2, 0.1)
+    loop_sigmas: tuple[float, float, float] = (0.03, 0.03, 0.008)
+
+
+@dataclass
+class AlignmentResult:
+    """What :func:`align_log` produced.
+
+    Attributes:
+        log: the aligned log: the same scans and times, corrected laser and robot poses.
+        before: (S, 3) laser poses of the input log.
+        tracked: (S, 3) laser poses after tracking, before loop closure.
+        loops: every loop closure tried; ``accepted`` ones passed registration...
+        contradicted: ...indices into ``loops`` of accepted ones the pose graph rejected.
+        unregistered: scans whose registration failed (kept their odometry motion).
+        warnings: one line each, for the user (what was rejected and why).
+    """
+
+    log: ScanLog
+    before: np.ndarray
+    tracked: np.ndarray
+    loops: list[LoopClosure]
+    contradicted: list[int]
+    unregistered: int
+    warnings: list[str]
+
+    @property
+    def accepted_loops(self) -> list[LoopClosure]:
+        """Loop closures used in the final pose graph."""
+        bad = set(self.contradicted)
+        return [c for k, c in enumerate(self.loops) if c.accepted and k not in bad]
+
+
+def _check(log: ScanLog, scans: list[np.ndarray], p: AlignParams) -> list[str]:
+    where = log.source or None
+    if len(log) == 0:
+        raise InputError(where, "the log holds no laser scans: nothing to align")
+    if len(log) == 1:
+        raise InputError(where, "the log holds one scan: alignment needs at least two")
+    if not np.all(np.isfinite(log.laser_poses)):
+        raise InputError(where, "some scan poses are not finite numbers")
+    counts = np.array([len(s) for s in scans])
+    if not np.any(counts >= p.min_points):
+        raise InputError(where, f"no scan has {p.min_points} returns within "
+                         f"{p.tracking.max_range:g} m (only max-range readings?): nothing to "
+                         "register")
+    few = int(np.sum(counts < p.min_points))
+    if few:
+        return [f"{few} of {len(log)} scans have fewer than {p.min_points} returns and keep "
+                "their odometry motion"]
+    return []
+
+
+def _sequential_edges(tracked: Track, odometry: np.ndarray, p: AlignParams) -> list[Edge]:
+    """Edges between consecutive tracked nodes (graph node ``n`` is scan ``nodes[n]``)."""
+    edges = []
+    for k in range(1, len(tracked.poses)):
+        a, b = tracked.nodes[k - 1], tracked.nodes[k]
+        if tracked.registered[k]:
+            step, sigmas = (geometry.relative(tracked.poses[k - 1], tracked.poses[k])[0],
+                            np.asarray(p.tracked_sigmas))
+        else:
+            step = (geometry.relative(odometry[a], odometry[b])[0] if tracked.has_odometry
+                    else geometry.relative(tracked.poses[k - 1], tracked.poses[k])[0])
+            sigmas = np.asarray(p.odometry_sigmas) * max(0.1, float(np.hypot(*step[:2])))
+        edges.append(Edge(k - 1, k, step, sigmas))
+    return edges
+
+
+def _loop_edges(loops: list[LoopClosure], node_of: dict[int, int],
+                p: AlignParams) -> list[tuple[int, Edge]]:
+    return [(k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas), loop=True))
+            for k, c in enumerate(loops) if c.accepted]
+
+
+def align_log(log: ScanLog, params: AlignParams | None = None, *,
+              progress: bool = False) -> AlignmentResult:
+    """Corrected poses for every scan of ``log``; the log's poses are the odometry guess.
+
+    Raises:
+        InputError: no scans, one scan, non-finite poses, no scan with enough returns.
+        RomapError: registration diverged on too many scans; a missing ``romap[slam]``.
+    """
+    p = params or AlignParams()
+    scans = [scan_points(log, k, p.tracking.max_range) for k in range(len(log))]
+    warnings = _check(log, scans, p)
+    for k, points in enumerate(scans):
+        if len(points) < p.min_points:
+            scans[k] = np.zeros((0, 2))
+    tracked = track(log, scans, p.tracking, p.tracking_registration, progress=progress)
+    failed = int(np.sum(~tracked.registered))
+    if failed > p.max_unregistered * len(tracked.nodes):
+        msg = (f"{log.source or '<log>'}: registration diverged on {failed} of "
+               f"{len(tracked.nodes)} registered scans "
+               "scans (too few points matched the local map): the scans do not overlap enough "
+               "to align")
+        raise RomapError(msg)
+    if failed:
+        warnings.append(f"registration failed on {failed} of {len(tracked.nodes)} registered "
+                        "scans; they keep their odometry motion")
+    if not tracked.has_odometry:
+        warnings.append("the log's poses do not move (no odometry): tracked from the scans "
+                        "alone with constant velocity")
+    odometry = log.laser_poses
+    sequential = _sequential_edges(tracked, odometry, p)
+    node_of = {int(scan): n for n, scan in enumerate(tracked.nodes)}
+    tracked_poses = fill_poses(odometry, tracked.nodes, tracked.poses)
+    poses, loops = tracked_poses, []
+    contradicted: list[int] = []
+    tested: set[tuple[int, int]] = set()
+    for round_ in range(max(1, p.rounds)):
+        # Later rounds search around optimised poses: near guesses, no wide search.
+        search = p.loops if round_ == 0 else replace(p.loops, search_offset=0.0)
+        found = find_loops(scans, poses, tracked.keyframes, search, p.loop_registration,
+                           tested=tested, progress=progress)
+        tested |= {(c.i, c.j) for c in found}
+        loops += found
+        numbered = _loop_edges(loops, node_of, p)
+        if not numbered or not found:
+            break
+        result = optimise(tracked.poses, sequential + [e for _, e in numbered], p.graph)
+        poses = fill_poses(odometry, tracked.nodes, result.poses)
+        contradicted = [k for (k, _), keep in zip(numbered, result.kept, strict=True)
+                        if not keep]
+    if contradicted:
+        pairs = ", ".join(f"scans {loops[k].i}-{loops[k].j}" for k in contradicted[:5])
+        more = f" and {len(contradicted) - 5} more" if len(contradicted) > 5 else ""
+        warnings.append(f"rejected {len(contradicted)} loop closure(s) that contradict the "
+                        f"rest of the map: {pairs}{more}")
+    mounting = geometry.relative(log.laser_poses, log.robot_poses)
+    aligned = replace(log, laser_poses=poses, robot_poses=geometry.compose(poses, mounting))
+    return AlignmentResult(aligned, log.laser_poses.copy(), tracked_poses, loops, contradicted,
+                           failed, warnings)

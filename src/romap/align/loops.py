@@ -1,0 +1,158 @@
+"""Loop closures: pairs of keyframes near in space and far apart in travel, verified by
+registering the submaps around them (:func:`find_loops`)."""
+
+from __future__ import annotations
+
+import itertools
+import sys
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+from tqdm import tqdm
+
+from romap.align import geometry
+from romap.align.registration import Cloud, RegistrationParams, prepare, register
+
+
+@dataclass(frozen=True)
+class LoopParams:
+    """Loop-closure search and verification (metres, radians).
+
+    Attributes:
+        min_travel: two keyframes are a candidate only when the robot travelled at least this
+            far between them (far apart in time).
+        radius: search radius around a keyframe...
+        radius_per_metre: ...growing by this for every metre travelled in between (drift)...
+        max_radius: ...up to this.
+        stride: one query keyframe every this many metres travelled.
+        per_query: at most this many candidates per query keyframe (the nearest visits).
+        submap: keyframes on either side of a candidate whose points form its submap.
+        min_fitness: share of source points within the inlier distance for a closure.
+        max_rmse: root mean square distance of those inliers for a closure.
+        search_offset: when the guess fails, also start from the 8 guesses this far off in x
+            and y (drift moves a revisit by metres, beyond the coarse pass's reach); 0: never.
+    """
+
+    min_travel: float = 10.0
+    radius: float = 2.0
+    radius_per_metre: float = 0.03
+    max_radius: float = 8.0
+    stride: float = 3.0
+    per_query: int = 1
+    submap: int = 4
+    min_fitness: float = 0.5
+    max_rmse: float = 0.05
+    search_offset: float = 1.0
+
+
+@dataclass(frozen=True)
+class LoopClosure:
+    """A verified (or refused) closure: ``pose`` of keyframe scan ``j`` in the frame of scan
+    ``i`` (``i`` earlier), with the fitness of its registration."""
+
+    i: int
+    j: int
+    pose: np.ndarray
+    fitness: float
+    rmse: float
+    accepted: bool
+
+
+def travelled(poses: np.ndarray) -> np.ndarray:
+    """(S,) distance travelled from the first pose, metres."""
+    steps = np.hypot(*np.diff(poses[:, :2], axis=0).T) if len(poses) > 1 else np.zeros(0)
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def candidates(poses: np.ndarray, keyframes: list[int], params: LoopParams,
+               tested: set[tuple[int, int]] | None = None) -> list[tuple[int, int]]:
+    """Keyframe pairs ``(i, j)``, ``i < j``, to verify: near in space, far apart in travel."""
+    p = params
+    kf = np.asarray(keyframes, dtype=int)
+    if len(kf) < 2:
+        return []
+    dist = travelled(poses)[kf]
+    tree = cKDTree(poses[kf, :2])
+    pairs: list[tuple[int, int]] = []
+    next_query = 0.0
+    for b in range(len(kf)):
+        if dist[b] < next_query:
+            continue
+        near = tree.query_ball_point(poses[kf[b], :2], p.max_radius)
+        found: list[tuple[float, int]] = []
+        for a in near:
+            gap = dist[b] - dist[a]
+            if gap < p.min_travel:
+                continue
+            reach = min(p.max_radius, p.radius + p.radius_per_metre * gap)
+            d = float(np.hypot(*(poses[kf[a], :2] - poses[kf[b], :2])))
+            if d <= reach:
+                found.append((d, a))
+        chosen: list[int] = []
+        for _, a in sorted(found):
+            # One candidate per earlier visit: skip keyframes of a visit already chosen.
+            if all(abs(dist[a] - dist[c]) >= p.min_travel for c in chosen):
+                chosen.append(a)
+            if len(chosen) == p.per_query:
+                break
+        new = [(int(kf[a]), int(kf[b])) for a in chosen
+               if tested is None or (int(kf[a]), int(kf[b])) not in tested]
+        pairs += new
+        if chosen:
+            next_query = dist[b] + p.stride
+    return pairs
+
+
+def submap(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int], centre: int,
+           half: int) -> np.ndarray:
+    """Points of the keyframes around scan ``centre`` (``half`` either side), in its frame."""
+    at = keyframes.index(centre)
+    chosen = keyframes[max(0, at - half): at + half + 1]
+    frame = poses[centre]
+    return np.concatenate([geometry.transform(geometry.relative(frame, poses[k])[0], scans[k])
+                           for k in chosen])
+
+
+def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
+           registration: RegistrationParams) -> tuple[np.ndarray, float, float]:
+    """Register ``source`` onto ``target`` from ``guess`` (and, when that fails, from guesses
+    around it); the best pose with its fitness and rmse."""
+    p = params
+    best = register(target, source, guess, registration)
+    if (best.fitness >= p.min_fitness and best.rmse <= p.max_rmse) or p.search_offset <= 0:
+        return best.pose, best.fitness, best.rmse
+    steps = (-p.search_offset, 0.0, p.search_offset)
+    for dx, dy in itertools.product(steps, steps):
+        if dx == dy == 0.0:
+            continue
+        start = geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
+        result = register(target, source, start, registration)
+        if result.fitness > best.fitness:
+            best = result
+    return best.pose, best.fitness, best.rmse
+
+
+def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
+               params: LoopParams | None = None, registration: RegistrationParams | None = None,
+               *, tested: set[tuple[int, int]] | None = None,
+               progress: bool = False) -> list[LoopClosure]:
+    """Verify the loop candidates of keyframe poses; accepted and refused closures."""
+    p = params or LoopParams()
+    reg = registration or RegistrationParams()
+    pairs = candidates(poses, keyframes, p, tested)
+    clouds: dict[int, Cloud] = {}
+
+    def cloud(k: int) -> Cloud:
+        if k not in clouds:
+            clouds[k] = prepare(submap(scans, poses, keyframes, k, p.submap), reg)
+        return clouds[k]
+
+    closures = []
+    for i, j in tqdm(pairs, desc="verifying loop closures", unit="pair", disable=not progress,
+                     file=sys.stderr):
+        guess = geometry.relative(poses[i], poses[j])[0]
+        pose, fit, rmse = verify(cloud(i), cloud(j), guess, p, reg)
+        ok = fit >= p.min_fitness and rmse <= p.max_rmse
+        closures.append(LoopClosure(i, j, pose, fit, rmse, ok))
+    return closures

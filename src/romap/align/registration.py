@@ -1,0 +1,138 @@
+"""Scan registration: the planar rigid motion that lays one 2-D point set onto another, by
+small_gicp's GICP (:func:`register`), with a fitness test on the result.
+
+small_gicp registers 3-D clouds. A 2-D scan in the plane z = 0 gives degenerate covariances (no
+spread in z nor across a wall), so each point is extruded into ``layers`` copies at heights
+``h - r .. h + r`` (``r`` the downsampling resolution): a wall becomes a vertical plane, whose GICP
+covariance is flat across the wall, as in a 3-D scan. The 3-D result is projected back onto the
+ground plane (z, roll and pitch dropped).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from romap.align import geometry
+from romap.align._backend import require
+
+
+@dataclass(frozen=True)
+class RegistrationParams:
+    """Registration settings (metres unless stated).
+
+    Attributes:
+        resolution: voxel size of the downsampling, also the spacing of the extruded layers.
+        neighbours: points used to estimate each point's covariance.
+        coarse_distance: largest point-pair distance of the first (coarse) pass...
+        coarse_iterations: ...and its iterations (it need not converge, only come near; 0
+            skips the pass, for good initial guesses).
+        fine_distance: largest point-pair distance of the second (fine) pass.
+        max_iterations: Gauss-Newton iterations per pass.
+        inlier_distance: a source point within this of the target counts for the fitness.
+        layers: copies of each point at heights ``-resolution .. +resolution`` (odd, >= 3)...
+        height: ...around this height (inside one voxel row of a voxel map of cells up to
+            twice this size).
+    """
+
+    resolution: float = 0.05
+    neighbours: int = 10
+    coarse_distance: float = 1.0
+    coarse_iterations: int = 8
+    fine_distance: float = 0.25
+    max_iterations: int = 30
+    inlier_distance: float = 0.1
+    layers: int = 3
+    height: float = 0.15
+
+
+@dataclass(frozen=True)
+class Cloud:
+    """A point set ready for registration: 2-D points, their search tree, the 3-D cloud."""
+
+    points: np.ndarray
+    tree: cKDTree
+    cloud: object
+    cloud_tree: object
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+
+@dataclass(frozen=True)
+class Registration:
+    """The result of :func:`register`: ``pose`` of the source frame in the target frame.
+
+    ``fitness`` is the share of (downsampled) source points within ``inlier_distance`` of a
+    target point, ``rmse`` their root mean square distance (metres), ``converged`` small_gicp's
+    own flag of the fine pass.
+    """
+
+    pose: np.ndarray
+    fitness: float
+    rmse: float
+    converged: bool
+
+
+def _extrude(points: np.ndarray, params: RegistrationParams) -> np.ndarray:
+    heights = params.height + params.resolution * np.linspace(-1.0, 1.0, max(3, params.layers | 1))
+    xy = np.repeat(points, len(heights), axis=0)
+    z = np.tile(heights, len(points))
+    return np.column_stack([xy, z])
+
+
+def prepare(points: np.ndarray, params: RegistrationParams | None = None) -> Cloud:
+    """A :class:`Cloud` of (K, 2) points: 2-D downsampling, extrusion, covariances, trees."""
+    sg = require("small_gicp")
+    p = params or RegistrationParams()
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    pts = pts[np.all(np.isfinite(pts), axis=1)]
+    if len(pts):
+        flat = sg.voxelgrid_sampling(np.column_stack([pts, np.zeros(len(pts))]), p.resolution)
+        pts = np.asarray(flat.points())[:, :2].copy()
+    cloud = sg.PointCloud(_extrude(pts, p))
+    cloud_tree = sg.KdTree(cloud)
+    if len(pts):
+        sg.estimate_covariances(cloud, cloud_tree, num_neighbors=p.neighbours)
+    return Cloud(pts, cKDTree(pts), cloud, cloud_tree)
+
+
+def fitness(target: Cloud, source: Cloud, pose: np.ndarray,
+            inlier_distance: float) -> tuple[float, float]:
+    """``(share of inliers, rmse of inliers)`` of ``source`` laid at ``pose`` onto ``target``."""
+    if len(source) == 0 or len(target) == 0:
+        return 0.0, float("inf")
+    d, _ = target.tree.query(geometry.transform(pose, source.points),
+                             distance_upper_bound=inlier_distance)
+    inlier = np.isfinite(d)
+    if not inlier.any():
+        return 0.0, float("inf")
+    return float(inlier.mean()), float(np.sqrt(np.mean(d[inlier] ** 2)))
+
+
+def register(target: Cloud, source: Cloud, guess: np.ndarray,
+             params: RegistrationParams | None = None) -> Registration:
+    """Register ``source`` onto ``target`` starting from the planar pose ``guess`` (coarse then
+    fine GICP pass); a point set too small to register gives fitness 0 and the guess back."""
+    sg = require("small_gicp")
+    p = params or RegistrationParams()
+    guess = np.asarray(guess, dtype=float).reshape(3)
+    if len(source) < p.neighbours or len(target) < p.neighbours:
+        return Registration(guess, 0.0, float("inf"), False)
+    matrix = geometry.to_matrix(guess)
+    converged = False
+    passes = ((p.coarse_distance, p.coarse_iterations), (p.fine_distance, p.max_iterations))
+    for distance, iterations in passes:
+        if iterations <= 0:
+            continue
+        result = sg.align(target.cloud, source.cloud, target.cloud_tree,
+                          init_T_target_source=matrix, registration_type="GICP",
+                          max_correspondence_distance=distance, max_iterations=iterations)
+        matrix, converged = result.T_target_source, bool(result.converged)
+    pose = geometry.from_matrix(matrix)
+    if not np.all(np.isfinite(pose)):
+        return Registration(guess, 0.0, float("inf"), False)
+    share, rmse = fitness(target, source, pose, p.inlier_distance)
+    return Registration(pose, share, rmse, converged)
