@@ -136,9 +136,28 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
     return out
 
 
-def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
-    """Write the map as a romap JSON document (atomically)."""
-    write_map(seg_map, path)
+def write_map_json(seg_map: SegmentMap, path: str | Path, *,
+                   misalignment_score: float | None = None) -> None:
+    """Write the map as a romap JSON document (atomically), with the misalignment score of
+    :func:`misalignment_of` when given."""
+    write_map(seg_map, path, misalignment_score=misalignment_score)
+
+
+def align_scans(log: ScanLog, *, progress: bool = False) -> tuple[ScanLog, list[str]]:
+    """The log with corrected poses (:func:`romap.align.align_log`, needs ``romap[slam]``) and
+    the alignment's warnings (one line each)."""
+    from romap.align import align_log  # noqa: PLC0415  (optional libraries on demand)
+
+    result = align_log(log, progress=progress)
+    return result.log, result.warnings
+
+
+def misalignment_of(log: ScanLog, seg_map: SegmentMap) -> float:
+    """Share of the log's returns within 5 cm of a segment of the map fused from it
+    (:func:`romap.align.score.misalignment_score`; low means misaligned scans)."""
+    from romap.align.score import misalignment_score  # noqa: PLC0415
+
+    return misalignment_score(log, seg_map)
 
 
 def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) -> None:
@@ -163,6 +182,8 @@ class MapResult:
     map_path: Path
     overview_path: Path
     hallway_paths: list[Path]
+    misalignment_score: float = float("nan")
+    warnings: list[str] = field(default_factory=list)
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -181,22 +202,29 @@ def prepare_out_dir(out_dir: str | Path) -> Path:
 def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
-            image_format: str = "png", log_options: dict[str, Any] | None = None) -> MapResult:
+            image_format: str = "png", log_options: dict[str, Any] | None = None,
+            align: bool = False) -> MapResult:
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
-    ``log_options`` go to the log reader (:func:`load_log`).
+    ``log_options`` go to the log reader (:func:`load_log`). ``align`` corrects the log's poses
+    first (:func:`align_scans`). The map's misalignment score is written into map.json and
+    returned; ``warnings`` hold the alignment's warnings.
     """
     from romap.scans.overview_plot import plot_hallway, plot_overview  # noqa: PLC0415
 
     out = prepare_out_dir(out_dir)
     labeler = resolve_labeler(model)
     scan_log = load_log(log, progress=progress, **(log_options or {}))
+    warnings: list[str] = []
+    if align:
+        scan_log, warnings = align_scans(scan_log, progress=progress)
     seg_map = extract_map(scan_log, params)
+    score = misalignment_of(scan_log, seg_map)
     seg_map = label_hallways(seg_map, labeler, progress=progress)
     map_path = out / "map.json"
-    write_map_json(seg_map, map_path)
+    write_map_json(seg_map, map_path, misalignment_score=score)
     overview = out / f"overview.{image_format}"
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
                   title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
@@ -206,4 +234,4 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)
-    return MapResult(seg_map, map_path, overview, hallway_paths)
+    return MapResult(seg_map, map_path, overview, hallway_paths, score, warnings)

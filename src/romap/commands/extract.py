@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from romap.commands._common import add_out, add_plot, add_verb
-from romap.commands._log_options import add_log_options, log_options
+from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
 
@@ -47,6 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Read a CARMEN log or ROS bag, extract line segments from every scan, fuse them across "
         "scans into one map and find its hallways from the robot's straight runs.")
     add_log_options(parser)
+    add_align_option(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
@@ -54,19 +55,29 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from romap.pipeline import (  # noqa: PLC0415  (keep `romap --help` fast)
+    from romap.align.score import warning_line  # noqa: PLC0415  (keep `romap --help` fast)
+    from romap.pipeline import (  # noqa: PLC0415
+        align_scans,
         extract_map,
         load_log,
+        misalignment_of,
         trajectory_of,
         write_map_json,
     )
 
     _check_outputs(args.out, args.plot)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
+    if args.align:
+        log, warnings = align_scans(log, progress=not args.quiet)
+        for line in warnings:
+            print(f"romap extract: warning: {line}", file=sys.stderr)
     seg_map = extract_map(log)
-    write_map_json(seg_map, args.out)
+    score = misalignment_of(log, seg_map)
+    write_map_json(seg_map, args.out, misalignment_score=score)
     if len(seg_map) == 0:
         print(f"romap extract: note: {empty_map_note(args.log)}", file=sys.stderr)
+    elif (warning := warning_line(score, "extract")) is not None:
+        print(f"romap extract: {warning}", file=sys.stderr)
     if args.plot:
         from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
 
@@ -76,5 +87,5 @@ def run(args: argparse.Namespace) -> int:
     if not args.quiet:
         n_in = int((seg_map.hallways != NO_HALLWAY).sum())
         print(f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways "
-              f"({n_in} segments in hallways) -> {args.out}")
+              f"({n_in} segments in hallways), misalignment score {score:.2f} -> {args.out}")
     return 0

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 from romap.commands._common import add_out, add_seed, add_verb
-from romap.commands._log_options import add_log_options, log_options
+from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.commands.extract import empty_map_note
 from romap.labels import Label
 
@@ -19,6 +19,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Extract the segment map of a CARMEN log or ROS bag, label every hallway's segments "
         "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
     add_log_options(parser)
+    add_align_option(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
                         help="trained model file (romap train); default: the default model "
                         "shipped with romap (trained on the paper's four maps)")
@@ -39,10 +40,19 @@ def run(args: argparse.Namespace) -> int:
     if hasattr(labeler, "seed"):
         labeler.seed = args.seed
     result = pipeline.map_log(args.log, args.out, labeler, progress=not args.quiet,
-                              image_format=args.format, log_options=log_options(args))
+                              image_format=args.format, log_options=log_options(args),
+                              align=args.align)
+    for line in result.warnings:
+        print(f"romap map: warning: {line}", file=sys.stderr)
     seg_map = result.seg_map
     if len(seg_map) == 0:
         print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)
+    else:
+        from romap.align.score import warning_line  # noqa: PLC0415
+
+        warning = warning_line(result.misalignment_score, "map")
+        if warning:
+            print(f"romap map: {warning}", file=sys.stderr)
     if not args.quiet:
         counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}" for lab in Label)
         summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, labels: {counts}"

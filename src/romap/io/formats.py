@@ -46,16 +46,17 @@ def read_map(path: str | Path, *, scale: float = PAPER_UNIT_METRES) -> SegmentMa
 
 
 def write_map(seg_map: SegmentMap, path: str | Path, *, scale: float = PAPER_UNIT_METRES,
-              use_predicted: bool = False) -> None:
+              use_predicted: bool = False, misalignment_score: float | None = None) -> None:
     """Write ``seg_map`` to ``path`` atomically, in the format named by its extension.
 
     ``scale`` (metres per unit) and ``use_predicted`` (write predicted instead of true labels)
-    apply to ``.map`` files only, which hold a single label column and no marginals.
+    apply to ``.map`` files only, which hold a single label column and no marginals;
+    ``misalignment_score`` to JSON only.
     """
     kind = map_format(path)
     if kind == ".map":
         write_paper_map(seg_map, path, scale, use_predicted=use_predicted)
     elif kind == ".json":
-        write_json_map(seg_map, path)
+        write_json_map(seg_map, path, misalignment_score=misalignment_score)
     else:
         write_csv_map(seg_map, path)

@@ -9,6 +9,7 @@ gives back exactly the same numbers. The reader checks everything and raises a o
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +27,8 @@ from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 
 FORMAT_NAME = "romap-map"
 FORMAT_VERSION = 1
-_TOP_KEYS = ("format", "version", "frame", "units", "source", "hallways", "segments")
+_TOP_KEYS = ("format", "version", "frame", "units", "source", "misalignment_score", "hallways",
+             "segments")
 _TOP_REQUIRED = ("format", "version", "segments")
 _HALLWAY_KEYS = ("id", "origin", "axis", "width")
 _SEGMENT_KEYS = ("id", "start", "end", "hallway", "side", "label", "true_label", "marginals",
@@ -35,8 +37,11 @@ _SEGMENT_REQUIRED = ("id", "start", "end")
 
 
 # ----- writing ---------------------------------------------------------------------------------
-def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
-    """The JSON-ready dictionary of a map (plain Python types only)."""
+def map_to_document(seg_map: SegmentMap, *,
+                    misalignment_score: float | None = None) -> dict[str, Any]:
+    """The JSON-ready dictionary of a map (plain Python types only); ``misalignment_score``
+    (:func:`romap.align.score.misalignment_score` of a map made from a log) is written when
+    given, as null when NaN."""
     hallways = [
         {"id": int(h), "origin": [float(f.origin[0]), float(f.origin[1])],
          "axis": [float(f.axis[0]), float(f.axis[1])], "width": float(f.width)}
@@ -59,20 +64,25 @@ def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
             "scan_support": (None if seg_map.scan_support is None
                              else int(seg_map.scan_support[i])),
         })
-    return {"format": FORMAT_NAME, "version": FORMAT_VERSION, "frame": seg_map.frame,
-            "units": seg_map.units, "source": seg_map.source, "hallways": hallways,
-            "segments": segments}
+    doc: dict[str, Any] = {"format": FORMAT_NAME, "version": FORMAT_VERSION,
+                           "frame": seg_map.frame, "units": seg_map.units,
+                           "source": seg_map.source}
+    if misalignment_score is not None:
+        score = float(misalignment_score)
+        doc["misalignment_score"] = score if math.isfinite(score) else None
+    doc.update(hallways=hallways, segments=segments)
+    return doc
 
 
-def format_json_map(seg_map: SegmentMap) -> str:
+def format_json_map(seg_map: SegmentMap, *, misalignment_score: float | None = None) -> str:
     """The JSON text of a map: header keys, then one hallway / one segment per line."""
-    doc = map_to_document(seg_map)
+    doc = map_to_document(seg_map, misalignment_score=misalignment_score)
 
     def dump(value: object) -> str:
         return json.dumps(value, allow_nan=False)
 
     lines = ["{"]
-    lines += [f"  {dump(k)}: {dump(doc[k])}," for k in _TOP_KEYS[:5]]
+    lines += [f"  {dump(k)}: {dump(doc[k])}," for k in _TOP_KEYS[:-2] if k in doc]
     for key in ("hallways", "segments"):
         items = [f"    {dump(item)}" for item in doc[key]]
         end = "," if key == "hallways" else ""
@@ -84,10 +94,11 @@ def format_json_map(seg_map: SegmentMap) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_json_map(seg_map: SegmentMap, path: str | Path) -> None:
+def write_json_map(seg_map: SegmentMap, path: str | Path, *,
+                   misalignment_score: float | None = None) -> None:
     """Write a map as a romap JSON document, atomically (temporary file, then rename)."""
     try:
-        text = format_json_map(seg_map)
+        text = format_json_map(seg_map, misalignment_score=misalignment_score)
     except ValueError as err:
         msg = f"{path}: cannot write map with non-finite numbers as JSON ({err})"
         raise RomapError(msg) from err
@@ -125,6 +136,10 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
         if not isinstance(value, str):
             raise InputError(path, f"\"{key}\" must be a string, got {_kind(value)}", doc.line)
         meta[key] = value
+    score = doc.get("misalignment_score")
+    if score is not None and not (_is_number(score) and 0.0 <= score <= 1.0):
+        raise InputError(path, "\"misalignment_score\" must be a number from 0 to 1 or null, "
+                         f"got {_show(score)}", doc.line)
     if meta["units"] != "m":
         raise InputError(path, f"unsupported units {meta['units']!r}, expected 'm' (metres)",
                          doc.line)

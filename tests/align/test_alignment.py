@@ -1,0 +1,77 @@
+"""A simulated log with drift added comes back to the simulator's truth; bad input fails with
+one line."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from romap.align import align_log
+from romap.align.drift import DriftParams, drift_log
+from romap.align.evaluate import ate_rmse
+from romap.errors import InputError, RomapError
+from romap.scan_log import ScanLog
+from tests.align.simulated import clean_log
+
+pytest.importorskip("small_gicp")
+pytest.importorskip("gtsam")
+pytest.importorskip("evo")
+
+#: Stated tolerance: ATE RMSE after the best rigid fit, metres (the issue's target on real logs).
+TOLERANCE = 0.10
+
+
+def test_a_drifted_simulated_log_returns_to_the_truth() -> None:
+    truth = clean_log()
+    # A stronger drift than the benchmark's: the simulated building is small.
+    drifted = drift_log(truth, DriftParams(scale_error=0.05, heading_bias=np.radians(3.0), seed=1))
+    assert ate_rmse(drifted.laser_poses, truth.laser_poses) > 0.5  # the drift is real
+    result = align_log(drifted)
+    assert ate_rmse(result.log.laser_poses, truth.laser_poses) <= TOLERANCE
+    # Same scans and times, robot poses moved with the laser poses.
+    np.testing.assert_array_equal(result.log.times, truth.times)
+    np.testing.assert_array_equal(result.log.ranges, truth.ranges)
+    assert ate_rmse(result.log.robot_poses, truth.robot_poses) <= TOLERANCE
+
+
+def test_a_log_without_odometry_is_tracked_from_the_scans() -> None:
+    truth = clean_log()
+    still = replace(truth, laser_poses=np.zeros_like(truth.laser_poses),
+                    robot_poses=np.zeros_like(truth.robot_poses))
+    result = align_log(still)
+    assert any("no odometry" in w for w in result.warnings)
+    assert ate_rmse(result.log.laser_poses, truth.laser_poses) <= 3 * TOLERANCE
+
+
+def _subset(count: int) -> ScanLog:
+    log = clean_log()
+    return replace(log, times=log.times[:count], laser_poses=log.laser_poses[:count],
+                   robot_poses=log.robot_poses[:count], ranges=log.ranges[:count],
+                   angles=log.angles[:count], max_ranges=log.max_ranges[:count])
+
+
+def test_one_scan_is_an_error() -> None:
+    with pytest.raises(InputError, match="one scan"):
+        align_log(_subset(1))
+
+
+def test_no_scan_is_an_error() -> None:
+    with pytest.raises(InputError, match="no laser scans"):
+        align_log(_subset(0))
+
+
+def test_only_max_range_readings_is_an_error() -> None:
+    log = _subset(10)
+    blind = replace(log, ranges=np.full_like(log.ranges, np.nan))
+    with pytest.raises(InputError, match="only max-range readings"):
+        align_log(blind)
+
+
+def test_scans_that_do_not_overlap_make_registration_diverge() -> None:
+    log = _subset(30)
+    rng = np.random.default_rng(0)
+    noise = replace(log, ranges=rng.uniform(0.5, 20.0, size=log.ranges.shape))
+    with pytest.raises(RomapError, match="registration diverged"):
+        align_log(noise)
