@@ -96,7 +96,7 @@ BAD = [
     (_doc(format="geojson"),
      'm.json:1: not a romap map: "format" is "geojson", expected "romap-map"'),
     (_doc(colour="red"), "m.json:1: unknown key 'colour' in the map object, expected some of "
-     "format, version, frame, units, source, hallways, segments"),
+     "format, version, frame, units, source, misalignment_score, hallways, segments"),
     ('{"format": "romap-map", "version": 1, "version": 1, "segments": []}',
      "m.json:1: duplicate key 'version' in object"),
     (_doc(units="ft"), "m.json:1: unsupported units 'ft', expected 'm' (metres)"),
@@ -186,3 +186,22 @@ def test_failed_write_leaves_old_file(tmp_path: Path) -> None:
                                "(Out of range float values are not JSON compliant)")
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]
+
+
+def test_misalignment_score_is_written_and_checked(tmp_path) -> None:
+    from romap.io.json_format import read_json_map, write_json_map  # noqa: PLC0415
+    from romap.segment_map import SegmentMap  # noqa: PLC0415
+
+    seg_map = SegmentMap.from_arrays([[0.0, 0.0]], [[1.0, 0.0]])
+    path = tmp_path / "m.json"
+    write_json_map(seg_map, path, misalignment_score=0.75)
+    assert '"misalignment_score": 0.75' in path.read_text()
+    assert len(read_json_map(path)) == 1
+    write_json_map(seg_map, path, misalignment_score=float("nan"))
+    assert '"misalignment_score": null' in path.read_text()
+    write_json_map(seg_map, path)
+    assert "misalignment_score" not in path.read_text()
+    path.write_text(path.read_text().replace('"source": ""', '"source": "", '
+                                             '"misalignment_score": 1.5'))
+    with pytest.raises(InputError, match="misalignment_score"):
+        read_json_map(path)
