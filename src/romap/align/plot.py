@@ -57,7 +57,7 @@ def plot_alignment(result: AlignmentResult, path: str | Path, *, title: str = ""
         panels[1].plot(after[[c.i, c.j], 0], after[[c.i, c.j], 1], color=colour, lw=width,
                        label=None if kind in shown else f"loop closure {kind}")
         shown.add(kind)
-    panels[1].legend(loc="best", fontsize=8)
+    panels[1].legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8)
     if title:
         fig.suptitle(title)
     save_figure(fig, path)
