@@ -136,9 +136,28 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
     return out
 
 
-def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
-    """Write the map as a romap JSON document (atomically)."""
-    write_map(seg_map, path)
+def write_map_json(seg_map: SegmentMap, path: str | Path, *,
+                   misalignment_score: float | None = None) -> None:
+    """Write the map as a romap JSON document (atomically), with the misalignment score of
+    :func:`misalignment_of` when given."""
+    write_map(seg_map, path, misalignment_score=misalignment_score)
+
+
+def align_scans(log: ScanLog, *, progress: bool = False) -> tuple[ScanLog, list[str]]:
+    """The log with corrected poses (:func:`romap.align.align_log`, needs ``romap[slam]``) and
+    the alignment's warnings (one line each)."""
+    from romap.align import align_log  # noqa: PLC0415  (optional libraries on demand)
+
+    result = align_log(log, progress=progress)
+    return result.log, result.warnings
+
+
+def misalignment_of(log: ScanLog, seg_map: SegmentMap) -> float:
+    """Share of the log's returns within 5 cm of a segment of the map fused from it
+    (:func:`romap.align.score.misalignment_score`; low means misaligned scans)."""
+    from romap.align.score import misalignment_score  # noqa: PLC0415
+
+    return misalignment_score(log, seg_map)
 
 
 def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path) -> None:
@@ -166,7 +185,8 @@ class MapResult:
     hallway_paths: list[Path]
     n_scans: int = 0
     skipped: dict[str, int] = field(default_factory=dict)
-    alignment_score: float | None = None
+    misalignment_score: float = float("nan")
+    warnings: list[str] = field(default_factory=list)
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -186,7 +206,7 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
             image_format: str = "png", log_options: dict[str, Any] | None = None,
-            points: bool = False, pictures: str = "all") -> MapResult:
+            points: bool = False, pictures: str = "all", align: bool = False) -> MapResult:
     """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
     ``pictures`` (one of :data:`PICTURE_CHOICES`): ``all``, ``overview`` (no hallway pictures,
@@ -195,7 +215,9 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
     ``log_options`` go to the log reader (:func:`load_log`); ``points`` draws the laser points
-    behind the overview's segments.
+    behind the overview's segments. ``align`` corrects the log's poses first
+    (:func:`align_scans`). The map's misalignment score is written into map.json and returned;
+    ``warnings`` hold the alignment's warnings.
     """
     if pictures not in PICTURE_CHOICES:
         msg = f"pictures must be one of {', '.join(PICTURE_CHOICES)}, got {pictures!r}"
@@ -203,15 +225,20 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     out = prepare_out_dir(out_dir)
     labeler = resolve_labeler(model)
     scan_log = load_log(log, progress=progress, **(log_options or {}))
+    warnings: list[str] = []
+    if align:
+        scan_log, warnings = align_scans(scan_log, progress=progress)
     seg_map = extract_map(scan_log, params)
+    score = misalignment_of(scan_log, seg_map)
     seg_map = label_hallways(seg_map, labeler, progress=progress)
     map_path = out / "map.json"
-    write_map_json(seg_map, map_path)
+    write_map_json(seg_map, map_path, misalignment_score=score)
     overview = out / f"overview.{image_format}"
     hallway_paths: list[Path] = []
     if pictures == "none":
         return MapResult(seg_map, map_path, None, hallway_paths, n_scans=len(scan_log),
-                         skipped=dict(scan_log.skipped))
+                         skipped=dict(scan_log.skipped), misalignment_score=score,
+                         warnings=warnings)
     from romap.plot.overview import plot_overview  # noqa: PLC0415  (matplotlib on demand)
 
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
@@ -223,4 +250,5 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         _plot_one_hallway(seg_map, h, picture)
         hallway_paths.append(picture)
     return MapResult(seg_map, map_path, overview, hallway_paths, n_scans=len(scan_log),
-                     skipped=dict(scan_log.skipped))
+                     skipped=dict(scan_log.skipped), misalignment_score=score,
+                     warnings=warnings)

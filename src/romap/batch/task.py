@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -90,7 +91,8 @@ def map_one(task: MapTask) -> LogOutcome:
         outcome.segments = len(seg_map)
         outcome.labelled_share = (float((seg_map.labels >= 0).mean()) if len(seg_map)
                                   else 0.0)
-        outcome.alignment_score = result.alignment_score
+        score = result.misalignment_score
+        outcome.alignment_score = float(score) if math.isfinite(score) else None
     outcome.error = None if outcome.error is None else outcome.error.replace("\n", " ")
     outcome.seconds = time.perf_counter() - start
     if outcome.status != "ok" and not existed:

@@ -12,9 +12,11 @@ LOG_HELP = ("robot log: CARMEN log file (.log, .log.gz, ...) or ROS bag (.bag fi
             "folder)")
 
 
-def add_log_options(parser: argparse.ArgumentParser, *, positional: bool = True) -> None:
+def add_log_options(parser: argparse.ArgumentParser, *, positional: bool = True,
+                    trajectory_flag: str = "--trajectory") -> None:
     """Add the LOG argument (unless ``positional`` is False) and the options of
-    :func:`read_args_log` to ``parser``."""
+    :func:`read_args_log` to ``parser`` (``trajectory_flag`` names the ROS-bag TUM input
+    option, for verbs that write a ``--trajectory`` of their own)."""
     if positional:
         parser.add_argument("log", metavar="LOG", help=LOG_HELP)
     group = parser.add_argument_group("reading the log (CARMEN log or ROS bag)")
@@ -31,7 +33,7 @@ def add_log_options(parser: argparse.ArgumentParser, *, positional: bool = True)
                        help="ROS bag: nav_msgs/Odometry topic giving the robot pose")
     group.add_argument("--tf", action="store_true", dest="use_tf",
                        help="ROS bag: take poses from /tf (map/odom -> base -> laser)")
-    group.add_argument("--trajectory", default=None, metavar="TUM",
+    group.add_argument(trajectory_flag, default=None, metavar="TUM", dest="trajectory",
                        help="ROS bag: robot poses from a TUM trajectory file (t x y z qx qy qz "
                        "qw)")
     group.add_argument("--base-frame", default=None,
@@ -46,6 +48,13 @@ def log_options(args: argparse.Namespace) -> dict[str, object]:
                 "trajectory", "base_frame")}
     # ``is``, not ``in``: 0 == False, and --laser 0 / --max-range 0 must reach the reader.
     return {k: v for k, v in options.items() if v is not None and v is not False}
+
+
+def add_align_option(parser: argparse.ArgumentParser) -> None:
+    """Add ``--align``: correct the log's poses with :func:`romap.align.align_log` first."""
+    parser.add_argument("--align", action="store_true",
+                        help="align the scans first (raw odometry to corrected poses, as "
+                        "'romap align'; needs romap[slam])")
 
 
 def read_args_log(args: argparse.Namespace, path: str | None = None, *,

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from romap.commands._common import add_out, add_plot, add_points, add_quiet, add_verb, note, say
-from romap.commands._log_options import add_log_options, log_options
+from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
 
@@ -46,6 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Read a CARMEN log or ROS bag, extract line segments from every scan, fuse them across "
         "scans into one map and find its hallways from the robot's straight runs.")
     add_log_options(parser)
+    add_align_option(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
     add_points(parser)
@@ -54,20 +56,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from romap.pipeline import (  # noqa: PLC0415  (keep `romap --help` fast)
+    from romap.align.score import warning_line  # noqa: PLC0415  (keep `romap --help` fast)
+    from romap.pipeline import (  # noqa: PLC0415
+        align_scans,
         extract_map,
         load_log,
+        misalignment_of,
         trajectory_of,
         write_map_json,
     )
 
     _check_outputs(args.out, args.plot)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
+    if args.align:
+        log, warnings = align_scans(log, progress=not args.quiet)
+        for line in warnings:
+            print(f"romap extract: warning: {line}", file=sys.stderr)
     seg_map = extract_map(log)
+    score = misalignment_of(log, seg_map)
     from romap.io.output_set import OutputSet  # noqa: PLC0415
 
     with OutputSet() as outputs:  # the map and its picture are replaced together
-        write_map_json(seg_map, outputs.path(args.out))
+        write_map_json(seg_map, outputs.path(args.out), misalignment_score=score)
         if args.plot:
             from romap.plot.overview import plot_overview  # noqa: PLC0415
 
@@ -78,8 +88,10 @@ def run(args: argparse.Namespace) -> int:
         outputs.commit()
     if len(seg_map) == 0:
         note(args, "extract", empty_map_note(args.log))
+    elif (warning := warning_line(score, "extract")) is not None:
+        print(f"romap extract: {warning}", file=sys.stderr)
     n_in = int((seg_map.hallways != NO_HALLWAY).sum())
     say(args, f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} "
-        f"hallways ({n_in} segments in hallways) -> {args.out}"
+        f"hallways ({n_in} segments in hallways), misalignment score {score:.2f} -> {args.out}"
         + (f", picture {args.plot}" if args.plot else ""))
     return 0

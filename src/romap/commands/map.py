@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 from romap.commands._common import (
     add_force,
@@ -16,7 +17,7 @@ from romap.commands._common import (
     note,
     say,
 )
-from romap.commands._log_options import add_log_options, log_options
+from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.commands._summary import map_summary_lines
 from romap.commands.extract import empty_map_note
 from romap.inference.convergence import convergence_notes
@@ -30,6 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "The files of one run replace those of the previous run in DIR together "
         "(DIR/.romap-manifest.json lists them).")
     add_log_options(parser)
+    add_align_option(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
                         help="trained model file (romap train); default: the default model "
                         "shipped with romap (trained on the paper's four maps)")
@@ -61,16 +63,24 @@ def run(args: argparse.Namespace) -> int:
             result = pipeline.map_log(args.log, outputs.staging_folder(), labeler,
                                       progress=not args.quiet, image_format=args.format,
                                       log_options=log_options(args), points=args.points,
-                                      pictures=args.pictures)
+                                      pictures=args.pictures, align=args.align)
         if args.plot is not None:
             from romap.plot.overview import plot_overview  # noqa: PLC0415
 
             plot_overview(result.seg_map, picture.path(args.plot))
         outputs.commit()
         picture.commit()
+    for line in result.warnings:
+        print(f"romap map: warning: {line}", file=sys.stderr)
     seg_map = result.seg_map
     if len(seg_map) == 0:
         note(args, "map", empty_map_note(args.log))
+    else:
+        from romap.align.score import warning_line  # noqa: PLC0415
+
+        warning = warning_line(result.misalignment_score, "map")
+        if warning:
+            print(f"romap map: {warning}", file=sys.stderr)
     for line in map_summary_lines(seg_map, n_scans=result.n_scans, skipped=result.skipped):
         say(args, line)
     say(args, f"wrote {len(outputs.targets)} files to {args.out}/"
