@@ -1,0 +1,56 @@
+"""Hallways among the regions: corridor candidates checked against the walls beside them.
+
+Candidates are the straight runs of the robot's path (:mod:`romap.hallways.trajectory`) and,
+for maps without a path or corridors the robot did not drive straight along, the straight free
+bands of the grid (:mod:`romap.regions.bands`). Each candidate becomes a hallway only when walls
+in the segment map bound it on both sides (:mod:`romap.hallways.detect`, widths up to
+``RegionParams.hallways.max_width``) and it is at least ``min_aspect`` times as long as wide.
+A corridor that bends or changes width gives one straight hallway per piece; duplicates of one
+corridor are joined.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from romap.grids.occupancy import OccupancyGrid
+from romap.hallways.detect import Hallway, _hallway_of_run, _merge_duplicates
+from romap.hallways.trajectory import StraightRun, straight_runs
+from romap.regions.bands import band_runs
+from romap.regions.params import RegionParams
+from romap.segment_map import SegmentMap
+
+
+def corridor_candidates(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | None,
+                        p: RegionParams) -> list[StraightRun]:
+    """Straight runs of the path (if any) followed by the grid's straight free bands."""
+    runs = [] if path is None or len(path) < 2 else straight_runs(path, p.trajectory)
+    return runs + band_runs(free, seg_map, p)
+
+
+def find_hallways(seg_map: SegmentMap, free: OccupancyGrid, path: np.ndarray | None,
+                  p: RegionParams) -> list[Hallway]:
+    """The hallways of the map, longest first (see the module docstring)."""
+    found = []
+    for run in corridor_candidates(free, seg_map, path, p):
+        hallway = _hallway_of_run(seg_map, run, p.hallways)
+        if hallway is not None and _long_enough(hallway, p):
+            found.append(hallway)
+    merged = _merge_duplicates(seg_map, found, p.hallways, p.trajectory)
+    return [h for h in merged if _long_enough(h, p)]
+
+
+def _long_enough(hallway: Hallway, p: RegionParams) -> bool:
+    length = hallway.extent[1] - hallway.extent[0]
+    return length >= p.min_aspect * hallway.frame.width
+
+
+def hallway_box(hallway: Hallway, margin: float) -> np.ndarray:
+    """(4, 2) counter-clockwise corners of a hallway's box, walls pushed out by ``margin``."""
+    f = hallway.frame
+    axis, normal = np.asarray(f.axis), np.asarray(f.normal)
+    half = 0.5 * f.width + margin
+    u0, u1 = hallway.extent
+    origin = np.asarray(f.origin)
+    return np.array([origin + u * axis + v * normal
+                     for u, v in ((u0, -half), (u1, -half), (u1, half), (u0, half))])

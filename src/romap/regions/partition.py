@@ -1,0 +1,123 @@
+"""Every free cell of the grid in one region: hallway boxes first, then rooms cut at doors.
+
+Free cells between a hallway's walls (and those up to ``corridor_cell_margin`` beyond them
+reached from inside) belong to that hallway; where boxes overlap at a junction, to the hallway
+whose centre line is nearest relative to its half-width. The remaining free cells are split at
+openings narrower than ``door_width``: cells farther than half a door width from anything not
+free are *cores*, each connected core (at least ``min_core_area``) seeds a room, and rooms grow
+back over the free cells next to the walls, each cell to the seed it is reached from first (a
+geodesic growth, so it never crosses a wall). Free pieces no seed reaches are rooms of their own
+when at least ``min_room_area``, else they join the nearest region: door recesses join their
+hallway this way, while a room grows through its open door up to the corridor's wall line.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import ndimage
+
+from romap.grids.occupancy import OccupancyGrid
+from romap.hallways.detect import Hallway
+from romap.regions.params import RegionParams
+
+#: Cell value of a cell in no region.
+NO_CELL_REGION = -1
+_CROSS = ndimage.generate_binary_structure(2, 1)
+
+
+def hallway_cells(free: OccupancyGrid, hallways: list[Hallway], margin: float) -> np.ndarray:
+    """(H, W) hallway index of each free cell of a hallway, else ``NO_CELL_REGION``.
+
+    A hallway's cells are the free cells between its walls, plus those up to ``margin`` beyond
+    them that are reached from inside without crossing a non-free cell (door recesses, not the
+    room behind a thin wall).
+    """
+    h, w = free.shape
+    out = np.full((h, w), NO_CELL_REGION, dtype=np.int64)
+    if not hallways:
+        return out
+    rows, cols = np.nonzero(free.free)
+    centres = free.centre_of(np.stack([rows, cols], axis=1))
+    best = np.full(len(rows), np.inf)
+    owner = np.full(len(rows), NO_CELL_REGION, dtype=np.int64)
+    steps = math.ceil(margin / free.resolution) + 1
+    for k, hallway in enumerate(hallways):
+        uv = hallway.frame.to_frame(centres)
+        half = 0.5 * hallway.frame.width
+        along = (uv[:, 0] >= hallway.extent[0]) & (uv[:, 0] <= hallway.extent[1])
+        outer = along & (np.abs(uv[:, 1]) <= half + margin)
+        if not outer.any():
+            continue
+        inner = outer & (np.abs(uv[:, 1]) <= half)
+        r, c = rows[outer], cols[outer]
+        r0, c0 = r.min(), c.min()
+        box = np.zeros((r.max() - r0 + 1, c.max() - c0 + 1), dtype=bool)
+        seed = np.zeros_like(box)
+        box[r - r0, c - c0] = True
+        seed[rows[inner] - r0, cols[inner] - c0] = True
+        reached = ndimage.binary_dilation(seed, structure=_CROSS, iterations=steps, mask=box)
+        inside = np.zeros(len(rows), dtype=bool)
+        inside[np.flatnonzero(outer)] = reached[r - r0, c - c0]
+        depth = np.abs(uv[:, 1]) / half
+        better = inside & (depth < best)
+        owner[better] = k
+        best[better] = depth[better]
+    out[rows, cols] = owner
+    return out
+
+
+def grow(labels: np.ndarray, mask: np.ndarray, steps: int | None) -> np.ndarray:
+    """Labels (>= 0) spread into unlabelled cells of ``mask`` one 4-neighbour step at a time,
+    ``steps`` times or until nothing changes; a cell reached by several takes the largest."""
+    out = labels.copy()
+    k = 0
+    while steps is None or k < steps:
+        spread = ndimage.grey_dilation(out + 1, footprint=_CROSS) - 1
+        todo = mask & (out == NO_CELL_REGION) & (spread != NO_CELL_REGION)
+        if not todo.any():
+            break
+        out[todo] = spread[todo]
+        k += 1
+    return out
+
+
+def partition_cells(free: OccupancyGrid, hallways: list[Hallway],
+                    p: RegionParams) -> np.ndarray:
+    """(H, W) region index of every free cell: hallways 0..H-1, then rooms (module docstring).
+
+    Non-free cells hold ``NO_CELL_REGION``.
+    """
+    res = free.resolution
+    mask = free.free
+    cells = hallway_cells(free, hallways, p.corridor_cell_margin)
+    rest = mask & (cells == NO_CELL_REGION)
+    clearance = ndimage.distance_transform_edt(mask) * res
+    cores, n_cores = ndimage.label(rest & (clearance > 0.5 * p.door_width), structure=_CROSS)
+    next_id = len(hallways)
+    if n_cores:
+        area = ndimage.sum_labels(np.ones_like(cores), cores, np.arange(1, n_cores + 1)) * res**2
+        keep = np.flatnonzero(area >= p.min_core_area) + 1
+        remap = np.full(n_cores + 1, NO_CELL_REGION, dtype=np.int64)
+        remap[keep] = next_id + np.arange(len(keep))
+        seeds = remap[cores]
+        next_id += len(keep)
+        seeds[cells != NO_CELL_REGION] = cells[cells != NO_CELL_REGION]
+        steps = math.ceil(0.5 * p.door_width / res) + 2
+        room_only = np.where(seeds >= len(hallways), seeds, NO_CELL_REGION)
+        grown = grow(room_only, rest, steps)
+        cells = np.where(grown != NO_CELL_REGION, grown, cells)
+    left = mask & (cells == NO_CELL_REGION)
+    pieces, n_pieces = ndimage.label(left, structure=_CROSS)
+    if n_pieces:
+        area = ndimage.sum_labels(np.ones_like(pieces), pieces,
+                                  np.arange(1, n_pieces + 1)) * res**2
+        big = np.flatnonzero(area >= p.min_room_area) + 1
+        remap = np.full(n_pieces + 1, NO_CELL_REGION, dtype=np.int64)
+        remap[big] = next_id + np.arange(len(big))
+        own = remap[pieces]
+        cells = np.where(own != NO_CELL_REGION, own, cells)
+    if (cells != NO_CELL_REGION).any():
+        cells = grow(cells, mask, None)
+    return cells

@@ -1,0 +1,110 @@
+"""Segments into regions, and the dominant wall lines of rooms and halls.
+
+A segment inside a hallway's box belongs to that hallway (:func:`romap.hallways.assign_hallways`:
+at a junction, to the hallway it is most parallel to). Every other segment belongs to the region
+of the free cells nearest to three points along it (a quarter, half and three quarters of its
+length), by majority, when they lie within ``segment_reach``; otherwise to no region (counted).
+
+A room's wall lines are found per dominant direction (the region's wall direction and its
+perpendicular): the offsets of the segments parallel to it are split where they leave a gap of
+more than ``wall_gap``, and the two clusters holding most length (at least ``min_wall_length``)
+are wall lines. A segment's wall group is the nearest parallel wall line within ``wall_offset``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from romap.grids.occupancy import OccupancyGrid
+from romap.hallways.frames import dominant_direction
+from romap.regions.params import RegionParams
+from romap.segment_map import NO_REGION, NO_WALL_GROUP, SegmentMap
+
+Line = tuple[tuple[float, float], tuple[float, float]]
+_FRACTIONS = (0.25, 0.5, 0.75)
+
+
+def nearest_cell_regions(free: OccupancyGrid, cells: np.ndarray, points: np.ndarray,
+                         reach: float) -> np.ndarray:
+    """(P,) region of the labelled cell nearest to each point within ``reach`` m, else -1."""
+    out = np.full(len(points), NO_REGION, dtype=np.int64)
+    labelled = cells != NO_REGION
+    if not labelled.any() or len(points) == 0:
+        return out
+    dist, (ri, ci) = ndimage.distance_transform_edt(~labelled, return_indices=True)
+    rc = free.cell_of(points)
+    ok = free.inside(rc)
+    r, c = rc[ok, 0], rc[ok, 1]
+    near = dist[r, c] * free.resolution <= reach
+    found = cells[ri[r, c], ci[r, c]]
+    out[np.flatnonzero(ok)] = np.where(near, found, NO_REGION)
+    return out
+
+
+def segment_regions(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray,
+                    n_hallways: int, p: RegionParams) -> np.ndarray:
+    """(N,) region of each segment: the majority region of the free cells nearest to it; a
+    segment in a hallway's box stays in its hallway unless those cells are a room's (a room
+    wall behind a thin corridor wall)."""
+    n = len(seg_map)
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    a, b = seg_map.starts, seg_map.ends
+    votes = np.stack([nearest_cell_regions(free, cells, a + t * (b - a), p.segment_reach)
+                      for t in _FRACTIONS], axis=1)
+    voted = np.full(n, NO_REGION, dtype=np.int64)
+    for k, row in enumerate(votes):
+        values, counts = np.unique(row[row != NO_REGION], return_counts=True)
+        if len(values):
+            top = values[counts == counts.max()]
+            voted[k] = votes[k, 1] if votes[k, 1] in top else int(top[0])
+    hall = seg_map.hallways.astype(np.int64)
+    keep_hallway = (hall != NO_REGION) & ~(voted >= n_hallways)
+    return np.where(keep_hallway, hall, voted)
+
+
+def _clusters(offsets: np.ndarray, weights: np.ndarray, gap: float) -> list[np.ndarray]:
+    """Index groups of sorted 1-D offsets split where consecutive ones are > ``gap`` apart."""
+    order = np.argsort(offsets)
+    cuts = np.flatnonzero(np.diff(offsets[order]) > gap) + 1
+    return [g for g in np.split(order, cuts) if weights[g].sum() > 0]
+
+
+def room_wall_lines(seg_map: SegmentMap, index: np.ndarray,
+                    p: RegionParams) -> tuple[list[Line], np.ndarray]:
+    """Wall lines of the room holding segments ``index``, and each one's group (or -1)."""
+    groups = np.full(len(index), NO_WALL_GROUP, dtype=np.int64)
+    lines: list[Line] = []
+    if len(index) == 0:
+        return lines, groups
+    starts, ends = seg_map.starts[index], seg_map.ends[index]
+    lengths = seg_map.lengths[index]
+    mids = 0.5 * (starts + ends)
+    dirs = seg_map.directions[index]
+    axis = dominant_direction(starts, ends)
+    best_dist = np.full(len(index), np.inf)
+    for direction in (axis, np.array([-axis[1], axis[0]])):
+        normal = np.array([-direction[1], direction[0]])
+        parallel = np.abs(dirs @ direction) >= np.cos(p.wall_angle)
+        idx = np.flatnonzero(parallel)
+        if len(idx) == 0:
+            continue
+        offsets = mids[idx] @ normal
+        clusters = _clusters(offsets, lengths[idx], p.wall_gap)
+        clusters.sort(key=lambda g: -lengths[idx[g]].sum())
+        for g in clusters[:2]:
+            members = idx[g]
+            if lengths[members].sum() < p.min_wall_length:
+                continue
+            c = float(np.average(offsets[g], weights=lengths[members]))
+            u = np.concatenate([starts[members] @ direction, ends[members] @ direction])
+            p0 = u.min() * direction + c * normal
+            p1 = u.max() * direction + c * normal
+            line_id = len(lines)
+            lines.append(((float(p0[0]), float(p0[1])), (float(p1[0]), float(p1[1]))))
+            dist = np.abs(mids[idx] @ normal - c)
+            take = (dist <= p.wall_offset) & (dist < best_dist[idx])
+            groups[idx[take]] = line_id
+            best_dist[idx[take]] = dist[take]
+    return lines, groups
