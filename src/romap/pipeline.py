@@ -1,10 +1,11 @@
 """From a robot log to hallway segment maps, and on to labelled maps with pictures.
 
 ``extract_map`` runs: read the log (CARMEN or ROS bag) -> per-scan line extraction
-(:mod:`romap.scans.extract`) -> fusion across scans (:mod:`romap.scans.fusion`) -> hallways from the
-trajectory's straight runs and the walls (:mod:`romap.hallways.detect`). ``map_log`` adds labelling
-of every hallway with a :class:`romap.labeler.Labeler` (imported lazily, so extraction works
-without the model) and writes the map JSON, one picture per hallway and an overview.
+(:mod:`romap.scans.extract`) -> fusion across scans (:mod:`romap.scans.fusion`) -> the scans
+ray-cast into an occupancy grid (:mod:`romap.grids.from_scans`) -> regions: hallways, rooms and
+halls, every segment in one (:mod:`romap.regions`). ``map_log`` adds labelling of every region
+with a :class:`romap.labeler.Labeler` (imported lazily, so extraction works without the model)
+and writes the map JSON, one picture per hallway and an overview.
 """
 
 from __future__ import annotations
@@ -19,13 +20,16 @@ from typing import Any, Protocol
 import numpy as np
 
 from romap.errors import InputError
-from romap.hallways.detect import HallwayParams, assign_hallways, detect_hallways
+from romap.grids.from_scans import RasterParams, rasterise_scans
+from romap.hallways.detect import HallwayParams
 from romap.hallways.trajectory import TrajectoryParams
 from romap.io.formats import write_map
+from romap.regions import RegionParams, RegionResult, find_regions
+from romap.regions.units import unit_view
 from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
-from romap.segment_map import NO_HALLWAY, SegmentMap
+from romap.segment_map import NO_REGION, SegmentMap
 
 
 class SupportsPredict(Protocol):
@@ -36,12 +40,19 @@ class SupportsPredict(Protocol):
 
 @dataclass(frozen=True)
 class PipelineParams:
-    """The parameters of every stage (see each class for units and defaults)."""
+    """The parameters of every stage (see each class for units and defaults).
+
+    ``regions`` holds the hallway and trajectory parameters region finding uses; ``trajectory``
+    and ``hallways`` are the round-one hallway detector's (:mod:`romap.hallways.detect`), kept
+    for callers that run it directly.
+    """
 
     extract: ExtractParams = field(default_factory=ExtractParams)
     fusion: FusionParams = field(default_factory=FusionParams)
     trajectory: TrajectoryParams = field(default_factory=TrajectoryParams)
     hallways: HallwayParams = field(default_factory=HallwayParams)
+    raster: RasterParams = field(default_factory=RasterParams)
+    regions: RegionParams = field(default_factory=RegionParams)
 
 
 def load_log(log: str | Path | ScanLog, *, progress: bool = False,
@@ -64,21 +75,31 @@ def trajectory_of(log: ScanLog) -> np.ndarray:
     return log.robot_poses[:, :2].copy()
 
 
-def extract_map(log: str | Path | ScanLog, params: PipelineParams | None = None, *,
-                progress: bool = False, **stage_params: Any) -> SegmentMap:
-    """The building's fused segment map with hallways, sides and frames.
-
-    Stage parameters may be given whole (``params``) or per stage as keywords ``extract=``,
-    ``fusion=``, ``trajectory=``, ``hallways=`` (overriding ``params``).
-    """
+def extract_regions(log: str | Path | ScanLog, params: PipelineParams | None = None, *,
+                    progress: bool = False, **stage_params: Any) -> RegionResult:
+    """The building's fused segment map with its regions (see :func:`extract_map`), and the
+    occupancy grid partition, doorways and notes of region finding."""
     p = replace(params or PipelineParams(), **stage_params)
     scan_log = load_log(log, progress=progress)
     if len(scan_log) == 0:
         raise InputError(scan_log.source or None, "the log holds no laser scans")
     lines = extract_lines(scan_log, p.extract)
     seg_map = fuse_lines(lines, p.fusion, source=scan_log.source)
-    hallways = detect_hallways(seg_map, trajectory_of(scan_log), p.hallways, p.trajectory)
-    return assign_hallways(seg_map, hallways, p.hallways)
+    if len(seg_map) == 0:
+        return RegionResult(replace(seg_map, regions=np.zeros(0, dtype=np.int64)),
+                            np.zeros((0, 0), dtype=np.int64))
+    grid = rasterise_scans(scan_log, p.raster)
+    return find_regions(grid, seg_map, trajectory_of(scan_log), p.regions)
+
+
+def extract_map(log: str | Path | ScanLog, params: PipelineParams | None = None, *,
+                progress: bool = False, **stage_params: Any) -> SegmentMap:
+    """The building's fused segment map with regions, hallways, sides and frames.
+
+    Stage parameters may be given whole (``params``) or per stage as keywords ``extract=``,
+    ``fusion=``, ``raster=``, ``regions=`` (overriding ``params``).
+    """
+    return extract_regions(log, params, progress=progress, **stage_params).seg_map
 
 
 def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredict:
@@ -112,28 +133,57 @@ def _for_hallway(labeler: SupportsPredict, h: int) -> SupportsPredict:
 
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
                    progress: bool = False) -> SegmentMap:
-    """A copy of the map with every hallway labelled; segments in no hallway stay unlabelled
-    (with uniform marginals when the labeller gives marginals).
+    """A copy of the map with every region labelled (every hallway, when the map has no
+    regions); segments in no region stay unlabelled (with uniform marginals when the labeller
+    gives marginals).
 
-    A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels hallway ``h``
-    with seed :func:`hallway_seed` ``(seed, h)``, not the same random stream for every hallway.
+    A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels region (or
+    hallway) ``r`` with seed :func:`hallway_seed` ``(seed, r)``, not the same random stream for
+    every unit; a hallway's region id is its hallway index, so hallways keep their seeds.
     """
     from tqdm import tqdm  # noqa: PLC0415
 
     out = seg_map.copy()
     marginals = np.full((len(out), 3), np.nan)
-    for h in tqdm(out.hallway_ids, desc="labelling hallways", unit="hallway",
-                  disable=not progress, file=sys.stderr):
-        idx = np.flatnonzero(out.hallways == h)
-        labelled = _for_hallway(labeler, h).predict(out.subset(idx))
+    units = _units(out)
+    for unit, (idx, view) in tqdm(units.items(), desc="labelling regions", unit="region",
+                                  disable=not progress, file=sys.stderr):
+        labelled = _for_hallway(labeler, unit).predict(view)
         out.labels[idx] = labelled.labels
         if labelled.marginals is not None:
             marginals[idx] = labelled.marginals
-    in_hallway = out.hallways != NO_HALLWAY
-    if np.all(np.isfinite(marginals[in_hallway])) and in_hallway.any():
+    held = np.zeros(len(out), dtype=bool)
+    for idx, _ in units.values():
+        held[idx] = True
+    if held.any() and np.all(np.isfinite(marginals[held])):
         # Map files hold marginals for all segments or none: unlabelled ones get 1/3 each.
         out.marginals = np.where(np.isfinite(marginals), marginals, 1.0 / 3.0)
     return out
+
+
+def _units(seg_map: SegmentMap) -> dict[int, tuple[np.ndarray, SegmentMap]]:
+    """Labelling unit id -> (positions in the map, view to label): regions, else hallways."""
+    if seg_map.regions is None or not seg_map.region_table:
+        return {h: (idx, seg_map.subset(idx)) for h in seg_map.hallway_ids
+                for idx in [np.flatnonzero(seg_map.hallways == h)]}
+    units = {}
+    for rid, region in sorted(seg_map.region_table.items()):
+        idx, view = unit_view(seg_map, region)
+        if len(idx):
+            units[rid] = (idx, view)
+    return units
+
+
+def region_summary(seg_map: SegmentMap) -> str:
+    """``H hallways, R rooms, K halls`` (and segments in no region) of a map with regions."""
+    kinds = [r.kind for r in seg_map.region_table.values()]
+    text = (f"{kinds.count('hallway')} hallways, {kinds.count('room')} rooms, "
+            f"{kinds.count('hall')} halls")
+    if seg_map.regions is not None:
+        loose = int(np.sum(seg_map.regions == NO_REGION))
+        if loose:
+            text += f", {loose} segments in no region (unlabelled)"
+    return text
 
 
 def write_map_json(seg_map: SegmentMap, path: str | Path) -> None:
@@ -157,12 +207,13 @@ def _plot_one_hallway(seg_map: SegmentMap, h: int, path: Path, fallback: Any) ->
 
 @dataclass
 class MapResult:
-    """What ``map_log`` produced: the map and the files written."""
+    """What ``map_log`` produced: the map, the files written and region finding's notes."""
 
     seg_map: SegmentMap
     map_path: Path
     overview_path: Path
     hallway_paths: list[Path]
+    notes: list[str] = field(default_factory=list)
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -182,7 +233,7 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             model: str | Path | SupportsPredict | None = None, *,
             params: PipelineParams | None = None, progress: bool = False,
             image_format: str = "png", log_options: dict[str, Any] | None = None) -> MapResult:
-    """Extract, label every hallway, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
+    """Extract, label every region, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
@@ -193,17 +244,17 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     out = prepare_out_dir(out_dir)
     labeler = resolve_labeler(model)
     scan_log = load_log(log, progress=progress, **(log_options or {}))
-    seg_map = extract_map(scan_log, params)
-    seg_map = label_hallways(seg_map, labeler, progress=progress)
+    found = extract_regions(scan_log, params)
+    seg_map = label_hallways(found.seg_map, labeler, progress=progress)
     map_path = out / "map.json"
     write_map_json(seg_map, map_path)
     overview = out / f"overview.{image_format}"
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
                   title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
-                  f"{len(seg_map.hallway_ids)} hallways")
+                  f"{region_summary(seg_map)}")
     hallway_paths = []
     for h in seg_map.hallway_ids:
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture, plot_hallway)
         hallway_paths.append(picture)
-    return MapResult(seg_map, map_path, overview, hallway_paths)
+    return MapResult(seg_map, map_path, overview, hallway_paths, found.notes)

@@ -15,8 +15,9 @@ from romap.labels import Label
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
-        subparsers, "map", "laser log to a labelled map: extract, find hallways, label, draw",
-        "Extract the segment map of a CARMEN log or ROS bag, label every hallway's segments "
+        subparsers, "map", "laser log to a labelled map: extract, find regions, label, draw",
+        "Extract the segment map of a CARMEN log or ROS bag, find its hallways, rooms and halls, "
+        "label every region's segments "
         "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
     add_log_options(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
@@ -43,8 +44,11 @@ def run(args: argparse.Namespace) -> int:
     seg_map = result.seg_map
     if len(seg_map) == 0:
         print(f"romap map: note: {empty_map_note(args.log)}", file=sys.stderr)
+    for note in result.notes:
+        print(f"romap map: note: {note}", file=sys.stderr)
     if not args.quiet:
         counts = ", ".join(f"{int(np.sum(seg_map.labels == lab))} {lab.code}" for lab in Label)
-        summary = f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, labels: {counts}"
+        summary = (f"{len(seg_map)} segments, {pipeline.region_summary(seg_map)}, "
+                   f"labels: {counts}")
         print(f"{summary} -> {result.map_path.parent}/")
     return 0

@@ -1,4 +1,7 @@
-"""The romap JSON map document (``"format": "romap-map"``, version 1): writer and strict reader.
+"""The romap JSON map document (``"format": "romap-map"``, version 2): writer and strict reader.
+
+Version 2 adds regions (:mod:`romap.io.json_regions`): a ``regions`` list, an ``outline`` per
+hallway and a ``region`` and ``wall_group`` per segment. Version 1 documents are still read.
 
 The writer puts one hallway and one segment on each line, floats in ``repr`` form so that reading
 gives back exactly the same numbers. The reader checks everything and raises a one-line
@@ -9,6 +12,7 @@ gives back exactly the same numbers. The reader checks everything and raises a o
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +20,13 @@ from romap.errors import InputError, RomapError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
+from romap.io.json_regions import (
+    check_points,
+    check_segment_regions,
+    hallway_outline,
+    read_regions,
+    regions_to_document,
+)
 from romap.io.records import (
     MapBuilder,
     check_frame,
@@ -25,12 +36,17 @@ from romap.io.records import (
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 
 FORMAT_NAME = "romap-map"
-FORMAT_VERSION = 1
-_TOP_KEYS = ("format", "version", "frame", "units", "source", "hallways", "segments")
+FORMAT_VERSION = 2
+#: Versions this reader accepts.
+READ_VERSIONS = (1, 2)
+_TOP_KEYS_V1 = ("format", "version", "frame", "units", "source", "hallways", "segments")
+_TOP_KEYS = (*_TOP_KEYS_V1, "regions")
 _TOP_REQUIRED = ("format", "version", "segments")
-_HALLWAY_KEYS = ("id", "origin", "axis", "width")
-_SEGMENT_KEYS = ("id", "start", "end", "hallway", "side", "label", "true_label", "marginals",
-                 "support", "scan_support")
+_HALLWAY_KEYS_V1 = ("id", "origin", "axis", "width")
+_HALLWAY_KEYS = (*_HALLWAY_KEYS_V1, "outline")
+_SEGMENT_KEYS_V1 = ("id", "start", "end", "hallway", "side", "label", "true_label", "marginals",
+                    "support", "scan_support")
+_SEGMENT_KEYS = (*_SEGMENT_KEYS_V1, "region", "wall_group")
 _SEGMENT_REQUIRED = ("id", "start", "end")
 
 
@@ -39,12 +55,15 @@ def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
     """The JSON-ready dictionary of a map (plain Python types only)."""
     hallways = [
         {"id": int(h), "origin": [float(f.origin[0]), float(f.origin[1])],
-         "axis": [float(f.axis[0]), float(f.axis[1])], "width": float(f.width)}
+         "axis": [float(f.axis[0]), float(f.axis[1])], "width": float(f.width),
+         "outline": hallway_outline(seg_map, h)}
         for h, f in sorted(seg_map.frames.items())
     ]
     segments = []
     for i, seg_id in enumerate(seg_map.ids):
         hall = int(seg_map.hallways[i])
+        region = -1 if seg_map.regions is None else int(seg_map.regions[i])
+        group = -1 if seg_map.wall_groups is None else int(seg_map.wall_groups[i])
         segments.append({
             "id": seg_id,
             "start": [float(seg_map.starts[i, 0]), float(seg_map.starts[i, 1])],
@@ -58,10 +77,12 @@ def map_to_document(seg_map: SegmentMap) -> dict[str, Any]:
             "support": None if seg_map.support is None else int(seg_map.support[i]),
             "scan_support": (None if seg_map.scan_support is None
                              else int(seg_map.scan_support[i])),
+            "region": None if region < 0 else region,
+            "wall_group": None if region < 0 or group < 0 else group,
         })
     return {"format": FORMAT_NAME, "version": FORMAT_VERSION, "frame": seg_map.frame,
             "units": seg_map.units, "source": seg_map.source, "hallways": hallways,
-            "segments": segments}
+            "regions": regions_to_document(seg_map), "segments": segments}
 
 
 def format_json_map(seg_map: SegmentMap) -> str:
@@ -73,9 +94,9 @@ def format_json_map(seg_map: SegmentMap) -> str:
 
     lines = ["{"]
     lines += [f"  {dump(k)}: {dump(doc[k])}," for k in _TOP_KEYS[:5]]
-    for key in ("hallways", "segments"):
+    for key in ("hallways", "regions", "segments"):
         items = [f"    {dump(item)}" for item in doc[key]]
-        end = "," if key == "hallways" else ""
+        end = "," if key != "segments" else ""
         if items:
             lines += [f"  {dump(key)}: [", ",\n".join(items), f"  ]{end}"]
         else:
@@ -111,14 +132,18 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
     if not isinstance(doc, LocatedDict):
         raise InputError(path, f"expected a JSON object with \"format\": \"{FORMAT_NAME}\", "
                          f"got {_kind(doc)}", 1)
-    _check_keys(path, doc, "the map object", _TOP_KEYS, _TOP_REQUIRED)
+    for key in _TOP_REQUIRED:
+        if key not in doc:
+            raise InputError(path, f"missing key {key!r} in the map object", doc.line)
     if doc["format"] != FORMAT_NAME:
         raise InputError(path, f"not a romap map: \"format\" is {_show(doc['format'])}, "
                          f"expected \"{FORMAT_NAME}\"", doc.line)
     version = doc["version"]
-    if not _is_int(version) or version != FORMAT_VERSION:
+    if not _is_int(version) or version not in READ_VERSIONS:
         raise InputError(path, f"unsupported romap map version {_show(version)}, this romap "
-                         f"reads version {FORMAT_VERSION}", doc.line)
+                         f"reads versions {', '.join(map(str, READ_VERSIONS))}", doc.line)
+    v1 = version == 1
+    _check_keys(path, doc, "the map object", _TOP_KEYS_V1 if v1 else _TOP_KEYS, _TOP_REQUIRED)
     meta = {}
     for key, default in (("frame", "map"), ("units", "m"), ("source", "")):
         value = doc.get(key, default)
@@ -128,12 +153,21 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
     if meta["units"] != "m":
         raise InputError(path, f"unsupported units {meta['units']!r}, expected 'm' (metres)",
                          doc.line)
-    frames = _read_hallways(path, doc)
+    frames = _read_hallways(path, doc, v1)
+    builder, refs = _read_segments(path, doc, v1)
     # hallways the file gives no frame for get an estimated one, null sides a computed one
-    return assign_hallway_frames(_read_segments(path, doc).build(frames=frames, **meta))
+    seg_map = assign_hallway_frames(builder.build(frames=frames, **meta))
+    if v1:
+        return seg_map
+    table = read_regions(path, doc, set(frames))
+    regions, groups = check_segment_regions(path, table, refs)
+    if not table:
+        return seg_map
+    return replace(seg_map, regions=regions, region_table=table, wall_groups=groups)
 
 
-def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, HallwayFrame]:
+def _read_hallways(path: str | Path | None, doc: LocatedDict,
+                   v1: bool) -> dict[int, HallwayFrame]:
     items = doc.get("hallways", [])
     if not isinstance(items, list):
         raise InputError(path, f"\"hallways\" must be a list, got {_kind(items)}", doc.line)
@@ -143,7 +177,8 @@ def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, Hallw
         line = item.line if isinstance(item, LocatedDict) else doc.line
         if not isinstance(item, LocatedDict):
             raise InputError(path, f"{where} must be an object, got {_kind(item)}", line)
-        _check_keys(path, item, where, _HALLWAY_KEYS, _HALLWAY_KEYS)
+        _check_keys(path, item, where, _HALLWAY_KEYS_V1 if v1 else _HALLWAY_KEYS,
+                    _HALLWAY_KEYS_V1)
         hid = item["id"]
         if not _is_int(hid) or hid < 0:
             raise InputError(path, f"{where}.id must be an integer >= 0, got {_show(hid)}", line)
@@ -155,20 +190,26 @@ def _read_hallways(path: str | Path | None, doc: LocatedDict) -> dict[int, Hallw
         if not _is_number(width):
             raise InputError(path, f"{where}.width must be a number, got {_show(width)}", line)
         frames[hid] = check_frame(path, hid, origin, axis=axis, width=width, line=line)
+        if item.get("outline") is not None:  # the hallway's region carries it too
+            check_points(path, item["outline"], f"{where}.outline", line)
     return frames
 
 
-def _read_segments(path: str | Path | None, doc: LocatedDict) -> MapBuilder:
+def _read_segments(path: str | Path | None, doc: LocatedDict,
+                   v1: bool) -> tuple[MapBuilder, list[tuple[str, int, Any, Any]]]:
+    """The segments, and each one's ``(id, line, region, wall_group)`` for the regions check."""
     items = doc["segments"]
     if not isinstance(items, list):
         raise InputError(path, f"\"segments\" must be a list, got {_kind(items)}", doc.line)
     builder = MapBuilder(path)
+    refs: list[tuple[str, int, Any, Any]] = []
     for k, item in enumerate(items):
         where = f"segments[{k}]"
         line = item.line if isinstance(item, LocatedDict) else doc.line
         if not isinstance(item, LocatedDict):
             raise InputError(path, f"{where} must be an object, got {_kind(item)}", line)
-        _check_keys(path, item, where, _SEGMENT_KEYS, _SEGMENT_REQUIRED)
+        _check_keys(path, item, where, _SEGMENT_KEYS_V1 if v1 else _SEGMENT_KEYS,
+                    _SEGMENT_REQUIRED)
         seg_id = item["id"]
         if not isinstance(seg_id, str):
             raise InputError(path, f"{where}.id must be a string, got {_show(seg_id)}", line)
@@ -194,9 +235,10 @@ def _read_segments(path: str | Path | None, doc: LocatedDict) -> MapBuilder:
         start = _pair(path, item["start"], f"segment {seg_id!r} start", line)
         end = _pair(path, item["end"], f"segment {seg_id!r} end", line)
         builder.add(line, seg_id, start, end, marginals=marginals, **fields)
+        refs.append((seg_id, line, item.get("region"), item.get("wall_group")))
     if not builder.ids:
         raise InputError(path, "no segments in file (\"segments\" is empty)", doc.line)
-    return builder
+    return builder, refs
 
 
 def _check_keys(path: str | Path | None, obj: LocatedDict, where: str, known: tuple[str, ...],

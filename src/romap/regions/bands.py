@@ -23,6 +23,8 @@ from romap.segment_map import SegmentMap
 
 #: A band is at least this many times as long as it is wide.
 BAND_ASPECT = 3.0
+#: Spacing of the aligned lattice (m): fine enough for corridors of 1 m and more.
+BAND_STEP = 0.2
 
 
 def _forward_counts(m: np.ndarray) -> np.ndarray:
@@ -40,11 +42,11 @@ def run_lengths(mask: np.ndarray, axis: int) -> np.ndarray:
     return np.moveaxis(out, -1, axis)
 
 
-def _lattice(free: OccupancyGrid, axis: np.ndarray) -> tuple[np.ndarray, np.ndarray,
-                                                              np.ndarray]:
-    """Free mask sampled on a lattice aligned with ``axis``: (mask[v, u], u values, v values)."""
+def _lattice(free: OccupancyGrid, axis: np.ndarray,
+             res: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Free mask sampled every ``res`` m on a lattice aligned with ``axis``:
+    (mask[v, u], u values, v values)."""
     h, w = free.shape
-    res = free.resolution
     corners = free.centre_of(np.array([[0, 0], [0, w - 1], [h - 1, 0], [h - 1, w - 1]]))
     normal = np.array([-axis[1], axis[0]])
     u = corners @ axis
@@ -61,8 +63,8 @@ def _lattice(free: OccupancyGrid, axis: np.ndarray) -> tuple[np.ndarray, np.ndar
 
 
 def _bands_along(free: OccupancyGrid, axis: np.ndarray, p: RegionParams) -> list[StraightRun]:
-    res = free.resolution
-    mask, us, vs = _lattice(free, axis)
+    res = max(free.resolution, BAND_STEP)
+    mask, us, vs = _lattice(free, axis, res)
     across = run_lengths(mask, axis=0) * res
     along = run_lengths(mask, axis=1) * res
     need = np.maximum(BAND_ASPECT * across, p.trajectory.min_run_length)

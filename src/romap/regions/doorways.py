@@ -39,6 +39,19 @@ def _edges(cells: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     return ca, cb, cells[ca[:, 0], ca[:, 1]], cells[cb[:, 0], cb[:, 1]]
 
 
+def _doorway(free: OccupancyGrid, rc: np.ndarray, pair: tuple[int, int]) -> Doorway:
+    """The doorway of one stretch of boundary cells ``rc`` (K, 2)."""
+    xy = free.centre_of(rc)
+    centre = xy.mean(axis=0)
+    width = free.resolution
+    if len(xy) > 1:
+        d = xy - centre
+        _, _, vt = np.linalg.svd(d, full_matrices=False)
+        along = d @ vt[0]
+        width += float(along.max() - along.min())
+    return Doorway((float(centre[0]), float(centre[1])), width, pair)
+
+
 def find_doorways(free: OccupancyGrid, cells: np.ndarray,
                   min_width: float = 0.3) -> list[Doorway]:
     """Doorways between the regions of a cell partition (see the module docstring); stretches
@@ -50,21 +63,15 @@ def find_doorways(free: OccupancyGrid, cells: np.ndarray,
     doorways = []
     for pair in sorted({(int(x), int(y)) for x, y in zip(lo, hi, strict=True)}):
         sel = (lo == pair[0]) & (hi == pair[1])
-        mask = np.zeros(cells.shape, dtype=bool)
-        mask[ca[sel, 0], ca[sel, 1]] = True
-        mask[cb[sel, 0], cb[sel, 1]] = True
-        parts, n = ndimage.label(mask, structure=np.ones((3, 3)))
-        for k in range(1, n + 1):
-            rc = np.argwhere(parts == k)
-            xy = free.centre_of(rc)
-            centre = xy.mean(axis=0)
-            d = xy - centre
-            if len(xy) > 1:
-                _, _, vt = np.linalg.svd(d, full_matrices=False)
-                along = d @ vt[0]
-                width = float(along.max() - along.min()) + free.resolution
-            else:
-                width = free.resolution
-            if width >= min_width:
-                doorways.append(Doorway((float(centre[0]), float(centre[1])), width, pair))
+        rc = np.concatenate([ca[sel], cb[sel]])
+        r0, c0 = rc.min(axis=0)
+        mask = np.zeros(tuple(rc.max(axis=0) - (r0, c0) + 1), dtype=bool)
+        mask[rc[:, 0] - r0, rc[:, 1] - c0] = True
+        parts, _ = ndimage.label(mask, structure=np.ones((3, 3)))
+        for k, sl in enumerate(ndimage.find_objects(parts), start=1):
+            corner = np.array([sl[0].start + r0, sl[1].start + c0])
+            local = np.argwhere(parts[sl] == k) + corner
+            doorway = _doorway(free, local, pair)
+            if doorway.width >= min_width:
+                doorways.append(doorway)
     return doorways

@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from scipy import ndimage
 
 from romap.grids.occupancy import OccupancyGrid
 from romap.hallways.detect import Hallway, assign_hallways
@@ -132,9 +133,12 @@ def _region_table(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray, *
     n_cells = int(cells.max()) + 1 if cells.size and cells.max() >= 0 else 0
     n_regions = max(n_cells, len(hallways), int(regions.max()) + 1 if len(regions) else 0)
     degenerate = 0
+    boxes = ndimage.find_objects(cells + 1) if cells.size else []
     for rid in range(n_regions):
         idx = np.flatnonzero(regions == rid)
-        outline = mask_outline(free, cells == rid)
+        box = boxes[rid] if rid < len(boxes) else None
+        outline = (np.zeros((0, 2)) if box is None
+                   else mask_outline(free, cells[box] == rid, (box[0].start, box[1].start)))
         if rid < len(hallways):
             hallway = hallways[rid]
             if len(outline) < 3:

@@ -20,8 +20,23 @@ def polygon_area(poly: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
-def mask_outline(free: OccupancyGrid, mask: np.ndarray) -> np.ndarray:
-    """(K, 2) counter-clockwise outline of the cells ``mask`` (not closed); (0, 2) if empty."""
+def drop_collinear(ring: np.ndarray) -> np.ndarray:
+    """The vertices of a closed ring (K, 2) where its direction changes."""
+    if len(ring) < 4:
+        return ring
+    before = ring - np.roll(ring, 1, axis=0)
+    after = np.roll(ring, -1, axis=0) - ring
+    cross = before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0]
+    keep = np.abs(cross) > 1e-12
+    return ring[keep] if keep.sum() >= 3 else ring
+
+
+def mask_outline(free: OccupancyGrid, mask: np.ndarray,
+                 corner: tuple[int, int] = (0, 0)) -> np.ndarray:
+    """(K, 2) counter-clockwise outline of the cells ``mask`` (not closed); (0, 2) if empty.
+
+    ``mask`` may be a window of the grid whose cell (0, 0) is the grid's cell ``corner``.
+    """
     rows, cols = np.nonzero(mask)
     if len(rows) == 0:
         return np.zeros((0, 2))
@@ -33,10 +48,11 @@ def mask_outline(free: OccupancyGrid, mask: np.ndarray) -> np.ndarray:
         return np.zeros((0, 2))
     ring = max(lines, key=len)
     # contour coordinates are (x = column, y = row) of the padded array
-    rc = np.stack([ring[:, 1] + r0 - 1, ring[:, 0] + c0 - 1], axis=1)
+    rc = np.stack([ring[:, 1] + r0 - 1 + corner[0], ring[:, 0] + c0 - 1 + corner[1]], axis=1)
     xy = free.centre_of(rc)
     if len(xy) > 1 and np.allclose(xy[0], xy[-1]):
         xy = xy[:-1]
+    xy = drop_collinear(xy)
     if len(xy) > 3:
         keep = douglas_peucker(np.concatenate([xy, xy[:1]]), free.resolution)
         xy = np.concatenate([xy, xy[:1]])[keep][:-1]

@@ -6,9 +6,10 @@ whose centre line is nearest relative to its half-width. The remaining free cell
 openings narrower than ``door_width``: cells farther than half a door width from anything not
 free are *cores*, each connected core (at least ``min_core_area``) seeds a room, and rooms grow
 back over the free cells next to the walls, each cell to the seed it is reached from first (a
-geodesic growth, so it never crosses a wall). Free pieces no seed reaches are rooms of their own
-when at least ``min_room_area``, else they join the nearest region: door recesses join their
-hallway this way, while a room grows through its open door up to the corridor's wall line.
+geodesic growth, so it never crosses a wall). Free pieces no seed reaches are rooms of their
+own when at least ``min_room_area``, else they join the region of the nearest cell: door
+recesses join their hallway this way, while a room grows through its open door up to the
+corridor's wall line.
 """
 
 from __future__ import annotations
@@ -68,18 +69,32 @@ def hallway_cells(free: OccupancyGrid, hallways: list[Hallway], margin: float) -
     return out
 
 
-def grow(labels: np.ndarray, mask: np.ndarray, steps: int | None) -> np.ndarray:
+def grow(labels: np.ndarray, mask: np.ndarray, steps: int) -> np.ndarray:
     """Labels (>= 0) spread into unlabelled cells of ``mask`` one 4-neighbour step at a time,
     ``steps`` times or until nothing changes; a cell reached by several takes the largest."""
     out = labels.copy()
-    k = 0
-    while steps is None or k < steps:
-        spread = ndimage.grey_dilation(out + 1, footprint=_CROSS) - 1
+    for _ in range(steps):
+        spread = np.full_like(out, NO_CELL_REGION)
+        np.maximum(spread[1:], out[:-1], out=spread[1:])
+        np.maximum(spread[:-1], out[1:], out=spread[:-1])
+        np.maximum(spread[:, 1:], out[:, :-1], out=spread[:, 1:])
+        np.maximum(spread[:, :-1], out[:, 1:], out=spread[:, :-1])
         todo = mask & (out == NO_CELL_REGION) & (spread != NO_CELL_REGION)
         if not todo.any():
             break
         out[todo] = spread[todo]
-        k += 1
+    return out
+
+
+def fill_nearest(labels: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """Unlabelled cells of ``mask`` take the label of the nearest labelled cell."""
+    labelled = labels != NO_CELL_REGION
+    todo = mask & ~labelled
+    if not todo.any() or not labelled.any():
+        return labels
+    _, (ri, ci) = ndimage.distance_transform_edt(~labelled, return_indices=True)
+    out = labels.copy()
+    out[todo] = labels[ri[todo], ci[todo]]
     return out
 
 
@@ -118,6 +133,4 @@ def partition_cells(free: OccupancyGrid, hallways: list[Hallway],
         remap[big] = next_id + np.arange(len(big))
         own = remap[pieces]
         cells = np.where(own != NO_CELL_REGION, own, cells)
-    if (cells != NO_CELL_REGION).any():
-        cells = grow(cells, mask, None)
-    return cells
+    return fill_nearest(cells, mask)

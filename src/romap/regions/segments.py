@@ -25,21 +25,30 @@ Line = tuple[tuple[float, float], tuple[float, float]]
 _FRACTIONS = (0.25, 0.5, 0.75)
 
 
-def nearest_cell_regions(free: OccupancyGrid, cells: np.ndarray, points: np.ndarray,
-                         reach: float) -> np.ndarray:
-    """(P,) region of the labelled cell nearest to each point within ``reach`` m, else -1."""
-    out = np.full(len(points), NO_REGION, dtype=np.int64)
-    labelled = cells != NO_REGION
-    if not labelled.any() or len(points) == 0:
+class NearestRegion:
+    """Region of the labelled cell nearest to a point, within a reach (one distance transform
+    for all queries)."""
+
+    def __init__(self, free: OccupancyGrid, cells: np.ndarray, reach: float) -> None:
+        self.free, self.cells, self.reach = free, cells, reach
+        labelled = cells != NO_REGION
+        self.empty = not labelled.any()
+        if not self.empty:
+            self.dist, self.index = ndimage.distance_transform_edt(~labelled,
+                                                                   return_indices=True)
+
+    def __call__(self, points: np.ndarray) -> np.ndarray:
+        """(P,) region of the nearest labelled cell within ``reach`` m of each point, else -1."""
+        out = np.full(len(points), NO_REGION, dtype=np.int64)
+        if self.empty or len(points) == 0:
+            return out
+        rc = self.free.cell_of(points)
+        ok = self.free.inside(rc)
+        r, c = rc[ok, 0], rc[ok, 1]
+        near = self.dist[r, c] * self.free.resolution <= self.reach
+        found = self.cells[self.index[0][r, c], self.index[1][r, c]]
+        out[np.flatnonzero(ok)] = np.where(near, found, NO_REGION)
         return out
-    dist, (ri, ci) = ndimage.distance_transform_edt(~labelled, return_indices=True)
-    rc = free.cell_of(points)
-    ok = free.inside(rc)
-    r, c = rc[ok, 0], rc[ok, 1]
-    near = dist[r, c] * free.resolution <= reach
-    found = cells[ri[r, c], ci[r, c]]
-    out[np.flatnonzero(ok)] = np.where(near, found, NO_REGION)
-    return out
 
 
 def segment_regions(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray,
@@ -51,8 +60,8 @@ def segment_regions(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray,
     if n == 0:
         return np.zeros(0, dtype=np.int64)
     a, b = seg_map.starts, seg_map.ends
-    votes = np.stack([nearest_cell_regions(free, cells, a + t * (b - a), p.segment_reach)
-                      for t in _FRACTIONS], axis=1)
+    nearest = NearestRegion(free, cells, p.segment_reach)
+    votes = np.stack([nearest(a + t * (b - a)) for t in _FRACTIONS], axis=1)
     voted = np.full(n, NO_REGION, dtype=np.int64)
     for k, row in enumerate(votes):
         values, counts = np.unique(row[row != NO_REGION], return_counts=True)
