@@ -23,7 +23,7 @@ def test_map_without_model_uses_the_shipped_model(carmen_log, tmp_path,  # noqa:
     hallway_labels = [seg["label"] for seg in doc["segments"] if seg["hallway"] is not None]
     assert hallway_labels and all(code in {"W", "D", "O"} for code in hallway_labels)
     captured = capsys.readouterr()
-    assert "1 hallways, labels:" in captured.out
+    assert "1 hallways, 0 rooms, 0 halls, labels:" in captured.out
 
 
 def test_map_with_model_labels_hallways(carmen_log, tmp_path, monkeypatch) -> None:  # noqa: F811
