@@ -21,23 +21,43 @@ from romap.regions.params import RegionParams
 from romap.segment_map import SegmentMap
 
 
-def corridor_candidates(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | None,
-                        p: RegionParams) -> list[StraightRun]:
-    """Straight runs of the path (if any) followed by the grid's straight free bands."""
-    runs = [] if path is None or len(path) < 2 else straight_runs(path, p.trajectory)
-    return runs + band_runs(free, seg_map, p)
-
-
-def find_hallways(seg_map: SegmentMap, free: OccupancyGrid, path: np.ndarray | None,
-                  p: RegionParams) -> list[Hallway]:
-    """The hallways of the map, longest first (see the module docstring)."""
+def _checked(seg_map: SegmentMap, runs: list[StraightRun], p: RegionParams) -> list[Hallway]:
+    """The runs whose walls make a hallway, duplicates joined."""
     found = []
-    for run in corridor_candidates(free, seg_map, path, p):
+    for run in runs:
         hallway = _hallway_of_run(seg_map, run, p.hallways)
         if hallway is not None and _long_enough(hallway, p):
             found.append(hallway)
     merged = _merge_duplicates(seg_map, found, p.hallways, p.trajectory)
     return [h for h in merged if _long_enough(h, p)]
+
+
+def inside_share(hallway: Hallway, others: list[Hallway], step: float = 0.5) -> float:
+    """Share of ``hallway``'s centre line lying inside some hallway of ``others``."""
+    f = hallway.frame
+    u = np.arange(hallway.extent[0], hallway.extent[1] + 1e-9, step)
+    pts = np.asarray(f.origin) + u[:, None] * np.asarray(f.axis)
+    inside = np.zeros(len(pts), dtype=bool)
+    for other in others:
+        uv = other.frame.to_frame(pts)
+        inside |= ((uv[:, 0] >= other.extent[0]) & (uv[:, 0] <= other.extent[1])
+                   & (np.abs(uv[:, 1]) <= 0.5 * other.frame.width))
+    return float(inside.mean()) if len(inside) else 0.0
+
+
+def find_hallways(seg_map: SegmentMap, free: OccupancyGrid, path: np.ndarray | None,
+                  p: RegionParams) -> list[Hallway]:
+    """The hallways of the map, longest first (see the module docstring).
+
+    The robot's path is the stronger evidence: hallways from the grid's free bands are added
+    only where less than a third of their centre line runs inside a hallway of the path.
+    """
+    runs = [] if path is None or len(path) < 2 else straight_runs(path, p.trajectory)
+    from_path = _checked(seg_map, runs, p)
+    from_bands = [h for h in _checked(seg_map, band_runs(free, seg_map, p), p)
+                  if inside_share(h, from_path) < 1.0 / 3.0]
+    return sorted(from_path + from_bands, key=lambda h: h.extent[1] - h.extent[0],
+                  reverse=True)
 
 
 def _long_enough(hallway: Hallway, p: RegionParams) -> bool:

@@ -7,9 +7,10 @@ wall line, the shared contract).
 
 Until the model honours ``wall_groups`` (:data:`MODEL_HONOURS_WALL_GROUPS`), a room is labelled
 through the per-side model instead: its frame's axis runs along its first (longest) wall line,
-the centre line midway between that line and the parallel wall line across the room, and every
-segment gets the side its midpoint lies on, except the segments of wall lines across the axis,
-which get no side (no Wall object; local and neighbourhood features only).
+the centre line midway between that line and the parallel wall line across the room (the two
+sides' Wall objects stand in for those two wall lines). The segments of these two wall groups
+get the side their midpoint lies on; every other segment (wall lines across the axis, furniture
+standing in the room) gets no side: no Wall object, local and neighbourhood features only.
 """
 
 from __future__ import annotations
@@ -47,16 +48,16 @@ def unit_view(seg_map: SegmentMap, region: Region) -> tuple[np.ndarray, SegmentM
     if MODEL_HONOURS_WALL_GROUPS:
         return idx, replace(view, hallways=zeros, sides=np.full(len(idx), NO_SIDE),
                             wall_groups=groups, frames={})
-    frame, across = room_frame(view, region)
+    frame, pair = room_frame(view, region)
     v = frame.to_frame(view.midpoints)[:, 1]
     sides = np.where(v >= 0.0, LEFT, RIGHT).astype(np.int8)
-    sides[np.isin(groups, across)] = NO_SIDE
+    sides[~np.isin(groups, pair)] = NO_SIDE
     return idx, replace(view, hallways=zeros, sides=sides, wall_groups=None,
                         frames={0: frame})
 
 
 def room_frame(view: SegmentMap, region: Region) -> tuple[HallwayFrame, np.ndarray]:
-    """The per-side frame of a room (module docstring) and its wall lines across the axis."""
+    """The per-side frame of a room (module docstring) and the wall lines it stands for."""
     lines = np.asarray(region.wall_lines, dtype=float).reshape(-1, 2, 2)
     centre = (np.asarray(region.outline, dtype=float).mean(axis=0) if len(region.outline)
               else view.midpoints.mean(axis=0) if len(view) else np.zeros(2))
@@ -71,9 +72,12 @@ def room_frame(view: SegmentMap, region: Region) -> tuple[HallwayFrame, np.ndarr
     offsets = lines.mean(axis=1) @ normal
     mine = offsets[0]
     others = offsets[parallel & (np.abs(offsets - mine) > 0.5)]
+    pair = [0]
     if len(others):
-        across_line = others[np.argmax(np.abs(others - mine))]
-        mid, width = 0.5 * (mine + across_line), float(abs(across_line - mine))
+        k = int(np.argmax(np.where(parallel & (np.abs(offsets - mine) > 0.5),
+                                   np.abs(offsets - mine), -1.0)))
+        pair.append(k)
+        mid, width = 0.5 * (mine + offsets[k]), float(abs(offsets[k] - mine))
     else:
         side = np.sign((centre @ normal) - mine) or 1.0
         mid, width = mine + side * 0.5 * NOMINAL_HALLWAY_WIDTH, NOMINAL_HALLWAY_WIDTH
@@ -81,4 +85,4 @@ def room_frame(view: SegmentMap, region: Region) -> tuple[HallwayFrame, np.ndarr
     origin = along * axis + mid * normal
     frame = HallwayFrame((float(origin[0]), float(origin[1])), (float(axis[0]), float(axis[1])),
                          width)
-    return frame, np.flatnonzero(~parallel)
+    return frame, np.asarray(pair, dtype=np.int64)

@@ -14,6 +14,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Polygon
 
 from romap.errors import RomapError
 from romap.io.atomic import atomic_write_bytes
@@ -23,6 +25,9 @@ from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 LABEL_COLOURS = {int(Label.WALL): "black", int(Label.DOOR): "red", int(Label.OTHER): "green"}
 IN_HALLWAY_COLOUR = "0.35"
 NO_HALLWAY_COLOUR = "0.75"
+#: Fill colours of region kinds in the overview, and their letters before the region id.
+REGION_COLOURS = {"hallway": "tab:orange", "room": "tab:blue", "hall": "tab:purple"}
+REGION_LETTERS = {"hallway": "H", "room": "R", "hall": "A"}
 #: Picture file extensions the plots can write.
 PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
 
@@ -73,7 +78,11 @@ def plot_overview(seg_map: SegmentMap, path: str | Path, *, trajectory: np.ndarr
         ax.plot(trajectory[:, 0], trajectory[:, 1], "-", color="tab:blue", lw=0.4, alpha=0.5)
     segments = np.stack([seg_map.starts, seg_map.ends], axis=1)
     ax.add_collection(LineCollection(list(segments), colors=_colours(seg_map), linewidths=1.0))
-    for h in seg_map.hallway_ids:
+    if seg_map.region_table:
+        _draw_regions(ax, seg_map)
+        fig.legend(handles=_legend(seg_map, trajectory is not None), loc="upper center",
+                   ncol=5, fontsize=7, frameon=False)
+    for h in ([] if seg_map.region_table else seg_map.hallway_ids):
         frame = seg_map.frames.get(h)
         if frame is None:
             continue
@@ -92,6 +101,37 @@ def plot_overview(seg_map: SegmentMap, path: str | Path, *, trajectory: np.ndarr
     ax.set_title(title or f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, "
                  f"{n_in} segments in hallways", fontsize=9)
     _save(fig, path)
+
+
+def _draw_regions(ax: object, seg_map: SegmentMap) -> None:
+    """Each region's outline filled by kind, with its letter and id; unlabelled segments
+    marked with a cross."""
+    for rid, region in sorted(seg_map.region_table.items()):
+        colour = REGION_COLOURS.get(region.kind, "0.5")
+        if len(region.outline) >= 3:
+            ax.add_patch(Polygon(region.outline, closed=True, facecolor=colour, alpha=0.12,
+                                 edgecolor=colour, lw=0.6))
+            x, y = np.asarray(region.outline).mean(axis=0)
+            ax.text(x, y, f"{REGION_LETTERS.get(region.kind, '?')}{rid}", color=colour,
+                    fontsize=6, ha="center", va="center", fontweight="bold")
+    loose = seg_map.labels < 0
+    if loose.any():
+        mids = seg_map.midpoints[loose]
+        ax.plot(mids[:, 0], mids[:, 1], "x", color="crimson", ms=4, mew=0.8)
+
+
+def _legend(seg_map: SegmentMap, with_path: bool) -> list[object]:
+    kinds = {r.kind for r in seg_map.region_table.values()}
+    handles: list[object] = [Line2D([], [], color=c, lw=1.2, label=lab.name.title())
+                             for lab, c in ((Label.WALL, "black"), (Label.DOOR, "red"),
+                                            (Label.OTHER, "green"))]
+    handles.append(Line2D([], [], color=NO_HALLWAY_COLOUR, marker="x", mec="crimson",
+                          lw=1.2, label="unlabelled segment"))
+    handles += [Patch(facecolor=REGION_COLOURS[k], alpha=0.3, edgecolor=REGION_COLOURS[k],
+                      label=f"{k} ({REGION_LETTERS[k]}id)") for k in REGION_COLOURS if k in kinds]
+    if with_path:
+        handles.append(Line2D([], [], color="tab:blue", lw=0.6, alpha=0.5, label="robot path"))
+    return handles
 
 
 def plot_hallway(seg_map: SegmentMap, hallway: int, path: str | Path, *,

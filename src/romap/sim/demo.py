@@ -20,7 +20,9 @@ from romap.errors import RomapError
 from romap.segment_map import NO_HALLWAY, SegmentMap
 from romap.sim.generate import generate_world
 from romap.sim.laser import Scanner
+from romap.sim.region_scores import corridor_scores
 from romap.sim.run import SimulationFiles, simulate_to_dir
+from romap.sim.styles import get_style
 from romap.sim.truth import (
     assign_truth,
     associate,
@@ -79,7 +81,8 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
         msg = ("no labelling model: this installation ships no default model "
                "(romap.learning.default_model); pass --model MODEL.json")
         raise RomapError(msg)
-    overrides = {} if length is None else {"hallway_length": (length, length)}
+    building = get_style(style).layout == "building"
+    overrides = {} if length is None or building else {"hallway_length": (length, length)}
     world = generate_world(style, seed=seed, **overrides)
     out = Path(out_dir)
     files = simulate_to_dir(world, out, scanner=scanner, seed=seed)
@@ -97,6 +100,14 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
     from romap.sim.plot import world_figure  # noqa: PLC0415
 
     acc = "" if labelling is None else f"; labelling accuracy {labelling['accuracy']:.1%}"
+    if building:
+        from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
+
+        plot_overview(seg_map, picture, trajectory=files.simulated.true_poses[:, :2],
+                      title=f"simulated building (seed {seed}): "
+                      f"{pipeline.region_summary(seg_map)}{acc}")
+        return DemoResult(world, files, seg_map, extraction, labelling, detection, map_path,
+                          picture)
     fig = world_figure(world, files.simulated.log, seg_map=seg_map.subset(
         seg_map.hallways != NO_HALLWAY), title=f"simulated {style} hallway (seed {seed}): "
         f"true world, trajectory and a few scans{acc}", crop=1.5)
@@ -118,6 +129,8 @@ def object_detection(world: World, files: SimulationFiles,
 def format_report(result: DemoResult) -> list[str]:
     """The lines ``romap demo`` prints."""
     w, ex = result.world, result.extraction
+    if get_style(w.style).layout == "building":
+        return _building_report(result)
     lines = [f"simulated {w.style} hallway {w.name}: {w.hallways[0].length:.0f} m, "
              f"{len(w.doors)} doors, {len(w.clutter)} clutter objects; "
              f"{len(result.files.simulated.log)} scans -> {result.files.log_path}"]
@@ -144,5 +157,32 @@ def format_report(result: DemoResult) -> list[str]:
                      + ", ".join(f"{name} {d[code]['detected']}/{d[code]['visible']}"
                                  for code, name in (("W", "walls"), ("D", "doors"),
                                                     ("O", "others"))))
+    lines.append(f"wrote {result.map_path} and {result.picture_path}")
+    return lines
+
+
+def _building_report(result: DemoResult) -> list[str]:
+    """The lines ``romap demo --style building`` prints: regions, corridors, accuracy."""
+    w, m = result.world, result.seg_map
+    n_open = sum(d.is_open for d in w.doors)
+    sc = corridor_scores(m, w.hallways)
+    lines = [f"simulated building {w.name}: {len(w.hallways)} straight corridor pieces, "
+             f"{len(w.doors)} doors ({n_open} open), {len(w.clutter)} clutter objects; "
+             f"{len(result.files.simulated.log)} scans -> {result.files.log_path}",
+             f"regions: {pipeline.region_summary(m)}; corridor pieces found {sc.found}/"
+             f"{sc.present} ({sc.spurious} spurious hallways); {len(m)} segments"]
+    lab = result.labelling
+    if lab is None:
+        lines.append("labelling: skipped (no model)")
+    else:
+        right = m.labels == m.true_labels
+        hall, room = m.hallways >= 0, (m.regions >= 0) & (m.hallways < 0)
+        share = [f"{name} {right[k].mean():.1%} of {int(k.sum())}" for name, k in
+                 (("hallways", hall), ("rooms and halls", room)) if k.any()]
+        lines.append(f"labelling accuracy against the truth: {lab['accuracy']:.1%} of "
+                     f"{lab['segments']} labelled segments ({', '.join(share)})")
+        c = np.array(lab["confusion"])
+        lines.append("  confusion (rows true W D O, columns predicted): "
+                     + " | ".join(" ".join(f"{v:3d}" for v in row) for row in c))
     lines.append(f"wrote {result.map_path} and {result.picture_path}")
     return lines

@@ -51,6 +51,10 @@ def generate_world(style: str | Style = "office", seed: int = 0, **overrides: ob
     st = get_style(style) if isinstance(style, str) else style
     if overrides:
         st = st.with_overrides(**overrides)
+    if st.layout == "building":
+        from romap.sim.building import generate_building  # noqa: PLC0415  (imports this module)
+
+        return generate_building(st, seed)
     lo, hi = st.hallway_length
     if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo <= hi <= MAX_HALLWAY_LENGTH):
         msg = (f"style {st.name}: hallway_length must be a range within (0, "

@@ -50,6 +50,7 @@ class Style:
     clutter_mix: dict[str, float] = field(
         default_factory=lambda: {"box": 0.4, "bin": 0.3, "furniture": 0.2, "person": 0.1})
     end_walls: bool = True  #: close the hallway at both ends (walls across the axis: Other)
+    layout: str = "hallway"  #: ``hallway`` (one corridor) or ``building`` (romap.sim.building)
 
     def with_overrides(self, **changes: object) -> Style:
         """A copy with some parameters changed; unknown names raise :class:`RomapError`."""
@@ -103,6 +104,14 @@ STYLES: dict[str, Style] = {
         crossings_per_10m=0.15,
         clutter_per_10m=3.0,
         clutter_mix={"box": 0.35, "bin": 0.15, "furniture": 0.35, "person": 0.15},
+    ),
+    "building": Style(
+        name="building",
+        description="a whole floor: corridors at T and L junctions (one 5-6 m wide, one with a "
+        "bend), rooms behind open and closed doors, a hall with clutter",
+        door_width=(0.80, 0.95),
+        recess_depth=(0.05, 0.15),
+        layout="building",
     ),
 }
 
