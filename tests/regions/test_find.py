@@ -84,3 +84,29 @@ def test_run_lengths() -> None:
     mask = np.array([[1, 1, 0, 1, 1, 1, 0], [0, 1, 1, 1, 1, 0, 1]], dtype=bool)
     assert run_lengths(mask, 1).tolist() == [[2, 2, 0, 3, 3, 3, 0], [0, 4, 4, 4, 4, 0, 1]]
     assert run_lengths(mask, 0).tolist() == [[1, 2, 0, 2, 2, 1, 0], [0, 2, 1, 2, 2, 0, 1]]
+
+
+def test_one_segment_and_a_standing_robot() -> None:
+    grid, seg_map, _ = corridor_and_room()
+    one = seg_map.subset([7])  # the room's far wall alone
+    standing = np.tile([[10.0, 1.0]], (50, 1))
+    result = find_regions(grid, one, standing)
+    assert len(result.seg_map) == 1
+    assert result.unassigned == 0
+    assert result.seg_map.regions[0] in result.regions
+    assert any("the robot moved 0.0 m" in note for note in result.notes)
+
+
+def test_grid_without_free_cells() -> None:
+    from romap.grids.occupancy import OccupancyGrid  # noqa: PLC0415
+
+    grid, seg_map, path = corridor_and_room()
+    empty = OccupancyGrid(np.full(grid.shape, -1, dtype=np.int8), grid.resolution, grid.origin)
+    result = find_regions(empty, seg_map, path)
+    # the hallway still comes from the path and its walls, its outline from its box; the
+    # room's walls beyond the box have no free cell to belong to: counted, not dropped
+    (hallway,) = result.regions.values()
+    assert hallway.kind == "hallway"
+    assert abs(polygon_area(hallway.outline)) == pytest.approx(40.0, rel=0.05)
+    assert result.seg_map.regions.tolist()[5:8] == [NO_REGION] * 3
+    assert result.unassigned == 3

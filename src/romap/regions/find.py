@@ -73,6 +73,9 @@ def find_regions(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | No
     notes = []
     if path is None or len(path) < 2:
         notes.append("no robot path: hallways from the free space of the grid only")
+    elif _travel(path) < p.trajectory.min_run_length:
+        notes.append(f"the robot moved {_travel(path):.1f} m, less than one straight run of "
+                     f"{p.trajectory.min_run_length:g} m: hallways from the free space only")
     hallways = find_hallways(seg_map, free, path, p)
     assigned = assign_hallways(seg_map, hallways, p.hallways)
     # assign_hallways drops hallways that hold no segment: keep the ones it kept, in its order
@@ -90,6 +93,13 @@ def find_regions(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | No
         notes.append(f"{unassigned} of {len(seg_map)} segment(s) lie in no region "
                      f"(farther than {p.segment_reach:g} m from any free cell)")
     return RegionResult(out, cells, find_doorways(free, cells), unassigned, notes)
+
+
+def _travel(path: np.ndarray) -> float:
+    """Length (m) of the finite part of a path."""
+    xy = np.asarray(path, dtype=float).reshape(-1, 2)
+    xy = xy[np.all(np.isfinite(xy), axis=1)]
+    return float(np.hypot(*np.diff(xy, axis=0).T).sum()) if len(xy) > 1 else 0.0
 
 
 def _kept_order(seg_map: SegmentMap, hallways: list[Hallway], assigned: SegmentMap,
