@@ -68,8 +68,11 @@ def _box(frame: HallwayFrame, extent: tuple[float, float]) -> np.ndarray:
 def plot_overview(seg_map: SegmentMap, path: str | Path, *, trajectory: np.ndarray | None = None,
                   title: str = "") -> None:
     """The whole map with hallway boxes and numbers, and the robot's path if given."""
-    lo = np.minimum(seg_map.starts, seg_map.ends).min(axis=0) if len(seg_map) else np.zeros(2)
-    hi = np.maximum(seg_map.starts, seg_map.ends).max(axis=0) if len(seg_map) else np.ones(2)
+    pts = [seg_map.starts, seg_map.ends]
+    pts += [np.asarray(r.outline).reshape(-1, 2) for r in seg_map.region_table.values()]
+    pts = np.concatenate(pts)
+    lo = pts.min(axis=0) if len(pts) else np.zeros(2)
+    hi = pts.max(axis=0) if len(pts) else np.ones(2)
     span = np.maximum(hi - lo, 1.0)
     scale = 14.0 / span.max()
     fig = Figure(figsize=(max(span[0] * scale, 4.0), max(span[1] * scale, 3.0)))
