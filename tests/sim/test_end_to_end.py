@@ -35,6 +35,8 @@ from romap.sim.truth import labelling_scores
 #: deep double doors are labelled Other, as in the paper's hardest building), lab 89.9% (79).
 #: Floors a few points under those measurements (the runs are seeded and deterministic; the
 #: margin absorbs changes of the numba/BLAS build, not of romap's behaviour).
+#: The one-hallway styles (the building style has its own tests in test_building.py).
+HALLWAY_STYLES = sorted(name for name, st in STYLES.items() if st.layout == "hallway")
 MIN_ACCURACY = {"office": 0.95, "university": 0.80, "lab": 0.84}
 SEEDS = (0, 1)
 
@@ -42,7 +44,7 @@ SEEDS = (0, 1)
 @pytest.fixture(scope="module")
 def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, int], Any]:
     results = {}
-    for style in STYLES:
+    for style in HALLWAY_STYLES:
         for seed in SEEDS:
             world = generate_world(style, seed=seed, hallway_length=(20.0, 20.0))
             out: Path = tmp_path_factory.mktemp(f"{style}{seed}")
@@ -52,7 +54,7 @@ def extracted(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, int],
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("style", HALLWAY_STYLES)
 def test_extraction_recovers_walls_and_doors(extracted: dict[tuple[str, int], Any], style: str,
                                              seed: int) -> None:
     _, seg_map, scores, _ = extracted[style, seed]
@@ -67,7 +69,7 @@ def test_extraction_recovers_walls_and_doors(extracted: dict[tuple[str, int], An
     assert scores["spurious_segments"] <= 0.1 * scores["segments"]
 
 
-@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("style", HALLWAY_STYLES)
 def test_walls_and_doors_are_kept_apart(extracted: dict[tuple[str, int], Any],
                                         style: str) -> None:
     visible = alone = 0
@@ -78,7 +80,7 @@ def test_walls_and_doors_are_kept_apart(extracted: dict[tuple[str, int], Any],
     assert alone >= 0.3 * visible, (alone, visible)
 
 
-@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("style", HALLWAY_STYLES)
 def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int], Any],
                                                  style: str) -> None:
     labeler = resolve_labeler(None)
@@ -94,7 +96,7 @@ def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int]
     assert accuracy >= MIN_ACCURACY[style], confusion.tolist()
 
 
-@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("style", HALLWAY_STYLES)
 def test_default_model_finds_walls_and_doors(extracted: dict[tuple[str, int], Any],
                                              style: str) -> None:
     labeler = resolve_labeler(None)

@@ -18,7 +18,7 @@ def test_same_seed_same_world_other_seed_other_world(style: str) -> None:
     assert format_world(generate_world(style, seed=5)) != format_world(generate_world(style, 6))
 
 
-@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("style", sorted(n for n, st in STYLES.items() if st.layout == "hallway"))
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_worlds_follow_their_style(style: str, seed: int) -> None:
     st = get_style(style)
@@ -55,7 +55,7 @@ def test_university_has_deep_double_doors_lab_has_clutter() -> None:
 
 
 def test_unknown_style_and_parameter() -> None:
-    with pytest.raises(RomapError, match="unknown style 'mall', expected one of lab, office"):
+    with pytest.raises(RomapError, match="unknown style 'mall', expected one of building, lab, office"):
         generate_world("mall")
     with pytest.raises(RomapError, match="unknown style parameter"):
         generate_world("office", door_colour=(1, 2))

@@ -2,9 +2,9 @@
 
 Laid out in a local frame, then rotated and shifted at random like the hallway styles:
 
-* corridor A along +x (1.8-2.4 m wide, 40-50 m long);
+* corridor A along +x (1.8-2.4 m wide, 45-55 m long);
 * corridor B, 5-6 m wide and 14-18 m long, leaving A's upper side at a T junction and opening
-  into a hall (12-16 x 9-12 m) with 15-20 boxes and pieces of furniture standing in it;
+  into a hall (12-16 x 9-12 m) with 19-25 boxes and pieces of furniture standing in it;
 * corridor C leaving A's far end at an L junction, 1.6-2.0 m wide, with a bend of 12-20°
   halfway;
 * rooms (3-5 m wide and deep, walls labelled Wall) behind single doors in recesses along A and
@@ -137,7 +137,7 @@ class _Plan:
         """Maybe a box or bin against a wall run, inside the corridor, clear of the path."""
         deep = min(self.u(0.3, 0.5), half - 0.6)
         along = self.u(0.3, 0.6)
-        if run[1] - run[0] < along + 0.6 or deep < 0.2 or self.rng.random() > 0.5:
+        if run[1] - run[0] < along + 0.6 or deep < 0.2 or self.rng.random() > 0.7:
             return
         u0 = self.u(run[0] + 0.3, run[1] - 0.3 - along)
         kind = "box" if self.rng.random() < 0.6 else "bin"
@@ -168,7 +168,7 @@ def _offset(points: np.ndarray, d: float) -> np.ndarray:
 def build(st: Style, rng: np.random.Generator) -> tuple[_Plan, np.ndarray]:
     """The building plan and the robot's waypoints (local frame)."""
     pl = _Plan(st, rng)
-    wa, la = pl.u(1.8, 2.4), pl.u(40.0, 50.0)
+    wa, la = pl.u(1.8, 2.4), pl.u(45.0, 55.0)
     wb, lb = pl.u(5.0, 6.0), pl.u(14.0, 18.0)
     wc, bend = pl.u(1.6, 2.0), np.deg2rad(pl.u(12.0, 20.0))
     lc1, lc2 = pl.u(6.0, 9.0), pl.u(6.0, 9.0)
@@ -195,7 +195,7 @@ def build(st: Style, rng: np.random.Generator) -> tuple[_Plan, np.ndarray]:
     pl.wall([[xb - wb / 2, top], [x0, top], [x0, top + hd], [x1, top + hd], [x1, top],
              [xb + wb / 2, top]])
     # clutter in the hall, outside the robot's loop 2.5 m inside the walls
-    for _ in range(int(rng.integers(14, 20))):
+    for _ in range(int(rng.integers(18, 25))):
         kind = "box" if rng.random() < 0.5 else "furniture"
         size = (pl.u(0.4, 0.7), pl.u(0.4, 0.7)) if kind == "box" else (pl.u(1.0, 2.0),
                                                                          pl.u(0.5, 0.8))
