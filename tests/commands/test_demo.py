@@ -66,3 +66,18 @@ def test_demo_prints_an_accuracy_above_the_floor(tmp_path: Path,
     assert match, out
     assert float(match[1]) / 100 >= MIN_DEMO_ACCURACY and int(match[2]) >= 20, out
     assert (tmp_path / "demo.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_demo_scores_a_simulated_building(tmp_path: Path,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["demo", "--style", "building", "--out", str(tmp_path), "--seed", "0"]) == 0
+    out = capsys.readouterr().out
+    assert re.search(r"regions: \d+ hallways, \d+ rooms, \d+ halls; corridor pieces found "
+                     r"\d/4", out), out
+    match = re.search(r"labelling accuracy against the truth: ([0-9.]+)% of (\d+) labelled "
+                      r"segments \(hallways ([0-9.]+)%", out)
+    assert match, out
+    # every segment is labelled and truth-scored; hallways as well as the hallway styles
+    assert int(match[2]) >= 150, out
+    assert float(match[3]) / 100 >= MIN_DEMO_ACCURACY, out
+    assert (tmp_path / "demo.png").read_bytes()[:4] == b"\x89PNG"
