@@ -1,4 +1,4 @@
-"""``romap extract LOG --out MAP.json [--plot FILE]``: a log's fused segment map with hallways."""
+"""``romap extract LOG --out MAP.json [--plot FILE]``: a log's fused segment map with regions."""
 
 from __future__ import annotations
 
@@ -43,9 +43,10 @@ def _check_outputs(out: str, plot: str | None) -> None:
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
-        subparsers, "extract", "extract a segment map with hallways from a laser log",
+        subparsers, "extract", "extract a segment map with its regions from a laser log",
         "Read a CARMEN log or ROS bag, extract line segments from every scan, fuse them across "
-        "scans into one map and find its hallways from the robot's straight runs.")
+        "scans into one map, ray-cast the scans into an occupancy grid and put every segment "
+        "in a region: a hallway, a room or a hall.")
     add_log_options(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
@@ -55,26 +56,30 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from romap.pipeline import (  # noqa: PLC0415  (keep `romap --help` fast)
-        extract_map,
+        extract_regions,
         load_log,
+        region_summary,
         trajectory_of,
         write_map_json,
     )
 
     _check_outputs(args.out, args.plot)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
-    seg_map = extract_map(log)
+    found = extract_regions(log)
+    seg_map = found.seg_map
     write_map_json(seg_map, args.out)
     if len(seg_map) == 0:
         print(f"romap extract: note: {empty_map_note(args.log)}", file=sys.stderr)
+    for note in found.notes:
+        print(f"romap extract: note: {note}", file=sys.stderr)
     if args.plot:
         from romap.scans.overview_plot import plot_overview  # noqa: PLC0415
 
         plot_overview(seg_map, args.plot, trajectory=trajectory_of(log),
                       title=f"{Path(args.log).name}: {len(seg_map)} segments, "
-                      f"{len(seg_map.hallway_ids)} hallways")
+                      f"{region_summary(seg_map)}")
     if not args.quiet:
         n_in = int((seg_map.hallways != NO_HALLWAY).sum())
-        print(f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways "
+        print(f"{len(log)} scans -> {len(seg_map)} segments, {region_summary(seg_map)} "
               f"({n_in} segments in hallways) -> {args.out}")
     return 0
