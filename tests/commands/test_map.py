@@ -27,8 +27,9 @@ def test_map_without_model_uses_the_shipped_model(carmen_log, tmp_path,  # noqa:
     captured = capsys.readouterr()
     lines = captured.out.splitlines()
     assert lines[0].endswith(" scans read, 0 log lines skipped")
-    assert lines[1].startswith("6 segments in 1 hallway: 6 labelled (")
-    assert lines[1].endswith("), 0 unlabelled (0 in no hallway)")
+    assert lines[1].startswith("6 segments in 1 regions (1 hallways, 0 rooms, 0 halls): "
+                               "6 labelled (")
+    assert lines[1].endswith("), 0 unlabelled (0 in no region)")
     assert lines[2] == f"wrote 3 files to {out}/"
 
 

@@ -1,4 +1,4 @@
-"""``romap extract LOG --out MAP.json [--plot FILE]``: a log's fused segment map with hallways."""
+"""``romap extract LOG --out MAP.json [--plot FILE]``: a log's fused segment map with regions."""
 
 from __future__ import annotations
 
@@ -43,9 +43,10 @@ def _check_outputs(out: str, plot: str | None) -> None:
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
-        subparsers, "extract", "extract a segment map with hallways from a laser log",
+        subparsers, "extract", "extract a segment map with its regions from a laser log",
         "Read a CARMEN log or ROS bag, extract line segments from every scan, fuse them across "
-        "scans into one map and find its hallways from the robot's straight runs.")
+        "scans into one map, ray-cast the scans into an occupancy grid and put every segment "
+        "in a region: a hallway, a room or a hall.")
     add_log_options(parser)
     add_align_option(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
@@ -59,9 +60,10 @@ def run(args: argparse.Namespace) -> int:
     from romap.align.score import warning_line  # noqa: PLC0415  (keep `romap --help` fast)
     from romap.pipeline import (  # noqa: PLC0415
         align_scans,
-        extract_map,
+        extract_regions,
         load_log,
         misalignment_of,
+        region_summary,
         trajectory_of,
         write_map_json,
     )
@@ -72,7 +74,8 @@ def run(args: argparse.Namespace) -> int:
         log, warnings = align_scans(log, progress=not args.quiet)
         for line in warnings:
             print(f"romap extract: warning: {line}", file=sys.stderr)
-    seg_map = extract_map(log)
+    found = extract_regions(log)
+    seg_map = found.seg_map
     score = misalignment_of(log, seg_map)
     from romap.io.output_set import OutputSet  # noqa: PLC0415
 
@@ -84,14 +87,16 @@ def run(args: argparse.Namespace) -> int:
             plot_overview(seg_map, outputs.path(args.plot), trajectory=trajectory_of(log),
                           points=log.all_points() if args.points else None,
                           title=f"{Path(args.log).name}: {len(seg_map)} segments, "
-                          f"{len(seg_map.hallway_ids)} hallways")
+                          f"{region_summary(seg_map)}")
         outputs.commit()
     if len(seg_map) == 0:
         note(args, "extract", empty_map_note(args.log))
     elif (warning := warning_line(score, "extract")) is not None:
         print(f"romap extract: {warning}", file=sys.stderr)
+    for text in found.notes:
+        note(args, "extract", text)
     n_in = int((seg_map.hallways != NO_HALLWAY).sum())
-    say(args, f"{len(log)} scans -> {len(seg_map)} segments, {len(seg_map.hallway_ids)} "
-        f"hallways ({n_in} segments in hallways), misalignment score {score:.2f} -> {args.out}"
+    say(args, f"{len(log)} scans -> {len(seg_map)} segments, {region_summary(seg_map)} "
+        f"({n_in} segments in hallways), misalignment score {score:.2f} -> {args.out}"
         + (f", picture {args.plot}" if args.plot else ""))
     return 0

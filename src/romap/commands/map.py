@@ -25,11 +25,11 @@ from romap.inference.convergence import convergence_notes
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
-        subparsers, "map", "laser log to a labelled map: extract, find hallways, label, draw",
-        "Extract the segment map of a CARMEN log or ROS bag, label every hallway's segments "
-        "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT. "
-        "The files of one run replace those of the previous run in DIR together "
-        "(DIR/.romap-manifest.json lists them).")
+        subparsers, "map", "laser log to a labelled map: extract, find regions, label, draw",
+        "Extract the segment map of a CARMEN log or ROS bag, find its hallways, rooms and halls, "
+        "label every region's segments Wall / Door / Other, and write DIR/map.json, "
+        "DIR/overview.EXT and DIR/hallway_H.EXT. The files of one run replace those of the "
+        "previous run in DIR together (DIR/.romap-manifest.json lists them).")
     add_log_options(parser)
     add_align_option(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
@@ -81,11 +81,13 @@ def run(args: argparse.Namespace) -> int:
         warning = warning_line(result.misalignment_score, "map")
         if warning:
             print(f"romap map: {warning}", file=sys.stderr)
+    for text in result.notes:
+        note(args, "map", text)
     for line in map_summary_lines(seg_map, n_scans=result.n_scans, skipped=result.skipped):
         say(args, line)
     say(args, f"wrote {len(outputs.targets)} files to {args.out}/"
         + (f" and {args.plot}" if args.plot else ""))
     if len(seg_map) and not (seg_map.labels >= 0).any():
-        note(args, "map", "no segment was labelled: no hallway was found (segments in no "
-             "hallway stay unlabelled)")
+        note(args, "map", "no segment was labelled: no hallway or region was found (segments "
+             "in none stay unlabelled)")
     return 0
