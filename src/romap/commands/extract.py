@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from romap.commands._common import add_out, add_plot, add_verb
+from romap.commands._grid_input import add_grid_options, is_grid_input
 from romap.commands._log_options import add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
@@ -45,8 +46,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
         subparsers, "extract", "extract a segment map with hallways from a laser log",
         "Read a CARMEN log or ROS bag, extract line segments from every scan, fuse them across "
-        "scans into one map and find its hallways from the robot's straight runs.")
+        "scans into one map and find its hallways from the robot's straight runs; or read an "
+        "occupancy grid (map_server .yaml, .pgm/.png image) and find its walls and regions.")
     add_log_options(parser)
+    add_grid_options(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
     parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar or summary")
@@ -62,6 +65,10 @@ def run(args: argparse.Namespace) -> int:
     )
 
     _check_outputs(args.out, args.plot)
+    if is_grid_input(args):
+        from romap.commands._grid_input import run_extract  # noqa: PLC0415
+
+        return run_extract(args)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     seg_map = extract_map(log)
     write_map_json(seg_map, args.out)

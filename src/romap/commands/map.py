@@ -8,6 +8,7 @@ import sys
 import numpy as np
 
 from romap.commands._common import add_out, add_seed, add_verb
+from romap.commands._grid_input import add_grid_options, is_grid_input
 from romap.commands._log_options import add_log_options, log_options
 from romap.commands.extract import empty_map_note
 from romap.labels import Label
@@ -17,8 +18,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_verb(
         subparsers, "map", "laser log to a labelled map: extract, find hallways, label, draw",
         "Extract the segment map of a CARMEN log or ROS bag, label every hallway's segments "
-        "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT.")
+        "Wall / Door / Other, and write DIR/map.json, DIR/overview.EXT and DIR/hallway_H.EXT. "
+        "An occupancy grid (map_server .yaml, .pgm/.png image) also gives DIR/regions.json.")
     add_log_options(parser)
+    add_grid_options(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
                         help="trained model file (romap train); default: the default model "
                         "shipped with romap (trained on the paper's four maps)")
@@ -33,6 +36,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from romap import pipeline  # noqa: PLC0415  (keep `romap --help` fast)
 
+    if is_grid_input(args):
+        from romap.commands._grid_input import run_map  # noqa: PLC0415
+
+        return run_map(args)
     # Output folder and model first: a bad --out or --model is reported before extraction.
     pipeline.prepare_out_dir(args.out)
     labeler = pipeline.resolve_labeler(args.model)
