@@ -4,7 +4,8 @@ segment map with regions and doorways, and on to a labelled map with pictures.
 ``extract_grid_map`` runs: read (:mod:`romap.grids.read`) -> tidy (:mod:`romap.grids.clean`) ->
 segments along the walls (:mod:`romap.grids.segments`) -> regions and doorways by
 :func:`romap.regions.find_regions` on the free space without free-standing clutter
-(:mod:`romap.grids.free_space`), with no robot path. ``map_grid`` adds labelling with the
+(:mod:`romap.grids.free_space`) at a working resolution of at most 0.1 m
+(:mod:`romap.grids.coarse`), with no robot path. ``map_grid`` adds labelling with the
 RO-Map model and writes ``map.json``, ``regions.json``, ``overview.EXT`` (the grid with regions,
 doorways and labelled segments) and ``hallway_H.EXT``.
 """
@@ -19,11 +20,12 @@ from typing import Any
 import numpy as np
 
 from romap.grids.clean import CleanParams, clean_grid
+from romap.grids.coarse import WORKING_RESOLUTION, coarsen, coarsening_factor, refine_labels
 from romap.grids.free_space import ClutterParams, without_clutter
 from romap.grids.occupancy import OccupancyGrid
 from romap.grids.read import read_grid
 from romap.grids.segments import GridSegmentParams, grid_segments
-from romap.segment_map import NO_REGION, SegmentMap
+from romap.segment_map import SegmentMap
 
 
 @dataclass(frozen=True)
@@ -34,6 +36,8 @@ class GridParams:
     segments: GridSegmentParams = field(default_factory=GridSegmentParams)
     clutter: ClutterParams = field(default_factory=ClutterParams)
     regions: Any = None  #: :class:`romap.regions.RegionParams`; None for its defaults
+    #: cells of finer grids are merged for region finding up to this size (m); see coarse.py
+    working_resolution: float = WORKING_RESOLUTION
 
 
 @dataclass
@@ -61,8 +65,10 @@ def regions_of(grid: OccupancyGrid, seg_map: SegmentMap,
     from romap.regions import find_regions  # noqa: PLC0415  (region finding on demand)
 
     p = params or GridParams()
-    found = find_regions(without_clutter(grid, p.clutter), seg_map, None, p.regions)
-    cells = np.where(grid.free, found.cells, NO_REGION)
+    factor = coarsening_factor(grid.resolution, p.working_resolution)
+    free = coarsen(without_clutter(grid, p.clutter), factor)
+    found = find_regions(free, seg_map, None, p.regions)
+    cells = refine_labels(found.cells, grid, factor)
     notes = [n for n in found.notes if not n.startswith("no robot path")]
     return GridMap(found.seg_map, grid, cells, list(found.doorways), notes)
 
