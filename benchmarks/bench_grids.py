@@ -1,13 +1,14 @@
 """Benchmark: occupancy grids -> regions and doorways, scored with ipa's room-segmentation metric.
 
-Usage: ``python benchmarks/bench_grids.py [--seeds 100 101 102] [--resolution 0.05]``
+Usage: ``python benchmarks/bench_grids.py [--seeds 200 201] [--resolution 0.05]`` (about 100 s)
 
 Floor plans of every style (:mod:`romap.grids.floorplan`) are rendered to grids, once clean and
 once with SLAM-like noise (specks, ragged wall faces; cleaned by :func:`romap.grids.clean`), and
 written to and read back from map_server files, the way a user's map arrives. For each the
 regions and doorways found (:func:`romap.grids.mapping.extract_grid_map`) are scored against the
-plan's truth (:mod:`romap.evaluation.rooms`). Seeds 0-2 were used while developing the grid path;
-the default seeds (100-102) were not looked at before the parameters were fixed. Last, one grid
+plan's truth (:mod:`romap.evaluation.rooms`). Seeds 0-2 were used while developing the grid path
+and seeds 100-102 once before the working resolution was added (see docs/grids.md); seeds
+200-202 were first run with every parameter fixed (the default runs 200 and 201). Last, one grid
 of about 1,000 x 1,000 cells is timed (a labs plan turned by 45 degrees at 0.04 m per cell), read
 to regions.
 """
@@ -48,7 +49,7 @@ def score(plan: FloorPlan, resolution: float, noise: bool, folder: Path) -> dict
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, nargs="+", default=[100, 101, 102])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[200, 201])
     parser.add_argument("--resolution", type=float, default=0.05)
     args = parser.parse_args()
     rows = []
