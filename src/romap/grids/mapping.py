@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from romap.errors import InputError, RomapError
 from romap.grids.clean import CleanParams, clean_grid
 from romap.grids.coarse import WORKING_RESOLUTION, coarsen, coarsening_factor, refine_labels
 from romap.grids.free_space import ClutterParams, without_clutter
@@ -113,8 +114,13 @@ def map_grid(path: str | Path, out_dir: str | Path, model: Any = None, *,
     from romap import pipeline  # noqa: PLC0415
     from romap.grids.plot import plot_grid_map  # noqa: PLC0415
     from romap.grids.regions_file import write_regions  # noqa: PLC0415
-    from romap.scans.overview_plot import plot_hallway  # noqa: PLC0415
+    from romap.plot import picture_format, plot_map  # noqa: PLC0415
 
+    try:  # a format the hallway pictures cannot take fails before any work
+        picture_format(f"hallway_0.{image_format}")
+    except InputError:
+        raise RomapError(f"--format {image_format}: hallway pictures cannot be written in this "
+                         "format") from None
     out = pipeline.prepare_out_dir(out_dir)
     labeler = pipeline.resolve_labeler(model)
     found = extract_grid_map(path, resolution, params, progress=progress)
@@ -129,6 +135,9 @@ def map_grid(path: str | Path, out_dir: str | Path, model: Any = None, *,
     hallway_paths = []
     for h in found.seg_map.hallway_ids:
         picture = out / f"hallway_{h}.{image_format}"
-        pipeline._plot_one_hallway(found.seg_map, h, picture, plot_hallway)
+        hallway = found.seg_map.hallway(h)
+        plot_map(hallway, picture, show_truth=hallway.has_truth,
+                 title=f"{Path(path).name}: hallway {h}, width "
+                 f"{found.seg_map.frames[h].width:.2f} m")
         hallway_paths.append(picture)
     return GridMapResult(found, map_path, regions_path, overview, hallway_paths)
