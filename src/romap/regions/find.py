@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from scipy import ndimage
 
 from romap.grids.occupancy import OccupancyGrid
 from romap.hallways.detect import Hallway, assign_hallways
@@ -72,6 +73,9 @@ def find_regions(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | No
     notes = []
     if path is None or len(path) < 2:
         notes.append("no robot path: hallways from the free space of the grid only")
+    elif _travel(path) < p.trajectory.min_run_length:
+        notes.append(f"the robot moved {_travel(path):.1f} m, less than one straight run of "
+                     f"{p.trajectory.min_run_length:g} m: hallways from the free space only")
     hallways = find_hallways(seg_map, free, path, p)
     assigned = assign_hallways(seg_map, hallways, p.hallways)
     # assign_hallways drops hallways that hold no segment: keep the ones it kept, in its order
@@ -89,6 +93,13 @@ def find_regions(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | No
         notes.append(f"{unassigned} of {len(seg_map)} segment(s) lie in no region "
                      f"(farther than {p.segment_reach:g} m from any free cell)")
     return RegionResult(out, cells, find_doorways(free, cells), unassigned, notes)
+
+
+def _travel(path: np.ndarray) -> float:
+    """Length (m) of the finite part of a path."""
+    xy = np.asarray(path, dtype=float).reshape(-1, 2)
+    xy = xy[np.all(np.isfinite(xy), axis=1)]
+    return float(np.hypot(*np.diff(xy, axis=0).T).sum()) if len(xy) > 1 else 0.0
 
 
 def _kept_order(seg_map: SegmentMap, hallways: list[Hallway], assigned: SegmentMap,
@@ -132,9 +143,12 @@ def _region_table(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray, *
     n_cells = int(cells.max()) + 1 if cells.size and cells.max() >= 0 else 0
     n_regions = max(n_cells, len(hallways), int(regions.max()) + 1 if len(regions) else 0)
     degenerate = 0
+    boxes = ndimage.find_objects(cells + 1) if cells.size else []
     for rid in range(n_regions):
         idx = np.flatnonzero(regions == rid)
-        outline = mask_outline(free, cells == rid)
+        box = boxes[rid] if rid < len(boxes) else None
+        outline = (np.zeros((0, 2)) if box is None
+                   else mask_outline(free, cells[box] == rid, (box[0].start, box[1].start)))
         if rid < len(hallways):
             hallway = hallways[rid]
             if len(outline) < 3:
