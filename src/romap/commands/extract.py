@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from romap.commands._common import add_out, add_plot, add_points, add_quiet, add_verb, note, say
+from romap.commands._grid_input import add_grid_options, is_grid_input
 from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.segment_map import NO_HALLWAY
 
@@ -46,9 +47,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers, "extract", "extract a segment map with its regions from a laser log",
         "Read a CARMEN log or ROS bag, extract line segments from every scan, fuse them across "
         "scans into one map, ray-cast the scans into an occupancy grid and put every segment "
-        "in a region: a hallway, a room or a hall.")
+        "in a region: a hallway, a room or a hall; or read an occupancy grid (map_server "
+        ".yaml, .pgm/.png image) and find its walls and regions.")
     add_log_options(parser)
     add_align_option(parser)
+    add_grid_options(parser)
     add_out(parser, "map file to write (.json; .csv and .map also work)")
     add_plot(parser, "also write an overview picture of the map (.png, .svg or .pdf)")
     add_points(parser)
@@ -69,6 +72,10 @@ def run(args: argparse.Namespace) -> int:
     )
 
     _check_outputs(args.out, args.plot)
+    if is_grid_input(args):
+        from romap.commands._grid_input import run_extract  # noqa: PLC0415
+
+        return run_extract(args)
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     if args.align:
         log, warnings = align_scans(log, progress=not args.quiet)

@@ -17,6 +17,7 @@ from romap.commands._common import (
     note,
     say,
 )
+from romap.commands._grid_input import add_grid_options, is_grid_input
 from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.commands._summary import map_summary_lines
 from romap.commands.extract import empty_map_note
@@ -29,9 +30,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Extract the segment map of a CARMEN log or ROS bag, find its hallways, rooms and halls, "
         "label every region's segments Wall / Door / Other, and write DIR/map.json, "
         "DIR/overview.EXT and DIR/hallway_H.EXT. The files of one run replace those of the "
-        "previous run in DIR together (DIR/.romap-manifest.json lists them).")
+        "previous run in DIR together (DIR/.romap-manifest.json lists them). An occupancy grid "
+        "(map_server .yaml, .pgm/.png image) also gives DIR/regions.json.")
     add_log_options(parser)
     add_align_option(parser)
+    add_grid_options(parser)
     parser.add_argument("--model", "-m", default=None, metavar="MODEL",
                         help="trained model file (romap train); default: the default model "
                         "shipped with romap (trained on the paper's four maps)")
@@ -54,6 +57,10 @@ def run(args: argparse.Namespace) -> int:
     from romap.io.output_set import OutputSet  # noqa: PLC0415
 
     check_picture(args.plot)
+    if is_grid_input(args):
+        from romap.commands._grid_input import run_map  # noqa: PLC0415
+
+        return run_map(args)
     # Output folder and model first: a bad --out or --model is reported before extraction.
     with OutputSet(args.out, force=args.force) as outputs, OutputSet() as picture:
         labeler = pipeline.resolve_labeler(args.model)
