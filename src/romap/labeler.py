@@ -18,6 +18,7 @@ import numpy as np
 from romap.errors import InputError, RomapError
 from romap.inference.gibbs import GibbsResult, gibbs
 from romap.io.atomic import atomic_write_text, read_text
+from romap.learning.partial import fit_partial, is_partial
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
 from romap.model import RomapModel
 from romap.model.template import template_by_name
@@ -58,12 +59,21 @@ class Labeler:
         """Constructor parameters."""
         return {k: getattr(self, k) for k in _PARAMS}
 
-    def fit(self, maps: SegmentMap | Sequence[SegmentMap]) -> Labeler:
-        """Fit sub-models and weights on maps whose segments all have true labels."""
+    def fit(self, maps: SegmentMap | Sequence[SegmentMap], *,
+            start: RomapModel | None = None) -> Labeler:
+        """Fit sub-models and weights on labelled maps.
+
+        Maps where only some segments have a true label, or a ``start`` model (e.g. the
+        default one) to begin from, go through :func:`romap.learning.partial.fit_partial`.
+        """
         maps = [maps] if isinstance(maps, SegmentMap) else list(maps)
         if not maps:
             msg = "fit needs at least one labelled map"
             raise RomapError(msg)
+        if start is not None or any(is_partial(m) for m in maps):
+            self._set_model(fit_partial(self.features, maps, sigma=self.sigma, start=start,
+                                        seed=self.seed, backend=self.backend))
+            return self
         model = RomapModel.from_feature_set(self.features).fit_submodels(maps)
         model.weights = fit_pseudo_likelihood(model, maps, sigma=self.sigma)
         self._set_model(model)

@@ -12,14 +12,18 @@ import argparse
 import shlex
 import sys
 
+import numpy as np
+
 from romap.commands._common import add_out, add_scale, add_seed, add_verb
 from romap.errors import RomapError
 from romap.evaluation.methods import SELECTABLE_FEATURE_SETS
 from romap.evaluation.output import check_output_path
+from romap.labeler import Labeler
 from romap.learning.data import load_training_maps
 from romap.learning.model_file import save_trained
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA
 from romap.learning.training import DEFAULT_MCMC, METHODS, make_labeler
+from romap.model import RomapModel
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -34,6 +38,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="pl: maximum pseudo-likelihood; mcmc: then MCMC maximum likelihood")
     parser.add_argument("--sigma", type=float, default=DEFAULT_SIGMA,
                         help="standard deviation of the Gaussian prior on every weight")
+    parser.add_argument("--from-model", default=None, metavar="MODEL",
+                        help="start from this fitted model file ('default': the shipped one); "
+                        "needed when every map is only partially labelled")
     add_out(parser, "model file to write (JSON)")
     add_seed(parser)
     add_scale(parser)
@@ -46,7 +53,20 @@ def rebuild_command(args: argparse.Namespace) -> str:
     parts = ["romap", "train", *args.inputs, "--features", args.features, "--method",
              args.method, "--sigma", repr(args.sigma), "--seed", str(args.seed), "--scale",
              repr(args.scale), "--out", args.out]
+    if args.from_model is not None:
+        parts[-2:-2] = ["--from-model", args.from_model]
     return " ".join(shlex.quote(p) for p in parts)
+
+
+def starting_model(name: str | None) -> RomapModel | None:
+    """The model of ``--from-model``: None, ``default`` (the shipped one) or a model file."""
+    if name is None:
+        return None
+    if name == "default":
+        from romap.learning.defaults import default_model  # noqa: PLC0415
+
+        return default_model().model_
+    return Labeler.load(name).model_
 
 
 def run(args: argparse.Namespace) -> int:
@@ -54,7 +74,8 @@ def run(args: argparse.Namespace) -> int:
         msg = f"--sigma must be positive, got {args.sigma}"
         raise RomapError(msg)
     check_output_path(args.out)
-    maps, files = load_training_maps(args.inputs, args.scale)
+    start = starting_model(args.from_model)
+    maps, files = load_training_maps(args.inputs, args.scale, partial=True)
     learner = make_labeler(args.features, method=args.method, seed=args.seed, sigma=args.sigma)
     from tqdm import tqdm  # noqa: PLC0415 - only the CLI shows progress
 
@@ -68,11 +89,13 @@ def run(args: argparse.Namespace) -> int:
             bar.set_postfix(ess=f"{entry['ess']:.2f}", step=f"{entry['step']:.3f}")
             bar.refresh()
 
-        learner.fit(maps, on_round=on_round)
+        learner.fit(maps, on_round=on_round, start=start)
         bar.n = bar.total
         bar.refresh()
     save_trained(learner, args.out, files=files, command=rebuild_command(args))
     n_segments = sum(len(m) for m in maps)
+    n_known = sum(int(np.sum(m.true_labels >= 0)) for m in maps)
+    known = "" if n_known == n_segments else f" ({n_known} with a true label)"
     print(f"trained '{args.features}' ({args.method}) on {len(files)} file(s), {len(maps)} "
-          f"hallways, {n_segments} segments -> {args.out}")
+          f"hallways, {n_segments} segments{known} -> {args.out}")
     return 0

@@ -15,8 +15,9 @@ from romap.segment_map import SegmentMap
 MAP_SUFFIXES = (".map", ".json")
 
 
-def read_labelled_map(path: Path, scale: float = PAPER_UNIT_METRES) -> SegmentMap:
-    """One map file; every segment must have a true label.
+def read_labelled_map(path: Path, scale: float = PAPER_UNIT_METRES, *,
+                      partial: bool = False) -> SegmentMap:
+    """One map file; every segment must have a true label (some, with ``partial``).
 
     ``.map`` is the paper's format; other formats go through ``romap.io.formats.read_map`` when
     that module exists.
@@ -30,7 +31,10 @@ def read_labelled_map(path: Path, scale: float = PAPER_UNIT_METRES) -> SegmentMa
             raise InputError(path, "only .map files can be read by this romap build") from None
         seg_map = read_map(path, scale=scale)
     missing = int(np.sum(seg_map.true_labels < 0))
-    if missing:
+    if partial and missing == len(seg_map):
+        raise InputError(path, f"all {missing} segments have no true label; training needs "
+                         "some labelled segments")
+    if missing and not partial:
         raise InputError(path, f"{missing} of {len(seg_map)} segments have no true label; "
                          "training needs labelled maps")
     return seg_map
@@ -68,9 +72,11 @@ def check_distinct(files: Sequence[Path]) -> None:
         seen[key] = path
 
 
-def load_training_maps(paths: Sequence[str | Path], scale: float = PAPER_UNIT_METRES
-                       ) -> tuple[list[SegmentMap], list[Path]]:
+def load_training_maps(paths: Sequence[str | Path], scale: float = PAPER_UNIT_METRES, *,
+                       partial: bool = False) -> tuple[list[SegmentMap], list[Path]]:
     """The hallways of every labelled map under ``paths``, and the files they came from.
+
+    With ``partial``, maps where only some segments have a true label are accepted.
 
     A file given twice, or two files of one folder with the same stem, are refused
     (:func:`check_distinct`).
@@ -79,5 +85,5 @@ def load_training_maps(paths: Sequence[str | Path], scale: float = PAPER_UNIT_ME
     check_distinct(files)
     hallways: list[SegmentMap] = []
     for path in files:
-        hallways.extend(read_labelled_map(path, scale).split_hallways())
+        hallways.extend(read_labelled_map(path, scale, partial=partial).split_hallways())
     return hallways, files

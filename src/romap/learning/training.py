@@ -26,8 +26,10 @@ import numpy as np
 from romap.errors import RomapError
 from romap.labeler import Labeler
 from romap.learning.mcmc_ml import MCMCResult, MCMCSettings, fit_mcmc
+from romap.learning.partial import is_partial
 from romap.learning.ro_map_sampler import RomapChainSampler
 from romap.learning.threads import single_blas_thread
+from romap.model import RomapModel
 from romap.segment_map import SegmentMap
 
 METHODS = ("pl", "mcmc")
@@ -63,18 +65,24 @@ class RomapLearner(Labeler):
         self.mcmc_chains = mcmc_chains
 
     def fit(self, maps: SegmentMap | Sequence[SegmentMap],
-            on_round: Callable[[int, dict[str, float]], None] | None = None) -> RomapLearner:
-        """Fit sub-models and weights on labelled ``maps``; ``on_round`` sees MCMC rounds."""
+            on_round: Callable[[int, dict[str, float]], None] | None = None, *,
+            start: RomapModel | None = None) -> RomapLearner:
+        """Fit sub-models and weights on labelled ``maps`` (some may be partially labelled,
+        ``start`` a model to begin from: :meth:`Labeler.fit`); ``on_round`` sees MCMC rounds."""
         if self.method not in METHODS:
             msg = f"unknown learning method {self.method!r}, expected one of {', '.join(METHODS)}"
             raise RomapError(msg)
         maps = [maps] if isinstance(maps, SegmentMap) else list(maps)
+        if self.method == "mcmc" and (start is not None or any(is_partial(m) for m in maps)):
+            msg = "MCMC learning needs fully labelled maps; use --method pl for partial labels"
+            raise RomapError(msg)
         with single_blas_thread():
-            return self._fit(maps, on_round)
+            return self._fit(maps, on_round, start)
 
     def _fit(self, maps: list[SegmentMap],
-             on_round: Callable[[int, dict[str, float]], None] | None) -> RomapLearner:
-        super().fit(maps)
+             on_round: Callable[[int, dict[str, float]], None] | None,
+             start: RomapModel | None = None) -> RomapLearner:
+        super().fit(maps, start=start)
         self.n_hallways_ = len(maps)
         self.n_segments_ = sum(len(m) for m in maps)
         self.pl_weights_ = self.weights_.copy()

@@ -77,7 +77,9 @@ class ViewerHandler(BaseHTTPRequestHandler):
         if not self._host_ok():
             return
         path = self.path.split("?", 1)[0]
-        if path not in self._GET_ROUTES:
+        if path == "/favicon.ico":
+            self._send(HTTPStatus.NO_CONTENT, b"", "image/x-icon")
+        elif path not in self._GET_ROUTES:
             self._error(HTTPStatus.NOT_FOUND, f"no such page {path[:80]!r}")
         elif path in ("/", "/index.html"):
             page = static_text("index.html").replace("__ROMAP_TOKEN__", self.server.token)
