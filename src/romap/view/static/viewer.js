@@ -128,6 +128,7 @@
       ctx.strokeRect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
     }
     updateCounts();
+    if (state.hover) showTip(state.hover.s, state.hover.x, state.hover.y);
   }
   function updateCounts() {
     let labelled = 0, dirty = 0;
@@ -253,6 +254,7 @@
       return;
     }
     const s = segmentAt(e.offsetX, e.offsetY);
+    state.hover = s ? { s: s, x: e.offsetX, y: e.offsetY } : null;
     showTip(s, e.offsetX, e.offsetY);
   });
   window.addEventListener("mouseup", function (e) {
