@@ -34,8 +34,9 @@ from romap.model.model import RomapModel
 from romap.model.view import LabelView
 from romap.segment_map import SegmentMap
 
-#: Imputation / refit rounds at most (the imputation usually stops changing after 2).
-DEFAULT_ROUNDS = 4
+#: Imputation / refit rounds at most (fixed beforehand, not tuned: each round costs one
+#: pseudo-likelihood fit).
+DEFAULT_ROUNDS = 2
 #: Iterated-conditional-modes sweeps at most per imputation.
 MAX_ICM_SWEEPS = 20
 #: Gibbs settings of the unclamped starting labelling of an imputation.
@@ -69,12 +70,21 @@ def impute_labels(model: RomapModel, seg_map: SegmentMap, *, seed: int = 0,
     return labels
 
 
-def row_mask(maps: Sequence[SegmentMap], masks: Sequence[np.ndarray]) -> np.ndarray:
-    """``masks`` (one (N,) boolean array per map) reordered like the rows of
-    :meth:`PseudoLikelihoodData.from_maps` (hallway by hallway, as ``training_views``)."""
-    parts = [np.asarray(mask, dtype=bool)[inst.index]
-             for m, mask in zip(maps, masks, strict=True) for inst in build_instances(m)]
-    return np.concatenate(parts) if parts else np.zeros(0, dtype=bool)
+def known_rows(model: RomapModel, completed: Sequence[SegmentMap],
+               known: Sequence[np.ndarray]) -> PseudoLikelihoodData:
+    """Conditional local features ``(K, 3, F)`` and labels of the ``known`` segments of the
+    ``completed`` maps, the other labels (neighbours, Wall objects) at their imputed values."""
+    blocks, truth = [np.zeros((0, 3, model.n_features))], [np.zeros(0, dtype=np.int64)]
+    for seg_map, mask in zip(completed, known, strict=True):
+        labels = np.asarray(seg_map.true_labels, dtype=np.int64)
+        for inst in build_instances(seg_map):
+            rows = np.flatnonzero(np.asarray(mask, dtype=bool)[inst.index])
+            if not len(rows):
+                continue
+            view = LabelView.create(inst, labels[inst.index])
+            blocks.append(np.stack([model.conditional_local(view, int(k)) for k in rows]))
+            truth.append(view.labels[rows])
+    return PseudoLikelihoodData(np.concatenate(blocks), np.concatenate(truth))
 
 
 def fit_weights(model: RomapModel, full: Sequence[SegmentMap], completed: Sequence[SegmentMap],
@@ -82,10 +92,10 @@ def fit_weights(model: RomapModel, full: Sequence[SegmentMap], completed: Sequen
                 w0: np.ndarray | None = None) -> np.ndarray:
     """Pseudo-likelihood weights over all segments of ``full`` and the ``known`` segments of
     ``completed`` (partial maps whose unknown labels were imputed)."""
-    maps = [*full, *completed]
-    data = PseudoLikelihoodData.from_maps(model, maps)
-    rows = row_mask(maps, [np.ones(len(m), dtype=bool) for m in full] + list(known))
-    data = PseudoLikelihoodData(data.local[rows], data.truth[rows])
+    every = PseudoLikelihoodData.from_maps(model, full)
+    some = known_rows(model, completed, known)
+    data = PseudoLikelihoodData(np.concatenate([every.local, some.local]),
+                                np.concatenate([every.truth, some.truth]))
     bounds = model.weight_bounds()
     lower = np.array([-np.inf if b[0] is None else b[0] for b in bounds])
     begin = model.initial_weights() if w0 is None else np.asarray(w0, dtype=float)
