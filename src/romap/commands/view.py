@@ -20,7 +20,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       "Serve a local page (127.0.0.1 only) drawing MAP: segments coloured by "
                       "prediction with the true label beside, uncertainty, hallway outlines. "
                       "Select segments and press W, D, O (N clears) to set true labels; Save "
-                      "writes MAP atomically and keeps the previous file as MAP.bak.")
+                      "writes MAP atomically and keeps the previous file as MAP.json.bak.")
     parser.add_argument("map", metavar="MAP.json", help="romap JSON map to view and edit")
     parser.add_argument("--model", "-m", default=None,
                         help="model labelling a map that has no marginals (shown, not saved); "
@@ -40,7 +40,8 @@ def run(args: argparse.Namespace) -> int:
     if not 0 <= args.port <= 65535:
         msg = f"--port must be in 0..65535, got {args.port}"
         raise RomapError(msg)
-    session = open_session(args.map, args.model, seed=args.seed, refresh=args.refresh)
+    session = open_session(args.map, args.model, seed=args.seed, refresh=args.refresh,
+                           progress=True)
     try:
         server = ViewerServer(session, args.port)
     except OSError as err:
