@@ -110,6 +110,28 @@ def test_select_label_save(viewer: Running, browser: object, tmp_path: Path) -> 
     assert drawn.mean() > 0.002, "the map canvas looks empty"
     assert red.sum() > 20, "no Door (red) segment drawn"
 
+    # box select: Shift+drag over the whole canvas selects every segment; Space: next suggestion
+    from selenium.webdriver.common.action_chains import ActionChains  # noqa: PLC0415
+
+    element = driver.find_element(By.ID, "map")  # type: ignore[attr-defined]
+    w, h = canvas["width"], canvas["height"]
+    (ActionChains(driver).key_down(Keys.SHIFT)
+     .move_to_element_with_offset(element, -w / 2 + 2, -h / 2 + 2).click_and_hold()
+     .move_to_element_with_offset(element, w / 2 - 2, h / 2 - 2).release()
+     .key_up(Keys.SHIFT).perform())
+    count = driver.execute_script("return window.romap.state.selected.size")  # type: ignore
+    assert count == len(saved)
+    body.send_keys(" ")
+    first = driver.execute_script(  # type: ignore[attr-defined]
+        "const d = window.romap.state.doc, t = window.romap.state.truth;"
+        "return d.suggestions.find(id => !t[id]);")
+    assert driver.execute_script("return Array.from(window.romap.state.selected)") == [first]
+    body.send_keys(" ")
+    second = driver.execute_script(  # type: ignore[attr-defined]
+        "const d = window.romap.state.doc, t = window.romap.state.truth;"
+        "return d.suggestions.filter(id => !t[id])[1];")
+    assert driver.execute_script("return Array.from(window.romap.state.selected)") == [second]
+
 
 def test_server_error_shows_in_page(viewer: Running, browser: object) -> None:
     driver = browser

@@ -173,15 +173,17 @@
     state.undo.push(changes);
     draw();
   }
+  // The best-ranked suggestion without a true label; with ``advance``, the one after the
+  // single selected segment (so pressing Space again moves on), wrapping around.
   function nextSuggestion(advance) {
     if (!state.doc) return null;
-    const byId = state.byId;
-    for (const id of state.doc.suggestions) {
-      if (!state.truth[id] && byId[id] && (!advance || !state.selected.has(id))) {
-        return byId[id];
-      }
-    }
-    return null;
+    const open = state.doc.suggestions.filter(function (id) {
+      return state.byId[id] && !state.truth[id];
+    });
+    if (!open.length) return null;
+    if (!advance) return state.byId[open[0]];
+    const current = state.selected.size === 1 ? Array.from(state.selected)[0] : null;
+    return state.byId[open[(open.indexOf(current) + 1) % open.length]];
   }
   function gotoNext() {
     const s = nextSuggestion(true);
