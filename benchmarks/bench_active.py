@@ -98,6 +98,36 @@ def run_building(name: str, train: list[SegmentMap], test: SegmentMap, *, budget
     return rows
 
 
+def summarize(path: Path) -> None:
+    """Pooled accuracy per scenario, strategy and k from rows this script printed (random:
+    mean, min and max over seeds of the accuracy pooled over buildings)."""
+    right: dict[tuple[str, str, int, int], int] = {}
+    total: dict[tuple[str, str, int, int], int] = {}
+    names: dict[str, set[str]] = {}
+    for line in path.read_text().splitlines():
+        if not line or line.startswith("#"):
+            continue
+        scenario, name, strategy, k, seed, r, t, _ = line.split("\t")
+        key = (scenario, strategy, int(k), int(seed))
+        right[key] = right.get(key, 0) + int(r)
+        total[key] = total.get(key, 0) + int(t)
+        names.setdefault(scenario, set()).add(name)
+    print("| scenario (buildings) | labels | suggested | random (mean, min-max over seeds) |")
+    print("| --- | --- | --- | --- |")
+    for scenario in sorted(names):
+        ks = sorted({k for (s, _, k, _) in right if s == scenario})
+        for k in ks:
+            acc = {key: 100.0 * right[key] / total[key] for key in right
+                   if key[0] == scenario and key[2] == k}
+            sug = [v for key, v in acc.items() if key[1] in ("suggest", "none")]
+            ran = [v for key, v in acc.items() if key[1] == "random"]
+            shown = f"{sug[0]:.1f}%" if sug else "-"
+            rand = (f"{np.mean(ran):.1f}% ({min(ran):.1f}-{max(ran):.1f}, {len(ran)} seeds)"
+                    if ran else "-")
+            print(f"| {scenario} ({', '.join(sorted(names[scenario]))}) | {k} | {shown} | "
+                  f"{rand} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -109,7 +139,12 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=2, help="imputation / refit rounds")
     ap.add_argument("--segments", type=Path, default=SHARED)
     ap.add_argument("--cache", type=Path, default=Path("/tmp/romap-robust"))
+    ap.add_argument("--summarize", type=Path, default=None, metavar="ROWS.tsv",
+                    help="only print the table of rows saved from earlier runs")
     args = ap.parse_args()
+    if args.summarize is not None:
+        summarize(args.summarize)
+        return
     envs = args.envs or (["0", "1", "2", "3"] if args.scenario == "university"
                          else ["a", "l", "n", "u"])
     start = time.perf_counter()
