@@ -14,16 +14,20 @@ import argparse
 import shlex
 import sys
 
+import numpy as np
+
 from romap.commands._common import add_out, add_quiet, add_scale, add_seed, add_verb
 from romap.errors import RomapError
 from romap.evaluation.methods import SELECTABLE_FEATURE_SETS
 from romap.evaluation.output import check_output_path
+from romap.labeler import Labeler
 from romap.learning.data import load_training_maps
 from romap.learning.model_file import save_trained
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA
 from romap.learning.sim_data import DEFAULT_SIM_CACHE, SIM_DATA_VERSION, SIM_LENGTH
 from romap.learning.sim_mixing import SIM_WEIGHT_CANDIDATES, SimMixedLearner
 from romap.learning.training import DEFAULT_MCMC, METHODS, RomapLearner, make_labeler
+from romap.model import RomapModel
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -58,6 +62,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                          help="sweeps between block-move passes (0: none)")
     sampler.add_argument("--anneal", type=int, default=0, metavar="SWEEPS",
                          help="burn-in sweeps run at rising inverse temperature (0: none)")
+    parser.add_argument("--from-model", default=None, metavar="MODEL",
+                        help="start from this fitted model file ('default': the shipped one); "
+                        "needed when every map is only partially labelled")
     add_out(parser, "model file to write (JSON)")
     add_seed(parser)
     add_scale(parser)
@@ -74,9 +81,22 @@ def rebuild_command(args: argparse.Namespace) -> str:
         parts += ["--sim", str(args.sim), "--sim-seed", str(args.sim_seed)]
         parts += (["--sim-weight", repr(args.sim_weight)] if args.sim_weight is not None
                   else ["--nested-sim-weight", ",".join(f"{w:g}" for w in sim_candidates(args))])
+    if args.from_model is not None:
+        parts += ["--from-model", args.from_model]
     parts += ["--chains", str(args.chains), "--block-every", str(args.block_every), "--anneal",
               str(args.anneal), "--out", args.out]
     return " ".join(shlex.quote(p) for p in parts)
+
+
+def starting_model(name: str | None) -> RomapModel | None:
+    """The model of ``--from-model``: None, ``default`` (the shipped one) or a model file."""
+    if name is None:
+        return None
+    if name == "default":
+        from romap.learning.defaults import default_model  # noqa: PLC0415
+
+        return default_model().model_
+    return Labeler.load(name).model_
 
 
 def sim_candidates(args: argparse.Namespace) -> tuple[float, ...]:
@@ -140,7 +160,11 @@ def run(args: argparse.Namespace) -> int:
         msg = f"--sigma must be positive, got {args.sigma}"
         raise RomapError(msg)
     check_output_path(args.out)
-    maps, files = load_training_maps(args.inputs, args.scale)
+    start = starting_model(args.from_model)
+    if start is not None and args.sim:
+        raise RomapError("--from-model with --sim is not supported: train on the simulated "
+                         "worlds without --from-model, or label them as partial maps")
+    maps, files = load_training_maps(args.inputs, args.scale, partial=True)
     learner = make_learner(args)
     from tqdm import tqdm  # noqa: PLC0415 - only the CLI shows progress
 
@@ -154,18 +178,23 @@ def run(args: argparse.Namespace) -> int:
             bar.set_postfix(ess=f"{entry['ess']:.2f}", step=f"{entry['step']:.3f}")
             bar.refresh()
 
-        learner.fit(maps, on_round=on_round)
+        if start is None:
+            learner.fit(maps, on_round=on_round)
+        else:
+            learner.fit(maps, on_round=on_round, start=start)
         bar.n = bar.total
         bar.refresh()
     simulated = simulated_record(learner, args)
     save_trained(learner, args.out, files=files, command=rebuild_command(args),
                  simulated=simulated)
     n_segments = sum(len(m) for m in maps)
+    n_known = sum(int(np.sum(m.true_labels >= 0)) for m in maps)
+    known = "" if n_known == n_segments else f" ({n_known} with a true label)"
     extra = ""
     if simulated is not None:
         extra = (f" + {simulated['hallways_used']} simulated hallways, "
                  f"{simulated['segments_used']} segments (sim weight {simulated['weight']:g}, "
                  f"{simulated['weight_chosen_by']})")
     print(f"trained '{args.features}' ({args.method}) on {len(files)} file(s), {len(maps)} "
-          f"hallways, {n_segments} segments{extra} -> {args.out}")
+          f"hallways, {n_segments} segments{known}{extra} -> {args.out}")
     return 0
