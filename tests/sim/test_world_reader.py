@@ -32,7 +32,7 @@ def _line_of(text: str, needle: str) -> int:
 
 
 @pytest.mark.parametrize(("value", "message"), [
-    (10**400, "expected a finite number, got an integer of 401 digits"),
+    (10**400, "invalid JSON: an integer of 401 digits (at most 100)"),
     (10**20, "must be at most 1e+09 in magnitude"),
     (1e300, "must be at most 1e+09 in magnitude"),
 ])

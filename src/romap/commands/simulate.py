@@ -75,7 +75,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from romap.errors import RomapError  # noqa: PLC0415
+    from romap.errors import InputError, RomapError  # noqa: PLC0415
     from romap.sim.generate import check_hallway_length, generate_world  # noqa: PLC0415
     from romap.sim.run import picture_path_of, simulate_to_dir  # noqa: PLC0415
     from romap.sim.world_io import read_world  # noqa: PLC0415
@@ -101,8 +101,15 @@ def run(args: argparse.Namespace) -> int:
 
     with OutputSet(args.out, force=args.force) as outputs, OutputSet() as plot:
         where = picture if picture is True else plot.path(args.plot)
-        files = simulate_to_dir(world, outputs.staging_folder(), scanner=scanner,
-                                seed=args.seed, picture=where)
+        try:
+            files = simulate_to_dir(world, outputs.staging_folder(), scanner=scanner,
+                                    seed=args.seed, picture=where)
+        except InputError:
+            raise
+        except RomapError as err:  # about the world: name its file
+            if args.world is None:
+                raise
+            raise InputError(args.world, str(err)) from None
         outputs.commit()
         plot.commit()
     files = plot.final_paths(outputs.final_paths(files, ("world_path", "log_path",

@@ -59,7 +59,10 @@ def world_figure(world: World, log: ScanLog | None = None, *, n_scans: int = 4,
     frame = _frame(world)
     surf = world.surfaces()
     rows = 1 if seg_map is None else 2
-    uv = np.concatenate([frame.to_frame(surf.starts), frame.to_frame(surf.ends)])
+    uv = np.concatenate([frame.to_frame(surf.starts), frame.to_frame(surf.ends),
+                         frame.to_frame(world.trajectory[:, 1:3].reshape(-1, 2))])
+    if len(uv) == 0:  # nothing to draw but the frame: a box of the hallway's width
+        uv = np.array([[-1.0, -frame.width / 2], [1.0, frame.width / 2]])
     lo, hi = uv.min(axis=0) - 0.5, uv.max(axis=0) + 0.5
     if crop is not None:  # the hallway band only: long hallways stay readable
         lo[1], hi[1] = max(lo[1], -frame.width / 2 - crop), min(hi[1], frame.width / 2 + crop)

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from romap.io.atomic import atomic_write_text
+from romap.segment_map import NO_HALLWAY
 from romap.sim.world import World
 from romap.sim.world_reader import FORMAT_NAME, FORMAT_VERSION, SIDES, parse_world, read_world
 
@@ -39,11 +40,13 @@ def world_to_dict(world: World) -> dict[str, Any]:
         "hallways": [{"id": h.id, "origin": _pt(h.frame.origin), "axis": _pt(h.frame.axis),
                       "width": h.frame.width, "length": h.length} for h in world.hallways],
         "walls": [{"id": w.id, "points": [_pt(p) for p in w.points], "label": w.label.code,
-                   "hallway": w.hallway, "side": _SIDE_NAMES[int(w.side)]} for w in world.walls],
+                   "hallway": _hallway(w.hallway), "side": _SIDE_NAMES[int(w.side)]}
+                  for w in world.walls],
         "doors": [{"id": d.id, "start": _pt(d.start), "end": _pt(d.end),
                    "outward": _pt(d.outward), "depth": d.depth, "leaves": d.leaves,
                    "open_deg": [float(a) for a in d.open_deg], "hinge": d.hinge,
-                   "hallway": d.hallway, "side": _SIDE_NAMES[int(d.side)]} for d in world.doors],
+                   "hallway": _hallway(d.hallway), "side": _SIDE_NAMES[int(d.side)]}
+                  for d in world.doors],
         "clutter": [{"id": c.id, "kind": c.kind, "polygon": [_pt(p) for p in c.polygon],
                      "label": c.label.code} for c in world.clutter],
         "trajectory": [_pt(row) for row in world.trajectory],
@@ -58,3 +61,8 @@ def format_world(world: World) -> str:
 def write_world(world: World, path: str | Path) -> None:
     """Write the world JSON atomically."""
     atomic_write_text(path, format_world(world))
+
+
+def _hallway(index: int) -> int | None:
+    """A hallway index as written: null for an object in no hallway (what the reader takes)."""
+    return None if int(index) == NO_HALLWAY else int(index)
