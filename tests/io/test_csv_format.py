@@ -46,7 +46,6 @@ ROW = "s1,0,0,1,0,0,left,1.0,W,D,0.2,0.5,0.3"
 
 BAD = [
     ("", "m.csv: no segments in file (empty)"),
-    (HEADER, "m.csv: no segments in file"),
     ("id,x1,y1,x2\ns,0,0,1\n", "m.csv:1: missing column 'y2' in the header"),
     ("id,x1,y1,x2,y2,colour\n", "m.csv:1: unknown column 'colour', expected some of id, x1, "
      "y1, x2, y2, hallway, side, length, true_label, label, p_wall, p_door, p_other, support, "

@@ -101,7 +101,6 @@ BAD = [
      "m.json:1: duplicate key 'version' in object"),
     (_doc(units="ft"), "m.json:1: unsupported units 'ft', expected 'm' (metres)"),
     (_doc(frame=3), 'm.json:1: "frame" must be a string, got a number'),
-    (_doc([]), 'm.json:1: no segments in file ("segments" is empty)'),
     (_doc({}), 'm.json:1: "segments" must be a list, got an object'),
     (_doc([3]), "m.json:1: segments[0] must be an object, got a number"),
     (_doc([{"id": "s", "end": [1, 1]}]), "m.json:1: missing key 'start' in segments[0]"),

@@ -23,7 +23,7 @@ from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.numbers import parse_decimal, parse_integer
-from romap.io.records import MapBuilder, label_code, marginals_of, side_name
+from romap.io.records import MapBuilder, check_readable, label_code, marginals_of, side_name
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
 COLUMNS = ("id", "x1", "y1", "x2", "y2", "hallway", "side", "length", "true_label", "label",
@@ -60,7 +60,9 @@ def format_csv_map(seg_map: SegmentMap) -> str:
 
 def write_csv_map(seg_map: SegmentMap, path: str | Path) -> None:
     """Write the CSV table of a map, atomically."""
-    atomic_write_text(path, format_csv_map(seg_map))
+    text = format_csv_map(seg_map)
+    check_readable(text, path, lambda t: parse_csv_map(t, path))
+    atomic_write_text(path, text)
 
 
 def read_csv_map(path: str | Path) -> SegmentMap:

@@ -19,6 +19,7 @@ from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict,
 from romap.io.records import (
     MapBuilder,
     check_frame,
+    check_readable,
     label_code,
     marginals_of,
     side_name,
@@ -91,6 +92,7 @@ def write_json_map(seg_map: SegmentMap, path: str | Path) -> None:
     except ValueError as err:
         msg = f"{path}: cannot write map with non-finite numbers as JSON ({err})"
         raise RomapError(msg) from err
+    check_readable(text, path, parse_json_map)
     atomic_write_text(path, text)
 
 
@@ -197,8 +199,6 @@ def _read_segments(path: str | Path | None, doc: LocatedDict) -> MapBuilder:
         start = _pair(path, item["start"], f"segment {seg_id!r} start", line)
         end = _pair(path, item["end"], f"segment {seg_id!r} end", line)
         builder.add(line, seg_id, start, end, marginals=marginals, **fields)
-    if not builder.ids:
-        raise InputError(path, "no segments in file (\"segments\" is empty)", doc.line)
     return builder
 
 

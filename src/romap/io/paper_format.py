@@ -18,7 +18,7 @@ from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.numbers import parse_decimal, parse_integer
-from romap.io.records import MAX_COORDINATE, MAX_COUNT
+from romap.io.records import MAX_COORDINATE, MAX_COUNT, check_readable
 from romap.labels import UNLABELLED, Label
 from romap.segment_map import NO_HALLWAY, NO_SIDE, SegmentMap
 
@@ -132,6 +132,9 @@ def format_paper_map(seg_map: SegmentMap, scale: float = PAPER_UNIT_METRES,
         raise InputError(path, f"{homeless} segment{'s' * (homeless != 1)} "
                          f"{'have' if homeless != 1 else 'has'} no hallway; the .map format "
                          "needs one (write .json instead)")
+    if len(seg_map) == 0:
+        raise InputError(path, "the map has no segments and a .map file needs at least one "
+                         "(write .json instead)")
     labels = seg_map.labels if use_predicted else seg_map.true_labels
     lines = []
     first: dict[str, str] = {}
@@ -162,6 +165,7 @@ def write_paper_map(seg_map: SegmentMap, path: str | Path, scale: float = PAPER_
                     *, use_predicted: bool = False) -> None:
     """Write a map in the paper's format, atomically (errors: see :func:`format_paper_map`)."""
     text = format_paper_map(seg_map, scale, use_predicted=use_predicted, path=path)
+    check_readable(text, path, lambda t: parse_paper_map(t, path, scale, estimate_frames=False))
     atomic_write_text(path, text)
 
 

@@ -10,7 +10,7 @@ same things with the same words.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -49,6 +49,16 @@ def marginals_of(seg_map: SegmentMap, i: int) -> list[float] | None:
     if seg_map.marginals is None or not np.all(np.isfinite(seg_map.marginals[i])):
         return None
     return [float(p) for p in seg_map.marginals[i]]
+
+
+def check_readable(text: str, path: str | Path, parse: Callable[[str], object]) -> None:
+    """Refuse to write ``text`` to ``path`` when romap's own reader (``parse``) would refuse it:
+    whatever romap writes, romap reads. The reason is the reader's, without its line number."""
+    try:
+        parse(text)
+    except InputError as err:
+        raise InputError(path, f"cannot be written, romap could not read it back: "
+                         f"{err.reason}") from None
 
 
 def to_float(value: float | int) -> float:
@@ -177,9 +187,8 @@ class MapBuilder:
 
     def build(self, *, frames: dict[int, HallwayFrame] | None = None, units: str = "m",
               frame: str = "map", source: str = "") -> SegmentMap:
-        """The map of all records added; raises :class:`InputError` if there are none."""
-        if not self.ids:
-            raise self.fail("no segments in file", None)
+        """The map of all records added (none gives an empty map: romap writes one for a log
+        from which nothing was extracted, and reads what it writes)."""
         arr = np.asarray(self.coords, dtype=float).reshape(-1, 4)
         has_marginals = any(m is not None for m in self.marginals)
         no_marginals = (np.nan, np.nan, np.nan)
@@ -192,8 +201,9 @@ class MapBuilder:
             marginals=(np.asarray([no_marginals if m is None else m for m in self.marginals],
                                   dtype=float) if has_marginals else None),
             frames=dict(frames or {}),
-            support=None if self.support[0] is None else np.asarray(self.support),
-            scan_support=(None if self.scan_support[0] is None
+            support=(None if not self.ids or self.support[0] is None
+                     else np.asarray(self.support)),
+            scan_support=(None if not self.ids or self.scan_support[0] is None
                           else np.asarray(self.scan_support)),
             units=units, frame=frame, source=source,
         )
