@@ -6,6 +6,8 @@ from pathlib import Path
 
 import pytest
 
+import tests.fuzzing  # noqa: F401  (registers and loads the hypothesis profile)
+
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SHARED = REPO_ROOT.parent / "shared"
 SEGMENTS_DIR = SHARED / "data" / "radish-segments"

@@ -8,12 +8,13 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from romap.errors import InputError
 from romap.io.carmen import read_carmen
 from romap.scan_log import ScanLog
+from tests.fuzzing import fuzz
 from tests.io.test_carmen import flaser, odom, rawlaser, robotlaser
 
 TEMPLATES = [
@@ -27,8 +28,7 @@ TEMPLATES = [
     "PARAM robot_frontlaser_offset 0.2 host 0",
     "# comment",
 ]
-FUZZ = settings(max_examples=80, deadline=None,
-                suppress_health_check=[HealthCheck.function_scoped_fixture])
+FUZZ = fuzz(0.8)
 TOKENS = st.sampled_from(["", "x", "nan", "-inf", "1e999", "-1", "0", "7", "99999999", "1.5",
                           "FLASER", "ODOM", "\x00", "\xff", "1_0", "#"])
 

@@ -6,7 +6,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from romap.errors import InputError
@@ -15,6 +15,7 @@ from romap.io.csv_format import format_csv_map, parse_csv_map
 from romap.io.json_format import format_json_map, parse_json_map
 from romap.io.paper_format import format_paper_map, parse_paper_map
 from romap.segment_map import SegmentMap
+from tests.fuzzing import fuzz
 from tests.io.random_maps import random_map
 
 PARSERS: dict[str, Callable[[str, str], SegmentMap]] = {
@@ -29,7 +30,7 @@ VALID = {
 }
 # Characters that matter to the three syntaxes, so random text often gets past the first check.
 SYNTAX = st.sampled_from(list('{}[]",:.-+eE0123456789 \n\t()LWDOnull_truefalseNaInfity#\x00'))
-FUZZ = settings(max_examples=60, deadline=None)
+FUZZ = fuzz(0.6)
 
 
 def _only_input_errors(parse: Callable[[str, str], SegmentMap], text: str) -> None:

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from romap.errors import InputError, RomapError
+from romap.errors import InputError
 from romap.io.json_format import (
     format_json_map,
     parse_json_map,
@@ -182,9 +182,9 @@ def test_failed_write_leaves_old_file(tmp_path: Path) -> None:
     write_json_map(seg_map, target)
     before = target.read_bytes()
     seg_map.starts[0, 0] = np.nan
-    with pytest.raises(RomapError) as info:
+    with pytest.raises(InputError) as info:
         write_json_map(seg_map, target)
-    assert str(info.value) == (f"{target}: cannot write map with non-finite numbers as JSON "
+    assert str(info.value) == (f"{target}: cannot write a map with non-finite numbers as JSON "
                                "(Out of range float values are not JSON compliant)")
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]

@@ -7,17 +7,17 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 pytest.importorskip("rosbags")
 
 from romap.errors import InputError
 from romap.io.rosbag import read_rosbag
+from tests.fuzzing import fuzz
 from tests.io.test_rosbag import make_bag
 
-FUZZ = settings(max_examples=25, deadline=None,
-                suppress_health_check=[HealthCheck.function_scoped_fixture])
+FUZZ = fuzz(0.25)
 EDITS = st.lists(st.tuples(st.integers(0, 2**31), st.integers(0, 255)), min_size=1, max_size=6)
 
 

@@ -12,12 +12,13 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from romap.errors import InputError
 from romap.io.formats import read_map, write_map
 from romap.segment_map import LEFT, NO_SIDE, RIGHT, SegmentMap
+from tests.fuzzing import fuzz
 
 COORD = st.one_of(st.floats(-10.0, 10.0), st.floats(allow_nan=False, allow_infinity=False),
                   st.sampled_from([1e9, -1e9, 1.0000001e9, 5e-324, 0.0]))
@@ -28,7 +29,8 @@ ID = st.one_of(st.from_regex(r"[A-Za-z0-9_\-]{1,6}", fullmatch=True), st.text(ma
 def segment_maps(draw: st.DrawFn) -> SegmentMap:
     n = draw(st.integers(0, 6))
     starts = np.array([[draw(COORD), draw(COORD)] for _ in range(n)]).reshape(-1, 2)
-    ends = starts + np.array([[draw(COORD), draw(COORD)] for _ in range(n)]).reshape(-1, 2)
+    with np.errstate(over="ignore"):  # an overflow to infinity is one more hostile input
+        ends = starts + np.array([[draw(COORD), draw(COORD)] for _ in range(n)]).reshape(-1, 2)
     seg_map = SegmentMap.from_arrays(
         starts, ends, ids=[draw(ID) for _ in range(n)],
         hallways=[draw(st.integers(-1, 3)) for _ in range(n)],
@@ -56,13 +58,17 @@ def _same_content(written: SegmentMap, back: SegmentMap, kind: str) -> None:
     np.testing.assert_array_equal(back.ends, written.ends)
     np.testing.assert_array_equal(back.labels, written.labels)
     np.testing.assert_array_equal(back.true_labels, written.true_labels)
-    np.testing.assert_array_equal(back.sides, written.sides)
-    assert (back.marginals is None) == (written.marginals is None)
-    if written.marginals is not None:
-        np.testing.assert_array_equal(back.marginals, written.marginals)
+    sided = written.sides != NO_SIDE  # a missing side is estimated again by the reader
+    np.testing.assert_array_equal(back.sides[sided], written.sides[sided])
+    expected = written.marginals
+    if expected is not None and np.isnan(expected).all():
+        expected = None  # null for every segment: a map without marginals
+    assert (back.marginals is None) == (expected is None)
+    if expected is not None:
+        np.testing.assert_array_equal(back.marginals, expected)
 
 
-@settings(deadline=None)
+@fuzz()
 @given(seg_map=segment_maps(), kind=st.sampled_from([".json", ".csv", ".map"]))
 def test_whatever_romap_writes_romap_reads(seg_map: SegmentMap, kind: str) -> None:
     with tempfile.TemporaryDirectory() as folder:

@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from romap.errors import InputError, RomapError
+from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
@@ -90,8 +90,8 @@ def write_json_map(seg_map: SegmentMap, path: str | Path) -> None:
     try:
         text = format_json_map(seg_map)
     except ValueError as err:
-        msg = f"{path}: cannot write map with non-finite numbers as JSON ({err})"
-        raise RomapError(msg) from err
+        raise InputError(path, f"cannot write a map with non-finite numbers as JSON ({err})"
+                         ) from None
     check_readable(text, path, parse_json_map)
     atomic_write_text(path, text)
 

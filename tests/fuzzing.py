@@ -1,0 +1,26 @@
+"""Fuzz-test sizes from the hypothesis profile: ``ci`` (default, every run) or ``nightly``.
+
+``HYPOTHESIS_PROFILE=nightly pytest tests/io`` runs every reader's fuzz tests with
+:data:`NIGHTLY_EXAMPLES` examples per test instead of :data:`CI_EXAMPLES` (see
+``docs/robustness.md`` for the counts per reader). A test's ``share`` scales the profile's size
+for readers whose single example is slow (a ROS bag is written per example).
+"""
+
+from __future__ import annotations
+
+import os
+
+from hypothesis import HealthCheck, settings
+
+CI_EXAMPLES = 100
+NIGHTLY_EXAMPLES = 40_000
+settings.register_profile("ci", max_examples=CI_EXAMPLES, deadline=None)
+settings.register_profile("nightly", max_examples=NIGHTLY_EXAMPLES, deadline=None)
+settings.register_profile("dev", max_examples=1000, deadline=None)  # a quick deeper look
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+def fuzz(share: float = 1.0) -> settings:
+    """Settings of a fuzz test: the profile's example count times ``share`` (at least 10)."""
+    return settings(max_examples=max(10, round(settings.default.max_examples * share)),
+                    deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
