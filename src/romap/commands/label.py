@@ -99,9 +99,10 @@ def run(args: argparse.Namespace) -> int:
         labelled = labeler.predict(seg_map)
     with OutputSet() as outputs:  # the map and its picture are replaced together
         write_map(labelled, outputs.path(args.out))
-        if args.plot is not None:
-            plot_map(labelled, outputs.path(args.plot))
+        pages = [] if args.plot is None else plot_map(labelled, outputs.path(args.plot))
         outputs.commit()
+    if len(pages) > 1:
+        say(args, f"pictures: {', '.join(str(outputs.target_of(p)) for p in pages)}")
     n = len(labelled) - outside
     if labelled.has_truth and n:
         inside = labelled.hallways != NO_HALLWAY

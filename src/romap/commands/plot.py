@@ -10,6 +10,7 @@ import numpy as np
 from romap.commands._common import add_out, add_quiet, add_scale, add_verb, say
 from romap.errors import InputError
 from romap.io.formats import read_map
+from romap.io.output_set import OutputSet
 from romap.plot import picture_format, plot_map
 
 
@@ -45,7 +46,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(args.map, "--no-truth leaves nothing to draw: this map has no "
                          "predicted labels")
     title = args.title if args.title is not None else Path(args.map).name
-    plot_map(seg_map, args.out, title=title, show_truth=not args.no_truth,
-             confidence_alpha=args.confidence)
-    say(args, f"wrote {args.out}")
+    with OutputSet() as outputs:  # all pages of a large map, or none
+        pages = plot_map(seg_map, outputs.path(args.out), title=title,
+                         show_truth=not args.no_truth, confidence_alpha=args.confidence)
+        outputs.commit()
+    say(args, f"wrote {', '.join(str(outputs.target_of(p)) for p in pages)}")
     return 0

@@ -50,7 +50,6 @@ class OutputSet:
         self._lock_fd: int | None = None
         self._created: list[Path] = []
         self._committed = False
-        self._adopt = False
 
     # ----- context -----------------------------------------------------------------------
     def __enter__(self) -> OutputSet:
@@ -114,16 +113,15 @@ class OutputSet:
             raise ValueError(msg)
         self.path(MANIFEST)  # creates the staging folder of self.folder
         del self._targets[self.folder / MANIFEST]
-        self._adopt = True
         return self._staging[self.folder]
 
     def _adopt_staged(self) -> None:
-        assert self.folder is not None
-        staging = self._staging[self.folder]
-        for staged in sorted(staging.rglob("*")):
-            if staged.is_file() and temporary_owner(staged.name) is None:
-                target = self.folder / staged.relative_to(staging)
-                self._targets.setdefault(target, staged)
+        """Every file in the staging folders belongs to the set (a writer may add files beside
+        the one it was given, as pages of a large picture)."""
+        for parent, staging in self._staging.items():
+            for staged in sorted(staging.rglob("*")):
+                if staged.is_file() and temporary_owner(staged.name) is None:
+                    self._targets.setdefault(parent / staged.relative_to(staging), staged)
 
     def target_of(self, staged: str | Path) -> Path:
         """The final name of a file written at ``staged`` (itself when it is not staged)."""
@@ -150,8 +148,7 @@ class OutputSet:
     def commit(self) -> None:
         """Move every staged file into place; in a folder, remove the previous run's files and
         write the new manifest. Files that were asked for but not written are an error."""
-        if self._adopt:
-            self._adopt_staged()
+        self._adopt_staged()
         missing = [t for t, staged in self._targets.items() if not staged.exists()]
         if missing:
             raise InputError(missing[0], "was not written (internal error); nothing replaced")

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from romap.picture_names import PICTURE_FORMATS, picture_format
 from romap.plot.hallways import draw_segments, legend_handles, map_figure
+from romap.plot.pages import page_maps, page_path
 from romap.plot.save import save_figure
 from romap.plot.style import LABEL_STYLES
 from romap.segment_map import SegmentMap
@@ -17,12 +18,24 @@ from romap.segment_map import SegmentMap
 
 def plot_map(seg_map: SegmentMap, path: str | Path, *, title: str | None = None,
              show_truth: bool = True, show_prediction: bool = True,
-             confidence_alpha: bool = False) -> None:
-    """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png, .svg or .pdf)."""
+             confidence_alpha: bool = False) -> list[Path]:
+    """Draw ``seg_map`` (see :func:`map_figure`) and save it to ``path`` (.png, .svg or .pdf).
+
+    A map of more than :data:`~romap.plot.pages.HALLWAYS_PER_PAGE` hallways is drawn on pages
+    (``path``, then ``STEM.p2.EXT``, ...), so no picture grows without bound. Returns the files
+    written."""
     picture_format(path)  # fail on a bad extension before drawing
-    fig = map_figure(seg_map, title=title, show_truth=show_truth,
-                     show_prediction=show_prediction, confidence_alpha=confidence_alpha)
-    save_figure(fig, path)
+    pages = page_maps(seg_map)
+    written = []
+    for k, page in enumerate(pages, start=1):
+        page_title = title
+        if len(pages) > 1:
+            page_title = f"{title or seg_map.source or 'map'} (page {k} of {len(pages)})"
+        fig = map_figure(page, title=page_title, show_truth=show_truth,
+                         show_prediction=show_prediction, confidence_alpha=confidence_alpha)
+        save_figure(fig, page_path(path, k))
+        written.append(page_path(path, k))
+    return written
 
 
 __all__ = ["LABEL_STYLES", "PICTURE_FORMATS", "draw_segments", "legend_handles", "map_figure",
