@@ -69,3 +69,40 @@ def test_every_map_making_verb_has_plot(verb: str) -> None:
     help_text = _verbs()[verb].format_help()
     assert "--plot FILE" in help_text
     assert ".png, .svg, .pdf" in " ".join(help_text.split())
+
+
+@pytest.mark.parametrize(("flags", "message"), [
+    (["--chains", "1000000"], "--chains must be in 1..1000, got 1000000"),
+    (["--sweeps", "100000000"], "--sweeps must be in 1..1000000, got 100000000"),
+    (["--sweeps", "10", "--burn-in", "10"], "--burn-in must be in 0..sweeps-1 = 9, got 10"),
+    (["--chains", "1000", "--sweeps", "5000"], "--chains x sweeps must be at most 2000000"),
+])
+def test_label_bounds_the_sampler(tmp_path, capsys: pytest.CaptureFixture, flags: list[str],
+                                  message: str) -> None:
+    import numpy as np  # noqa: PLC0415
+
+    from romap.io.paper_format import write_paper_map  # noqa: PLC0415
+    from tests.model.factories import synthetic_map  # noqa: PLC0415
+
+    map_path = tmp_path / "t.map"
+    write_paper_map(synthetic_map(np.random.default_rng(0), 6), map_path)
+    assert main(["label", str(map_path), "--out", str(tmp_path / "o.json"), *flags]) == 1
+    assert message in capsys.readouterr().err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.map"]
+
+
+def test_a_failed_picture_leaves_the_old_map(tmp_path, capsys: pytest.CaptureFixture) -> None:
+    import numpy as np  # noqa: PLC0415
+
+    from romap.io.paper_format import write_paper_map  # noqa: PLC0415
+    from tests.model.factories import synthetic_map  # noqa: PLC0415
+
+    map_path, out = tmp_path / "t.map", tmp_path / "o.json"
+    write_paper_map(synthetic_map(np.random.default_rng(1), 6), map_path)
+    out.write_text("old")
+    (tmp_path / "blocked").write_text("a file where a folder is needed")
+    code = main(["label", str(map_path), "--out", str(out), "--plot",
+                 str(tmp_path / "blocked" / "p.png"), "--sweeps", "20", "--burn-in", "5"])
+    assert code == 1 and capsys.readouterr().err.startswith("romap label: error: ")
+    assert out.read_text() == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["blocked", "o.json", "t.map"]
