@@ -21,6 +21,9 @@ MAX_BEAMS = 100_000
 #: Largest pose coordinate (metres) in a robot log: trajectories are resampled along the path,
 #: so memory grows with the distance travelled (100 km is far beyond any building).
 MAX_POSE_COORDINATE = 1e5
+#: Readings beyond this range (metres) are no return, whatever the scanner's range_max says (no
+#: laser measures 10 km; a range of 1e30 would put segments beyond MAX_COORDINATE).
+MAX_RANGE = 1e4
 #: Scans are padded to the widest one; the padded arrays may hold at most this many times the
 #: beams of the log (plus a few MB), else the log is refused.
 MAX_PADDING_FACTOR = 4

@@ -67,7 +67,8 @@ def test_poses_beyond_the_coordinate_limit_are_refused(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("flag", "message"), [
     (["--laser", "0"], r"no scans of laser 0"),
-    (["--max-range", "0"], r"max_range must be a positive number of metres, got 0.0"),
+    (["--max-range", "0"], r"max_range must be a positive number of metres \(at most 10000\), "
+     r"got 0.0"),
 ])
 def test_zero_options_reach_the_reader(tmp_path: Path, flag: list[str], message: str) -> None:
     parser = argparse.ArgumentParser()
@@ -75,3 +76,15 @@ def test_zero_options_reach_the_reader(tmp_path: Path, flag: list[str], message:
     path = _log(tmp_path, [flaser([1.0, 2.0], t=1.0), flaser([1.0, 2.0], t=2.0)])
     with pytest.raises(InputError, match=message):
         read_args_log(parser.parse_args([str(path), *flag]), progress=False)
+
+
+def test_absurd_ros_ranges_are_no_return() -> None:
+    from types import SimpleNamespace  # noqa: PLC0415
+
+    from romap.io._rosbag_source import scan_arrays  # noqa: PLC0415
+
+    header = SimpleNamespace(stamp=SimpleNamespace(sec=1, nanosec=0), frame_id="laser")
+    msg = SimpleNamespace(ranges=[1.0, 1e30, 5e3], angle_min=0.0, angle_increment=0.1,
+                          range_min=0.0, range_max=float("inf"), header=header)
+    _, _, ranges, _, _ = scan_arrays(msg, 1.0)
+    assert ranges[0] == 1.0 and np.isnan(ranges[1]) and ranges[2] == 5e3

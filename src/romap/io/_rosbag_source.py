@@ -16,6 +16,7 @@ from romap.errors import InputError, RomapError
 from romap.io._planar_tf import wrap
 from romap.io.scan_bounds import check_beams
 from romap.io.trajectory import quaternion_yaw
+from romap.limits import MAX_RANGE
 
 LASERSCAN = "sensor_msgs/msg/LaserScan"
 ODOMETRY = "nav_msgs/msg/Odometry"
@@ -140,6 +141,7 @@ def scan_arrays(msg: Any, stamp: float) -> tuple[float, str, np.ndarray, np.ndar
         bad = ~np.isfinite(ranges) | (ranges < max(lo, 0.0)) | (ranges <= 0)
         if np.isfinite(hi) and hi > 0:
             bad |= ranges >= hi
+        bad |= ranges > MAX_RANGE
     ranges[bad] = np.nan
     return _time(msg.header, stamp), _frame(msg.header.frame_id), ranges, angles, hi
 

@@ -32,7 +32,7 @@ from romap.io._carmen_ranges import no_return_thresholds
 from romap.io._compressed import log_lines
 from romap.io._planar_tf import interpolate_poses, time_span, within, wrap
 from romap.io.scan_bounds import padded_scans
-from romap.limits import MAX_BEAMS
+from romap.limits import MAX_BEAMS, MAX_RANGE
 from romap.scan_log import ScanLog
 
 #: Fields of a laser line besides its ranges, at most (ROBOTLASER has about 20).
@@ -64,8 +64,9 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
             message, or a RAWLASER-only log without ODOM.
     """
     path = Path(path)
-    if max_range is not None and not (math.isfinite(max_range) and max_range > 0):
-        raise InputError(path, f"max_range must be a positive number of metres, got {max_range}")
+    if max_range is not None and not (math.isfinite(max_range) and 0 < max_range <= MAX_RANGE):
+        raise InputError(path, f"max_range must be a positive number of metres (at most "
+                         f"{MAX_RANGE:g}), got {max_range}")
     records: dict[str, list[LaserRecord]] = {}
     odometry: list[tuple[float, float, float, float]] = []
     params: dict[str, float] = {}
