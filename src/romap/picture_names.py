@@ -5,6 +5,7 @@ Kept free of matplotlib so that a bad ``--plot`` name is refused before any work
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 from romap.errors import InputError
@@ -30,3 +31,19 @@ def picture_metadata(kind: str) -> dict[str, str | None]:
     if kind == "pdf":
         return {"CreationDate": None, "Creator": "romap"}
     return {"Software": "romap"}
+
+
+class _IntendedAspect(logging.Filter):
+    """Drops matplotlib's note that equal aspect overrides the y limits: romap's panels ask for
+    exactly that (fixed x range, equal scale), so the note on every large map is noise."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not record.getMessage().startswith("Ignoring fixed y limits to fulfill fixed "
+                                                  "data aspect")
+
+
+def silence_intended_matplotlib_notes() -> None:
+    """Install :class:`_IntendedAspect` once on matplotlib's axes logger."""
+    logger = logging.getLogger("matplotlib.axes._base")
+    if not any(isinstance(f, _IntendedAspect) for f in logger.filters):
+        logger.addFilter(_IntendedAspect())

@@ -60,3 +60,18 @@ def test_romap_plot_names_every_page(tmp_path: Path, capsys) -> None:
     assert main(["plot", str(path), "--out", str(tmp_path / "m.png")]) == 0
     assert capsys.readouterr().out == f"wrote {tmp_path / 'm.png'}, {tmp_path / 'm.p2.png'}\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m.json", "m.p2.png", "m.png"]
+
+
+def test_a_long_hallway_draws_without_matplotlib_notes(tmp_path: Path, caplog) -> None:
+    n = 400
+    xs = np.linspace(0.0, 1000.0, n + 1)[:-1]
+    starts = [[x, 1.0] for x in xs] + [[x, -1.0] for x in xs]
+    ends = [[x + 2.0, 1.0] for x in xs] + [[x + 2.0, -1.0] for x in xs]
+    from romap.hallways.frames import assign_hallway_frames  # noqa: PLC0415
+
+    seg_map = assign_hallway_frames(SegmentMap.from_arrays(
+        starts, ends, hallways=[0] * (2 * n), sides=[LEFT] * n + [RIGHT] * n,
+        true_labels=[0] * (2 * n)))
+    with caplog.at_level("INFO"):
+        plot_map(seg_map, tmp_path / "long.png")
+    assert not [r for r in caplog.records if r.name.startswith("matplotlib")]

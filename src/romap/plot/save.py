@@ -9,10 +9,12 @@ import matplotlib as mpl
 from matplotlib.figure import Figure
 
 from romap.io.atomic import atomic_write_bytes
-from romap.picture_names import picture_format, picture_metadata
+from romap.picture_names import picture_format, picture_metadata, silence_intended_matplotlib_notes
 
 #: Resolution of PNG files (dots per inch).
 PNG_DPI = 150
+
+silence_intended_matplotlib_notes()
 
 
 def save_figure(fig: Figure, path: str | Path, *, dpi: int = PNG_DPI) -> None:

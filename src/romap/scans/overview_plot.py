@@ -18,7 +18,12 @@ from matplotlib.figure import Figure
 from romap.errors import RomapError
 from romap.io.atomic import atomic_write_bytes
 from romap.labels import Label
-from romap.picture_names import PICTURE_FORMATS, picture_format, picture_metadata
+from romap.picture_names import (
+    PICTURE_FORMATS,
+    picture_format,
+    picture_metadata,
+    silence_intended_matplotlib_notes,
+)
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 
 LABEL_COLOURS = {int(Label.WALL): "black", int(Label.DOOR): "red", int(Label.OTHER): "green"}
@@ -26,6 +31,8 @@ IN_HALLWAY_COLOUR = "0.35"
 NO_HALLWAY_COLOUR = "0.75"
 #: Picture file extensions the plots can write.
 PICTURE_SUFFIXES = tuple(PICTURE_FORMATS)
+
+silence_intended_matplotlib_notes()
 
 
 def _colours(seg_map: SegmentMap, use_truth: bool = False) -> list[str]:
