@@ -18,7 +18,7 @@ import numpy as np
 from romap.errors import InputError, RomapError
 from romap.inference.convergence import warn_if_unconverged
 from romap.inference.gibbs import GibbsResult, gibbs
-from romap.io.atomic import atomic_write_text, read_text
+from romap.io.atomic import atomic_write_text
 from romap.learning.partial import fit_partial, is_partial
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
 from romap.model import RomapModel

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from romap.errors import InputError, RomapError
+from romap.errors import InputError
 from romap.io.json_format import (
     format_json_map,
     parse_json_map,
@@ -102,7 +102,6 @@ BAD = [
      "m.json:1: duplicate key 'version' in object"),
     (_doc(units="ft"), "m.json:1: unsupported units 'ft', expected 'm' (metres)"),
     (_doc(frame=3), 'm.json:1: "frame" must be a string, got a number'),
-    (_doc([]), 'm.json:1: no segments in file ("segments" is empty)'),
     (_doc({}), 'm.json:1: "segments" must be a list, got an object'),
     (_doc([3]), "m.json:1: segments[0] must be an object, got a number"),
     (_doc([{"id": "s", "end": [1, 1]}]), "m.json:1: missing key 'start' in segments[0]"),
@@ -184,9 +183,9 @@ def test_failed_write_leaves_old_file(tmp_path: Path) -> None:
     write_json_map(seg_map, target)
     before = target.read_bytes()
     seg_map.starts[0, 0] = np.nan
-    with pytest.raises(RomapError) as info:
+    with pytest.raises(InputError) as info:
         write_json_map(seg_map, target)
-    assert str(info.value) == (f"{target}: cannot write map with non-finite numbers as JSON "
+    assert str(info.value) == (f"{target}: cannot write a map with non-finite numbers as JSON "
                                "(Out of range float values are not JSON compliant)")
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]

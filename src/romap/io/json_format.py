@@ -17,7 +17,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from romap.errors import InputError, RomapError
+from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
@@ -31,6 +31,7 @@ from romap.io.json_regions import (
 from romap.io.records import (
     MapBuilder,
     check_frame,
+    check_readable,
     label_code,
     marginals_of,
     side_name,
@@ -123,8 +124,9 @@ def write_json_map(seg_map: SegmentMap, path: str | Path, *,
     try:
         text = format_json_map(seg_map, misalignment_score=misalignment_score)
     except ValueError as err:
-        msg = f"{path}: cannot write map with non-finite numbers as JSON ({err})"
-        raise RomapError(msg) from err
+        raise InputError(path, f"cannot write a map with non-finite numbers as JSON ({err})"
+                         ) from None
+    check_readable(text, path, parse_json_map)
     atomic_write_text(path, text)
 
 
@@ -256,8 +258,6 @@ def _read_segments(path: str | Path | None, doc: LocatedDict,
         end = _pair(path, item["end"], f"segment {seg_id!r} end", line)
         builder.add(line, seg_id, start, end, marginals=marginals, **fields)
         refs.append((seg_id, line, item.get("region"), item.get("wall_group")))
-    if not builder.ids:
-        raise InputError(path, "no segments in file (\"segments\" is empty)", doc.line)
     return builder, refs
 
 

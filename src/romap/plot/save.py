@@ -7,13 +7,15 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from romap.io.atomic import atomic_write_bytes
-from romap.picture_names import picture_format, picture_metadata
+from romap.picture_names import picture_format, picture_metadata, silence_intended_matplotlib_notes
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 #: Resolution of PNG files (dots per inch).
 PNG_DPI = 150
+
+silence_intended_matplotlib_notes()
 
 
 def save_figure(fig: Figure, path: str | Path, *, dpi: int = PNG_DPI) -> None:
