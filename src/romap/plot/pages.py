@@ -14,7 +14,7 @@ import numpy as np
 from romap.segment_map import NO_HALLWAY, SegmentMap
 
 #: Hallways drawn in one picture (two rows each with truth and prediction).
-HALLWAYS_PER_PAGE = 24
+HALLWAYS_PER_PAGE = 8
 
 
 def page_maps(seg_map: SegmentMap, per_page: int = HALLWAYS_PER_PAGE) -> list[SegmentMap]:
