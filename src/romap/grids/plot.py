@@ -92,7 +92,7 @@ def plot_grid_map(found: GridMap, path: str | Path, *, title: str = "") -> None:
     handles.append(Line2D([], [], ls="", marker="D", mfc="gold", mec="black", label="doorway"))
     handles += [Patch(fc=str(v), ec="0.5", label=k) for k, v in
                 (("occupied", 0.0), ("free", 1.0), ("unknown", 0.8))]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=6,
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=6,
               fontsize=8, frameon=False)
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
