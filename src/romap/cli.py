@@ -23,19 +23,22 @@ from romap.errors import RomapError
 
 #: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal).
 VERBS: dict[str, str] = {
+    "align": "correct a laser log's poses (raw odometry to an aligned map)",
     "batch": "map many logs (local process pool or Dask cluster)",
     "convert": "convert a segment map between formats",
     "demo": "simulate a hallway, map and label it, print accuracy",
     "doors": "list the doors of a labelled map (centre, width, normal)",
     "evaluate": "leave-one-environment-out evaluation (paper Tables 1 and 2)",
-    "extract": "extract a segment map with hallways from a laser log",
+    "extract": "extract a segment map with its regions from a laser log",
     "label": "label the segments of a map as Wall/Door/Other",
-    "map": "laser log to a labelled map: extract, find hallways, label, draw",
+    "map": "laser log to a labelled map: extract, find regions, label, draw",
     "plot": "draw a segment map, one panel per hallway",
     "simulate": "simulate a labelled hallway and its laser log",
     "stats": "count segments per hallway and label, and summarise segment lengths (metres) per "
              "label",
+    "suggest": "print the ids of the segments worth labelling next",
     "train": "fit an RO-Map model on labelled maps",
+    "view": "look at a map in the browser and edit its true labels",
 }
 
 

@@ -24,7 +24,6 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 import numpy as np
-from scipy.optimize import minimize
 
 from romap.errors import RomapError
 from romap.inference.gibbs import gibbs
@@ -99,6 +98,8 @@ def fit_weights(model: RomapModel, full: Sequence[SegmentMap], completed: Sequen
     bounds = model.weight_bounds()
     lower = np.array([-np.inf if b[0] is None else b[0] for b in bounds])
     begin = model.initial_weights() if w0 is None else np.asarray(w0, dtype=float)
+    from scipy.optimize import minimize  # noqa: PLC0415  (slow to import; only for fitting)
+
     result = minimize(objective, np.maximum(begin, lower), args=(data, sigma), jac=True,
                       method="L-BFGS-B", bounds=bounds, options={"maxiter": 500})
     return np.asarray(result.x, dtype=float)
