@@ -45,7 +45,7 @@ def hide(seg_map: SegmentMap, keep: np.ndarray) -> SegmentMap:
 def test_impute_keeps_known_labels_and_is_a_conditional_mode(fitted: RomapModel) -> None:
     test = synthetic_hallway(np.random.default_rng(11))
     part = hide(test, [0, 3, 5])
-    labels = impute_labels(fitted, part, seed=1, backend="numpy")
+    labels = impute_labels(fitted, part, seed=1)
     known = part.true_labels >= 0
     np.testing.assert_array_equal(labels[known], part.true_labels[known])
     assert np.all((labels >= 0) & (labels < 3))
@@ -58,8 +58,8 @@ def test_impute_keeps_known_labels_and_is_a_conditional_mode(fitted: RomapModel)
 
 def test_impute_is_reproducible(fitted: RomapModel) -> None:
     part = hide(synthetic_hallway(np.random.default_rng(12)), [1, 2])
-    a = impute_labels(fitted, part, seed=4, backend="numpy")
-    b = impute_labels(fitted, part, seed=4, backend="numpy")
+    a = impute_labels(fitted, part, seed=4)
+    b = impute_labels(fitted, part, seed=4)
     np.testing.assert_array_equal(a, b)
 
 

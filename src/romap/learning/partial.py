@@ -119,8 +119,10 @@ def fit_partial(features: str | Sequence[str], maps: Sequence[SegmentMap], *,
             msg = f"map {m.source or '<memory>'} has no segment with a true label"
             raise RomapError(msg)
     if start is None and not full:
-        msg = ("learning from partial labels needs a starting model: give fully labelled maps "
-               "too, or a fitted model (romap train --from-model default)")
+        where = partial[0].source or "<memory>"
+        msg = (f"map {where} has segments without a true label, and learning from partial "
+               "labels needs a starting model: give fully labelled maps too, or a fitted model "
+               "(romap train --from-model default)")
         raise RomapError(msg)
     names = [t.name for t in start.templates] if start is not None else features
     model = start
