@@ -20,7 +20,8 @@ def test_pictures_choose_the_files_and_leave_the_map_alone(carmen_log, tmp_path,
                                                             pictures, expected) -> None:
     out = tmp_path / pictures
     assert main(["map", str(carmen_log), "--out", str(out), "--pictures", pictures, "-q"]) == 0
-    assert sorted(p.name for p in out.iterdir()) == expected
+    # the run's manifest (romap.io.output_set) is there too, whatever pictures were drawn
+    assert sorted(p.name for p in out.iterdir()) == sorted([*expected, ".romap-manifest.json"])
     reference = tmp_path / "reference"
     if pictures != "all":
         main(["map", str(carmen_log), "--out", str(reference), "-q", "--pictures", "none"])

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from romap.commands._common import add_scale, add_seed, add_verb
+from romap.commands._common import add_scale, add_quiet, add_seed, add_verb
 from romap.errors import RomapError
 
 
@@ -25,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--n", "-n", type=int, default=10, help="how many ids to print")
     add_seed(parser)
     add_scale(parser)
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 

@@ -11,7 +11,7 @@ import sys
 import threading
 import webbrowser
 
-from romap.commands._common import add_seed, add_verb
+from romap.commands._common import add_quiet, add_seed, add_verb
 from romap.errors import RomapError
 
 
@@ -31,6 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="port on 127.0.0.1; 0 picks a free one")
     parser.add_argument("--no-browser", action="store_true", help="do not open a browser")
     add_seed(parser)
+    add_quiet(parser)
     parser.set_defaults(func=run)
 
 
@@ -57,5 +58,6 @@ def run(args: argparse.Namespace) -> int:
         pass
     finally:
         server.server_close()
-    print(f"romap view: stopped; {session.log.summary(session.path)}")
+    if not args.quiet:
+        print(f"romap view: stopped; {session.log.summary(session.path)}")
     return 0

@@ -23,7 +23,12 @@ FORMAT_NAME = "romap-model"
 FORMAT_VERSION = 1
 TOP_KEYS = frozenset({"format", "format_version", "params", "model", "romap_version",
                       "training"})
-PARAM_KEYS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend")
+PARAM_KEYS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend",
+              "start", "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision")
+#: Sampler settings (romap.inference) with their ranges: sweeps and replicas stay bounded.
+MAX_TEMPS = 64
+_SAMPLER_INTS = {"anneal": (0, 10**6), "n_temps": (1, MAX_TEMPS), "swap_every": (1, 10**6),
+                 "block_every": (0, 10**6)}
 MODEL_KEYS = frozenset({"templates", "feature_names", "weights"})
 BACKENDS = ("auto", "numba", "numpy")
 
@@ -97,6 +102,21 @@ def check_params(path: str | Path | None, params: dict[str, Any]) -> None:
                                           and all(isinstance(f, str) for f in features))):
         raise InputError(path, f"params.features: expected a name or a list of names, got "
                          f"{_show(features)}")
+    for key, (lo, hi) in _SAMPLER_INTS.items():
+        if key in params and not (is_int(params[key]) and lo <= params[key] <= hi):
+            raise InputError(path, f"params.{key}: expected an integer in {lo}..{hi}, got "
+                             f"{_show(params[key])}")
+    if "min_beta" in params and not (is_number(params["min_beta"])
+                                     and 0 < params["min_beta"] <= 1):
+        raise InputError(path, f"params.min_beta: expected a number in (0, 1], got "
+                         f"{_show(params['min_beta'])}")
+    from romap.inference.gibbs import DECISIONS  # noqa: PLC0415  (numba: only for model files)
+    from romap.inference.starts import STARTS  # noqa: PLC0415
+
+    for key, choices, default in (("start", STARTS, "random"), ("decision", DECISIONS, "counts")):
+        if params.get(key, default) not in choices:
+            raise InputError(path, f"params.{key}: expected one of {', '.join(choices)}, got "
+                             f"{_show(params[key])}")
     if params.get("backend", "auto") not in BACKENDS:
         raise InputError(path, f"params.backend: expected one of {', '.join(BACKENDS)}, got "
                          f"{_show(params['backend'])}")
