@@ -96,3 +96,24 @@ def test_a_one_scan_log_is_one_line(raw_prefix: Path, tmp_path: Path,
     err = capsys.readouterr().err.strip()
     assert "one scan" in err and "\n" not in err and str(path) in err
     assert not (tmp_path / "a.log").exists()
+
+
+def test_extract_warns_on_a_misaligned_log_and_not_on_a_clean_one(
+        tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    from romap.align.drift import DriftParams, drift_log  # noqa: PLC0415
+    from tests.align.simulated import clean_log  # noqa: PLC0415
+
+    clean = clean_log()
+    drifted = drift_log(clean, DriftParams(scale_error=0.05, heading_bias=np.radians(6.0),
+                                           seed=1))
+    for name, log, warned in (("clean", clean, False), ("drifted", drifted, True)):
+        path = tmp_path / f"{name}.log"
+        write_carmen(log, path)
+        out = tmp_path / f"{name}.json"
+        assert main(["extract", str(path), "--out", str(out), "-q"]) == 0
+        err = capsys.readouterr().err
+        lines = [ln for ln in err.splitlines() if "warning:" in ln]
+        assert bool(lines) == warned, err
+        if warned:
+            assert lines[0].startswith("romap extract: warning:") and "--align" in lines[0]
+        assert "misalignment_score" in json.loads(out.read_text())

@@ -20,3 +20,10 @@ def require(module: str) -> ModuleType:
         package = _PACKAGES.get(module, module)
         msg = f"scan alignment needs the optional package {package!r}: {INSTALL_HINT}"
         raise RomapError(msg) from None
+
+
+def require_slam() -> None:
+    """Fail at once (before reading a long log) when either library of ``romap[slam]`` is
+    missing."""
+    for module in _PACKAGES:
+        require(module)

@@ -40,13 +40,12 @@ def _check_outputs(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from romap.align import align_log  # noqa: PLC0415  (keep `romap --help` fast)
-    from romap.align._backend import require  # noqa: PLC0415
+    from romap.align._backend import require_slam  # noqa: PLC0415
     from romap.align.output import write_aligned_log, write_trajectory  # noqa: PLC0415
     from romap.align.score import score_log  # noqa: PLC0415
 
     _check_outputs(args)
-    require("small_gicp")
-    require("gtsam")
+    require_slam()
     log = read_args_log(args, progress=not args.quiet)
     result = align_log(log, progress=not args.quiet)
     for line in result.warnings:

@@ -66,6 +66,10 @@ def run(args: argparse.Namespace) -> int:
     )
 
     _check_outputs(args.out, args.plot)
+    if args.align:
+        from romap.align._backend import require_slam  # noqa: PLC0415
+
+        require_slam()
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     if args.align:
         log, warnings = align_scans(log, progress=not args.quiet)

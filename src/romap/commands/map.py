@@ -35,6 +35,10 @@ def run(args: argparse.Namespace) -> int:
     from romap import pipeline  # noqa: PLC0415  (keep `romap --help` fast)
 
     # Output folder and model first: a bad --out or --model is reported before extraction.
+    if args.align:
+        from romap.align._backend import require_slam  # noqa: PLC0415
+
+        require_slam()
     pipeline.prepare_out_dir(args.out)
     labeler = pipeline.resolve_labeler(args.model)
     if hasattr(labeler, "seed"):
