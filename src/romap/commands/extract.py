@@ -76,6 +76,10 @@ def run(args: argparse.Namespace) -> int:
         from romap.commands._grid_input import run_extract  # noqa: PLC0415
 
         return run_extract(args)
+    if args.align:
+        from romap.align._backend import require_slam  # noqa: PLC0415
+
+        require_slam()
     log = load_log(args.log, progress=not args.quiet, **log_options(args))
     if args.align:
         log, warnings = align_scans(log, progress=not args.quiet)

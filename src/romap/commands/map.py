@@ -62,6 +62,10 @@ def run(args: argparse.Namespace) -> int:
 
         return run_map(args)
     # Output folder and model first: a bad --out or --model is reported before extraction.
+    if args.align:
+        from romap.align._backend import require_slam  # noqa: PLC0415
+
+        require_slam()
     with OutputSet(args.out, force=args.force) as outputs, OutputSet() as picture:
         labeler = pipeline.resolve_labeler(args.model)
         if hasattr(labeler, "seed"):

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from romap.commands._common import add_scale, add_quiet, add_seed, add_verb
+from romap.commands._common import add_quiet, add_scale, add_seed, add_verb
 from romap.errors import RomapError
 
 
