@@ -13,7 +13,7 @@ import os
 from hypothesis import HealthCheck, settings
 
 CI_EXAMPLES = 100
-NIGHTLY_EXAMPLES = 40_000
+NIGHTLY_EXAMPLES = 100_000
 settings.register_profile("ci", max_examples=CI_EXAMPLES, deadline=None)
 settings.register_profile("nightly", max_examples=NIGHTLY_EXAMPLES, deadline=None)
 settings.register_profile("dev", max_examples=1000, deadline=None)  # a quick deeper look
