@@ -115,3 +115,30 @@ def test_bad_world_files_are_one_line_errors(tmp_path: Path, capsys: pytest.Capt
     err = capsys.readouterr().err
     assert err.startswith(f"romap simulate: error: {path}:") and message in err
     assert err.count("\n") == 1
+
+
+def test_a_reused_out_folder_keeps_only_the_new_run(tmp_path: Path,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    import json  # noqa: PLC0415
+
+    monkeypatch.chdir(tmp_path)
+    argv = ["simulate", "--out", "o", "--length", "6", "--scan-spacing", "1", "-q"]
+    assert main(argv) == 0
+    manifest = json.loads((tmp_path / "o" / ".romap-manifest.json").read_text())
+    assert manifest["files"] == ["scans.log.gz", "truth.npz", "world.json", "world.png"]
+    (tmp_path / "o" / "hallway_5.png").write_text("left by an earlier run")
+    manifest["files"].append("hallway_5.png")
+    (tmp_path / "o" / ".romap-manifest.json").write_text(json.dumps(manifest))
+    (tmp_path / "o" / "notes.txt").write_text("the user's own file")
+    assert main([*argv, "--seed", "1"]) == 0
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == [
+        ".romap-manifest.json", "notes.txt", "scans.log.gz", "truth.npz", "world.json",
+        "world.png"]
+    (tmp_path / "o" / "world.png").unlink()
+    (tmp_path / "o" / "world.png").write_text("not romap's any more")
+    manifest = json.loads((tmp_path / "o" / ".romap-manifest.json").read_text())
+    manifest["files"].remove("world.png")
+    (tmp_path / "o" / ".romap-manifest.json").write_text(json.dumps(manifest))
+    assert main(argv) == 1  # refuses to replace a file romap did not write
+    assert (tmp_path / "o" / "world.png").read_text() == "not romap's any more"
+    assert main([*argv, "--force"]) == 0
