@@ -88,3 +88,15 @@ def test_absurd_ros_ranges_are_no_return() -> None:
                           range_min=0.0, range_max=float("inf"), header=header)
     _, _, ranges, _, _ = scan_arrays(msg, 1.0)
     assert ranges[0] == 1.0 and np.isnan(ranges[1]) and ranges[2] == 5e3
+
+
+def test_python_only_number_syntax_is_refused_in_logs(tmp_path: Path) -> None:
+    from romap.io.trajectory import parse_tum  # noqa: PLC0415
+
+    with pytest.raises(InputError, match=r"log.txt:1: FLASER: field 'range\[0\]' is not a "
+                       r"number '1_0'"):
+        read_carmen(_log(tmp_path, [flaser(["1_0", 2.0])]))
+    with pytest.raises(InputError, match=r"log.txt:1: FLASER: field 'x' is not a number '1_0'"):
+        read_carmen(_log(tmp_path, [flaser([1.0, 2.0], pose=("1_0", 0, 0))]))
+    with pytest.raises(InputError, match=r"t.tum:1: field 'x' is not a number '1_0'"):
+        parse_tum("0 1_0 0 0 0 0 0 1\n", "t.tum")

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from romap.io.numbers import parse_decimal
+
 #: Message name -> (family, laser number). FLASER/RLASER are the front/rear laser (1/2).
 LASER_MESSAGES: dict[str, tuple[str, int]] = {
     "FLASER": ("OLD", 1),
@@ -99,12 +101,12 @@ def _floats(tokens: list[str], lo: int, hi: int, names: Callable[[int], str]) ->
     """Numbers of ``tokens[lo:hi]``; ``names(k)`` names field ``lo + k`` in errors."""
     part = tokens[lo:hi]
     try:
+        if any("_" in token for token in part):  # float() reads 1_0 as 10
+            raise ValueError
         return np.array(part, dtype=float)
     except ValueError:
         for k, token in enumerate(part):
-            try:
-                float(token)
-            except ValueError:
+            if parse_decimal(token) is None:
                 msg = f"field '{names(k)}' is not a number {_show(token)}"
                 raise MalformedLineError(msg) from None
         raise MalformedLineError(f"fields {lo + 1}..{hi} are not numbers") from None
@@ -114,10 +116,9 @@ def _numbers(tokens: list[str], lo: int, fields: tuple[str, ...]) -> list[float]
     """Finite numbers of the few fields ``tokens[lo:lo + len(fields)]`` named ``fields``."""
     out = []
     for name, token in zip(fields, tokens[lo:lo + len(fields)], strict=True):
-        try:
-            value = float(token)
-        except ValueError:
-            raise MalformedLineError(f"field '{name}' is not a number {_show(token)}") from None
+        value = parse_decimal(token)
+        if value is None:
+            raise MalformedLineError(f"field '{name}' is not a number {_show(token)}")
         if not math.isfinite(value):
             raise MalformedLineError(f"field '{name}' is not finite: {token}")
         out.append(value)

@@ -14,6 +14,7 @@ import numpy as np
 
 from romap.errors import InputError
 from romap.io.atomic import atomic_write_text, read_text
+from romap.io.numbers import parse_decimal
 
 FIELDS = ("t", "x", "y", "z", "qx", "qy", "qz", "qw")
 _SPLIT = re.compile(r"[\s,]+")
@@ -46,12 +47,10 @@ def parse_tum(text: str, path: str | Path | None = None) -> np.ndarray:
             raise InputError(path, msg, number)
         values = []
         for name, token in zip(FIELDS, tokens, strict=True):
-            try:
-                value = float(token)
-            except ValueError:
+            value = parse_decimal(token)  # plain decimals: float() reads 1_0 as 10
+            if value is None:
                 shown = token if len(token) <= 24 else token[:21] + "..."
-                raise InputError(path, f"field '{name}' is not a number {shown!r}",
-                                 number) from None
+                raise InputError(path, f"field '{name}' is not a number {shown!r}", number)
             if not math.isfinite(value):
                 raise InputError(path, f"field '{name}' is not finite: {token}", number)
             values.append(value)
