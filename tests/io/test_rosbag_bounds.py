@@ -4,6 +4,7 @@ NaN angle increments, scans beyond the beam limit, library errors outside our wr
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -61,3 +62,17 @@ def test_a_scan_beyond_the_beam_limit_is_refused(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=rf"topic '/scan': a scan of {MAX_BEAMS + 1} beams, "
                        rf"more than the {MAX_BEAMS} romap reads"):
         read_rosbag(_bag(tmp_path, ranges=[1.0] * (MAX_BEAMS + 1)))
+
+
+def test_a_bad_metadata_value_is_one_line(tmp_path: Path) -> None:
+    from tests.io.test_rosbag import make_bag  # noqa: PLC0415
+
+    bag = make_bag(tmp_path, 2)
+    meta = bag / "metadata.yaml"
+    text = meta.read_text()
+    assert "message_count:" in text
+    meta.write_text(re.sub(r"(message_count:) *[0-9]+", r"\1 x", text))
+    with pytest.raises(InputError) as info:
+        read_rosbag(bag)
+    assert str(info.value).startswith(f"{bag}: cannot read ROS bag: ")
+    assert "\n" not in str(info.value)
