@@ -53,20 +53,22 @@ def test_label_imports_no_plotting_and_no_optimizer(segments_dir: Path, tmp_path
 
 
 def test_verb_table_matches_every_verb_module() -> None:
-    """Each verb module is in :data:`cli.VERBS` with the help line its ``register`` gives."""
-    assert sorted(cli.VERBS) == cli.verb_modules()
+    """Each verb module is in :data:`cli.VERBS` with the help line its ``register`` gives (a
+    module missing from the table would be imported by every ``romap`` process)."""
+    modules = cli.verb_modules()
+    assert set(modules) <= set(cli.VERBS), f"add to cli.VERBS: {set(modules) - set(cli.VERBS)}"
     parser = cli.build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     helps = {choice.dest: choice.help for choice in sub._choices_actions}
-    assert helps == cli.VERBS
+    assert helps == {name: cli.VERBS[name] for name in modules}
 
 
-@pytest.mark.parametrize("verb", sorted(cli.VERBS))
+@pytest.mark.parametrize("verb", cli.verb_modules())
 def test_each_verb_alone_builds_its_full_parser(verb: str) -> None:
     parser = cli.build_parser(verb)
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     assert sub.choices[verb].get_default("func") is not None
-    others = [name for name in cli.VERBS if name != verb]
+    others = [name for name in cli.verb_modules() if name != verb]
     assert all(sub.choices[name].get_default("func") is None for name in others)
 
 

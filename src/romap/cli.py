@@ -21,8 +21,10 @@ from collections.abc import Sequence
 from romap import __version__, commands
 from romap.errors import RomapError
 
-#: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal).
+#: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal
+#: for every module present; a name without a module in :mod:`romap.commands` is left out).
 VERBS: dict[str, str] = {
+    "align": "correct a laser log's poses (raw odometry to an aligned map)",
     "batch": "map many logs (local pool or Dask cluster) with a summary",
     "convert": "convert a segment map between formats",
     "demo": "simulate a hallway, map and label it, print accuracy",
@@ -34,7 +36,9 @@ VERBS: dict[str, str] = {
     "simulate": "simulate a labelled hallway and its laser log",
     "stats": "count segments per hallway and label, and summarise segment lengths (metres) per "
              "label",
+    "suggest": "print the ids of the segments worth labelling next",
     "train": "fit an RO-Map model on labelled maps",
+    "view": "look at a map in the browser and edit its true labels",
 }
 
 
@@ -67,7 +71,7 @@ def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"romap {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
-    for name in sorted(set(verb_modules()) | set(VERBS)):
+    for name in verb_modules():
         if name not in VERBS or verb is None or name == verb:
             register_verb(sub, name)
         else:
@@ -79,7 +83,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 success, 1 bad input, 2 bad usage)."""
     argv = list(sys.argv[1:] if argv is None else argv)
     verb = chosen_verb(argv)
-    parser = build_parser(verb if verb in VERBS else "")
+    parser = build_parser(verb if verb in verb_modules() else "")
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
