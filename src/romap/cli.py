@@ -21,7 +21,8 @@ from collections.abc import Sequence
 from romap import __version__, commands
 from romap.errors import RomapError
 
-#: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal).
+#: Verb name -> its one-line help, as its module's ``register`` gives it (a test keeps them equal
+#: for every module present; a name without a module in :mod:`romap.commands` is left out).
 VERBS: dict[str, str] = {
     "align": "correct a laser log's poses (raw odometry to an aligned map)",
     "batch": "map many logs (local process pool or Dask cluster)",
@@ -71,7 +72,7 @@ def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"romap {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
-    for name in sorted(set(verb_modules()) | set(VERBS)):
+    for name in verb_modules():
         if name not in VERBS or verb is None or name == verb:
             register_verb(sub, name)
         else:
@@ -84,7 +85,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     verb = chosen_verb(argv)
     try:
-        parser = build_parser(verb if verb in VERBS else "")  # Ctrl-C here: the same one line
+        parser = build_parser(verb if verb in verb_modules() else "")  # Ctrl-C: the same one line
     except KeyboardInterrupt:
         print("romap: interrupted", file=sys.stderr)
         return 130
