@@ -127,6 +127,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
             for q in range(na):
                 ewj[j, d * na + q] = ew[2 * j, d] + ew[2 * j + 1, q]
     wv = w[20]
+    use_rows = w[21] != 0.0 or w[22] != 0.0  # door rows in the model (feature set ``rows``)
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
         _sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp, alogp,
@@ -157,8 +158,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                             new_cache[lab, 1] + (tot[1] - cache[s, 1]),
                             new_cache[lab, 2] + (tot[2] - cache[s, 2]),
                             new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
-                        e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab], wstats[s],
-                                               w, p)
+                        if use_rows:
+                            e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab],
+                                                   wstats[s], w, p)
                 elif use_walls:
                     sign = -1.0 if cur == 0 else 1.0
                     alt_has = _moved_line(stats, s, moments, k, sign, outward, alt, aline)
@@ -259,8 +261,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                             new_cache[lab, 1] + (tot[1] - cache[s, 1]),
                             new_cache[lab, 2] + (tot[2] - cache[s, 2]),
                             new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
-                        e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab], wstats[s],
-                                               w, p)
+                        if use_rows:
+                            e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab],
+                                                   wstats[s], w, p)
                     seen[k] = version[s]
                 c0, c1, c2 = _cdf(e[0], e[1], e[2])
                 cdf[k, 0], cdf[k, 1], cdf[k, 2] = c0, c1, c2

@@ -118,8 +118,6 @@ def rows_energy(lab, cur, x, nc, wst, w, p):
     ``lab``: ``nc`` the group's (energy, doors with a wall, Σ ind, Σ ind²) under ``lab``,
     ``wst`` its (doors, Σ log-length, Σ log-length²) under ``cur``; weights ``w[21:23]``,
     within-row stds ``p[16:18]``."""
-    if w[21] == 0.0 and w[22] == 0.0:
-        return 0.0
     dn = (1.0 if lab == 1 else 0.0) - (1.0 if cur == 1 else 0.0)
     e = w[21] * variance(nc[1], nc[2], nc[3], p[16])
     return e + w[22] * variance(wst[0] + dn, wst[1] + dn * x, wst[2] + dn * x * x, p[17])
