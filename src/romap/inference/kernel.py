@@ -175,6 +175,10 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                     nd = s1 = s2 = 0.0
                     if alt_has:
                         base = gptr[s]
+                        # views of the group's lists: indices from range() are known to be
+                        # non-negative (no wraparound test), so these loops vectorise
+                        ldo = lgeo[0, :, base:base + counts[s, 0]]
+                        lot = lgeo[1, :, base:base + counts[s, 1]]
                         anx, any_, ac, apsi = aline[0], aline[1], aline[2], aline[3]
                         dlo, dinv, dtop = p[5], p[6], p[7] - 1.0
                         alo, ainv, atop = p[8], p[9], p[10] - 1.0
@@ -182,10 +186,10 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                         # phase 1 (no reductions, vectorisable): bins of every entry, and
                         # the indentation and its term for Doors only
                         for t in range(counts[s, 0]):  # Doors
-                            da = anx * lgeo[0, 0, base + t] + any_ * lgeo[0, 1, base + t] - ac
-                            db = anx * lgeo[0, 2, base + t] + any_ * lgeo[0, 3, base + t] - ac
+                            da = anx * ldo[0, t] + any_ * ldo[1, t] - ac
+                            db = anx * ldo[2, t] + any_ * ldo[3, t] - ac
                             fb[0, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
-                                           + _fbin(_fold(lgeo[0, 4, base + t] - apsi), alo, ainv,
+                                           + _fbin(_fold(ldo[4, t] - apsi), alo, ainv,
                                                    atop))
                             ind = min(abs(da), abs(db))
                             fb[0, 1, t] = ind
@@ -200,10 +204,10 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                                 z = fb[0, 2, t]
                                 fb[0, 2, t] = iw * (-0.5 * z * z + ic)
                         for t in range(counts[s, 1]):  # Others: bins only
-                            da = anx * lgeo[1, 0, base + t] + any_ * lgeo[1, 1, base + t] - ac
-                            db = anx * lgeo[1, 2, base + t] + any_ * lgeo[1, 3, base + t] - ac
+                            da = anx * lot[0, t] + any_ * lot[1, t] - ac
+                            db = anx * lot[2, t] + any_ * lot[3, t] - ac
                             fb[1, 0, t] = (_fbin(0.5 * (da + db), dlo, dinv, dtop) * na
-                                           + _fbin(_fold(lgeo[1, 4, base + t] - apsi), alo, ainv,
+                                           + _fbin(_fold(lot[4, t] - apsi), alo, ainv,
                                                    atop))
                         # phase 2: the sums in list order, k's own entry skipped
                         skip = pos[k] if cur == 1 else -1
