@@ -83,8 +83,13 @@ def _template(doc: dict, name: str) -> dict:
      'not a romap model file (expected "format": "romap-model")'),
     (lambda d: d["model"]["templates"][0].update(name="colour"),
      "malformed model file: unknown template 'colour', known: bias, door_indentation, "
-     "door_indentation_t, indentation_variance, length, length_t, neighbors, no_wall, "
-     "wall_alignment, wall_relation"),
+     "door_indentation_t, door_rows, indentation_variance, length, length_t, neighbors, "
+     "no_wall, wall_alignment, wall_relation"),
+    (lambda d: _template(d, "wall_alignment").update(std=0.0),
+     "malformed model file: wall_alignment std must be a finite positive number, got 0.0"),
+    (lambda d: _template(d, "indentation_variance").update(std=-1.0),
+     "malformed model file: indentation_variance std must be a finite positive number, "
+     "got -1.0"),
     (lambda d: d["model"].update(weights=[1.0]),
      "malformed model file: expected 21 weights, got shape (1,)"),
     (lambda d: d["model"]["templates"][1]["params"].pop("log_length"),

@@ -68,3 +68,9 @@ def test_rows_without_doors_or_walls_are_zero() -> None:
     assert doors_only[0] == 0.0  # no Wall line: no indentations
     assert doors_only[1] < 0.0  # widths still spread
     assert np.all(np.isfinite(doors_only))
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, float("inf"), float("nan")])
+def test_bad_spreads_are_refused(bad: float) -> None:
+    with pytest.raises(ValueError, match="door_rows width_std must be a finite positive"):
+        DoorRows().set_params({"indentation_std": 0.05, "width_std": bad})

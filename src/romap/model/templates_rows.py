@@ -24,6 +24,7 @@ import numpy as np
 
 from romap.labels import Label
 from romap.model import layout
+from romap.model.submodels import _positive as positive
 from romap.model.template import Template, register_template
 from romap.model.view import LabelView
 
@@ -108,6 +109,6 @@ class DoorRows(Template):
         return {"indentation_std": self.indentation_std, "width_std": self.width_std}
 
     def set_params(self, params: dict) -> None:
-        self.indentation_std = float(params["indentation_std"])
-        self.width_std = float(params["width_std"])
+        self.indentation_std = positive(params["indentation_std"], "door_rows indentation_std")
+        self.width_std = positive(params["width_std"], "door_rows width_std")
         self.fitted = True

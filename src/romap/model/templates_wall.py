@@ -16,7 +16,13 @@ import numpy as np
 
 from romap.labels import Label
 from romap.model import layout
-from romap.model.submodels import Gaussian, Histogram, location_scale, location_scale_from_dict
+from romap.model.submodels import (
+    Gaussian,
+    Histogram,
+    location_scale,
+    location_scale_from_dict,
+)
+from romap.model.submodels import _positive as positive
 from romap.model.template import Template, register_template
 from romap.model.view import LabelView
 
@@ -103,7 +109,7 @@ class WallAlignment(SideTemplate):
         return {"std": self.std}
 
     def set_params(self, params: dict) -> None:
-        self.std = float(params["std"])
+        self.std = positive(params["std"], f"{self.name} std")
         self.fitted = True
 
 
@@ -279,5 +285,5 @@ class IndentationVariance(Template):
         return {"std": self.std}
 
     def set_params(self, params: dict) -> None:
-        self.std = float(params["std"])
+        self.std = positive(params["std"], f"{self.name} std")
         self.fitted = True
