@@ -55,7 +55,8 @@ def test_university_has_deep_double_doors_lab_has_clutter() -> None:
 
 
 def test_unknown_style_and_parameter() -> None:
-    with pytest.raises(RomapError, match="unknown style 'mall', expected one of building, lab, office"):
+    with pytest.raises(RomapError,
+                       match="unknown style 'mall', expected one of building, lab, office"):
         generate_world("mall")
     with pytest.raises(RomapError, match="unknown style parameter"):
         generate_world("office", door_colour=(1, 2))
