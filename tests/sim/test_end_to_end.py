@@ -89,7 +89,9 @@ def test_default_model_labels_simulated_hallways(extracted: dict[tuple[str, int]
     for seed in SEEDS:
         _, seg_map, _, _ = extracted[style, seed]
         labelled = label_hallways(seg_map, labeler)
-        ok = labelled.labels >= 0
+        # the hallway's segments: rooms seen through open doors are regions of their own now,
+        # whose walls the hallway styles' truth calls Other (seen from the corridor)
+        ok = (labelled.labels >= 0) & (labelled.hallways >= 0)
         scores = labelling_scores(labelled.true_labels[ok], labelled.labels[ok])
         confusion += np.array(scores["confusion"])
     accuracy = np.trace(confusion) / confusion.sum()

@@ -23,6 +23,8 @@ from romap.segment_map import NO_REGION, NO_WALL_GROUP, SegmentMap
 
 Line = tuple[tuple[float, float], tuple[float, float]]
 _FRACTIONS = (0.25, 0.5, 0.75)
+#: A hallway segment this far (m) beyond its wall line may be a room's (a wall is thicker).
+BEHIND = 0.1
 
 
 class NearestRegion:
@@ -54,8 +56,8 @@ class NearestRegion:
 def segment_regions(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray,
                     n_hallways: int, p: RegionParams) -> np.ndarray:
     """(N,) region of each segment: the majority region of the free cells nearest to it; a
-    segment in a hallway's box stays in its hallway unless those cells are a room's (a room
-    wall behind a thin corridor wall)."""
+    segment in a hallway's box stays in its hallway unless those cells are a room's and it
+    lies behind the hallway's wall line (a room wall behind a thin corridor wall)."""
     n = len(seg_map)
     if n == 0:
         return np.zeros(0, dtype=np.int64)
@@ -69,8 +71,19 @@ def segment_regions(seg_map: SegmentMap, free: OccupancyGrid, cells: np.ndarray,
             top = values[counts == counts.max()]
             voted[k] = votes[k, 1] if votes[k, 1] in top else int(top[0])
     hall = seg_map.hallways.astype(np.int64)
-    keep_hallway = (hall != NO_REGION) & ~(voted >= n_hallways)
-    return np.where(keep_hallway, hall, voted)
+    leave = (hall != NO_REGION) & (voted >= n_hallways) & _behind_wall(seg_map)
+    return np.where((hall != NO_REGION) & ~leave, hall, voted)
+
+
+def _behind_wall(seg_map: SegmentMap) -> np.ndarray:
+    """(N,) True for hallway segments whose midpoint lies beyond their hallway's wall line
+    (by more than ``BEHIND``): only those may belong to the room behind."""
+    out = np.zeros(len(seg_map), dtype=bool)
+    for h, frame in seg_map.frames.items():
+        idx = np.flatnonzero(seg_map.hallways == h)
+        v = frame.to_frame(seg_map.midpoints[idx])[:, 1]
+        out[idx] = np.abs(v) > 0.5 * frame.width + BEHIND
+    return out
 
 
 def _clusters(offsets: np.ndarray, weights: np.ndarray, gap: float) -> list[np.ndarray]:

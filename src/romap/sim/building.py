@@ -202,6 +202,8 @@ def build(st: Style, rng: np.random.Generator) -> tuple[_Plan, np.ndarray]:
         edge = int(rng.integers(4))
         if edge < 2:
             cx = pl.u(x0 + 1.5, x1 - 1.5)
+            if edge == 0 and abs(cx - xb) < 0.5 * wb + 1.5:  # keep the way in from B clear
+                cx = xb + np.sign(cx - xb or 1.0) * (0.5 * wb + 1.5)
             cy = top + (pl.u(0.6, 1.4) if edge == 0 else hd - pl.u(0.6, 1.4))
         else:
             cy = pl.u(top + 1.5, top + hd - 1.5)

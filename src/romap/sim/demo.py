@@ -91,6 +91,8 @@ def run_demo(out_dir: str | Path, *, style: str = "office", seed: int = 0,
     if labeler is not None:
         seg_map = pipeline.label_hallways(seg_map, labeler)
         labelled = seg_map.labels >= 0
+        if not building:  # hallway styles score their hallway (room walls are Other there)
+            labelled &= seg_map.hallways != NO_HALLWAY
         labelling = labelling_scores(seg_map.true_labels[labelled], seg_map.labels[labelled])
         detection = object_detection(world, files, seg_map.subset(labelled))
     map_path = out / "map.json"
