@@ -1,7 +1,10 @@
 """The default model shipped with romap: ``romap/data/default_model.json``.
 
-Trained on all four shared environments (``a``, ``l``, ``n``, ``u`` of the paper's data) with the
-``all`` feature set; the file's ``training.command`` is the exact command that rebuilt it.
+Trained on all four shared environments (``a``, ``l``, ``n``, ``u`` of the paper's data) plus
+randomised simulated hallways (``training.simulated``: 40 worlds offered, the share chosen by
+nested leave-one-environment-out on the four maps) with the ``all`` feature set; the file's
+``training.command`` is the exact command that rebuilt it (adoption rule and evidence in
+``docs/evaluation.md``).
 """
 
 from __future__ import annotations
