@@ -83,6 +83,9 @@ def test_nested_weight_never_scores_simulated_maps() -> None:
     assert set(scores) == {0.0, 0.5} and weight == max(scores, key=lambda w: (scores[w], -w))
     learner = SimMixedLearner(sims, nested=(0.0, 0.5), features="lengths", sigma=1.0).fit(real)
     assert learner.weight == weight and learner.nested_scores_ == scores
+    moved = [replace(m, source=f"/elsewhere/{m.source}") for m in real]
+    assert choose_sim_weight(moved, sims, (0.0, 0.5), features="lengths", sigma=1.0) == (
+        weight, scores)  # the path a file was given by does not change the choice
     with pytest.raises(RomapError, match="2 environments"):
         choose_sim_weight(real[:1], sims, (0.0, 0.5), features="lengths")
 

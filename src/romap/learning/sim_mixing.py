@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Sequence
+from dataclasses import replace
 from functools import partial
+from pathlib import Path
 from typing import Any
 
 from romap.errors import RomapError
@@ -85,7 +87,12 @@ def choose_sim_weight(real_maps: Sequence[SegmentMap], sim_maps: Sequence[Segmen
     (grouped by ``source``), and every candidate's accuracy. ``params`` are the
     :class:`RomapLearner` parameters; their ``seed`` seeds the inner folds."""
     seed = int(params.get("seed", 0))
+    # Environments named by file name, not by the path given: fold seeds derive from the
+    # names, so ``../data/a.map`` and ``/abs/data/a.map`` must give the same choice.
     environments = group_by_source(real_maps)
+    names = [Path(env.name).name for env in environments]
+    if len(set(names)) == len(names):
+        environments = [replace(env, name=n) for env, n in zip(environments, names, strict=True)]
     if len(environments) < 2:
         msg = (f"choosing the sim weight needs real training maps from at least 2 environments "
                f"(distinct sources), got {len(environments)}")
