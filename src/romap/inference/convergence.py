@@ -66,7 +66,7 @@ def convergence_message(rhat: np.ndarray, where: str = "") -> str | None:
     prefix = f"{where}: " if where else ""
     return (f"{prefix}Gibbs chains disagree on {len(bad)} of {len(rhat)} segments (largest "
             f"R-hat {float(np.max(rhat[bad])):.3g} > {RHAT_THRESHOLD}); their labels and "
-            "marginals depend on the seed: run more chains or sweeps (--chains, --sweeps)")
+            "marginals depend on the seed: add chains or block moves (--chains, --block-every)")
 
 
 def warn_if_unconverged(rhat: np.ndarray, where: str = "") -> None:
