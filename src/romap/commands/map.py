@@ -21,6 +21,7 @@ from romap.commands._grid_input import add_grid_options, is_grid_input
 from romap.commands._log_options import add_align_option, add_log_options, log_options
 from romap.commands._summary import map_summary_lines
 from romap.commands.extract import empty_map_note
+from romap.errors import RomapError
 from romap.inference.convergence import convergence_notes
 
 
@@ -47,6 +48,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="pictures to draw: all, the overview only (no hallway_H pictures; "
                         "faster on large buildings) or none")
     add_seed(parser)
+    parser.add_argument("--chains", type=int, default=None,
+                        help="Gibbs chains per hallway; None: the model's setting")
+    parser.add_argument("--block-every", type=int, default=None, metavar="SWEEPS",
+                        help="sweeps between block-move passes (0: none); None: the model's "
+                        "(docs/sampler.md: 8 chains and 25 make labels seed-independent on "
+                        "the shared logs, at several times the cost)")
     add_force(parser)
     add_quiet(parser)
     parser.set_defaults(func=run)
@@ -57,6 +64,9 @@ def run(args: argparse.Namespace) -> int:
     from romap.io.output_set import OutputSet  # noqa: PLC0415
 
     check_picture(args.plot)
+    if (args.chains is not None and args.chains < 1) or (args.block_every or 0) < 0:
+        msg = f"need --chains >= 1 and --block-every >= 0, got {args.chains}, {args.block_every}"
+        raise RomapError(msg)
     if is_grid_input(args):
         from romap.commands._grid_input import run_map  # noqa: PLC0415
 
@@ -70,6 +80,9 @@ def run(args: argparse.Namespace) -> int:
         labeler = pipeline.resolve_labeler(args.model)
         if hasattr(labeler, "seed"):
             labeler.seed = args.seed
+        for name, value in (("n_chains", args.chains), ("block_every", args.block_every)):
+            if value is not None and hasattr(labeler, name):
+                setattr(labeler, name, value)
         with convergence_notes("map"):
             result = pipeline.map_log(args.log, outputs.staging_folder(), labeler,
                                       progress=not args.quiet, image_format=args.format,
