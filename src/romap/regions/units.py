@@ -8,10 +8,11 @@ wall line, the shared contract).
 The model honours ``wall_groups`` (:data:`MODEL_HONOURS_WALL_GROUPS` is on: on simulated
 buildings, seeds 0-2, rooms and halls went from 41.7/42.9/44.2% to 45.2/48.1/48.8% correct,
 hallways unchanged). With it off, a room is labelled through the per-side model instead: its
-frame's axis runs along its first (longest) wall line, the centre line midway between that line and the parallel wall line across the room (the two
-sides' Wall objects stand in for those two wall lines). The segments of these two wall groups
-get the side their midpoint lies on; every other segment (wall lines across the axis, furniture
-standing in the room) gets no side: no Wall object, local and neighbourhood features only.
+frame's axis runs along its first (longest) wall line, the centre line midway between that line
+and the parallel wall line across the room (the two sides' Wall objects stand in for those two
+wall lines). The segments of these two wall groups get the side their midpoint lies on; every
+other segment (wall lines across the axis, furniture standing in the room) gets no side: no Wall
+object, local and neighbourhood features only.
 """
 
 from __future__ import annotations
