@@ -91,10 +91,9 @@ def _template(doc: dict, name: str) -> dict:
      "door_indentation_t, door_rows, indentation_variance, length, length_t, neighbors, "
      "no_wall, wall_alignment, wall_relation"),
     (lambda d: _template(d, "wall_alignment").update(std=0.0),
-     "malformed model file: wall_alignment std must be a finite positive number, got 0.0"),
+     "model.templates[3].params.std: expected a scale in [1e-09, 1e+09], got 0.0"),
     (lambda d: _template(d, "indentation_variance").update(std=-1.0),
-     "malformed model file: indentation_variance std must be a finite positive number, "
-     "got -1.0"),
+     "model.templates[7].params.std: expected a scale in [1e-09, 1e+09], got -1.0"),
     (lambda d: d["model"].update(weights=[1.0]),
      "malformed model file: expected 21 weights, got shape (1,)"),
     (lambda d: d["model"]["weights"].__setitem__(0, 1e300),
@@ -121,8 +120,9 @@ def _template(doc: dict, name: str) -> dict:
     (lambda d: d["params"].update(backend="gpu"),
      "params.backend: expected one of auto, numba, numpy, got 'gpu'"),
     (lambda d: d["params"].update(colour="red"),
-     "params: unknown key 'colour', expected some of backend, burn_in, features, n_chains, "
-     "n_sweeps, seed, sigma"),
+     "params: unknown key 'colour', expected some of anneal, backend, block_every, burn_in, "
+     "decision, features, min_beta, n_chains, n_sweeps, n_temps, seed, sigma, start, "
+     "swap_every"),
     (lambda d: _template(d, "length")["log_length"][0].update(std=0.0),
      "model.templates[1].params.log_length[0].std: expected a scale in [1e-09, 1e+09], got 0.0"),
     (lambda d: _template(d, "wall_alignment").update(std=0.0),

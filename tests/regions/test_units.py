@@ -9,7 +9,7 @@ import pytest
 
 from romap import pipeline
 from romap.labels import Label
-from romap.regions import find_regions
+from romap.regions import find_regions, units
 from romap.regions.units import unit_view
 from romap.segment_map import NO_SIDE, SegmentMap
 from tests.regions.world import corridor_and_room
@@ -20,7 +20,18 @@ def _found():
     return find_regions(grid, seg_map, path).seg_map
 
 
-def test_room_unit_uses_two_parallel_wall_lines() -> None:
+def test_room_unit_aggregates_per_wall_line() -> None:
+    m = _found()
+    room = next(r for r in m.region_table.values() if r.kind == "room")
+    idx, view = unit_view(m, room)
+    assert idx.tolist() == list(range(5, 10))
+    assert np.all(view.hallways == 0) and view.frames == {}
+    np.testing.assert_array_equal(view.wall_groups, m.wall_groups[idx])
+    assert np.all(view.sides == NO_SIDE)
+
+
+def test_room_unit_per_side_stand_in_uses_two_parallel_wall_lines(monkeypatch) -> None:
+    monkeypatch.setattr(units, "MODEL_HONOURS_WALL_GROUPS", False)
     m = _found()
     room = next(r for r in m.region_table.values() if r.kind == "room")
     idx, view = unit_view(m, room)
@@ -67,7 +78,7 @@ def test_pipeline_labels_every_region() -> None:
     out = pipeline.label_hallways(m, labeler)
     assert np.all(out.labels[1:] == int(Label.WALL))
     assert out.labels[0] < 0
-    np.testing.assert_allclose(out.marginals[0], 1.0 / 3.0)
+    assert np.isnan(out.marginals[0]).all()  # unlabelled: null marginals, not 1/3 each
     # one call per region, each with its own seed
     assert sorted(n for _, n in labeler.calls) == [4, 5]
     assert len({s for s, _ in labeler.calls}) == 2
