@@ -51,13 +51,17 @@ def run_map(args: argparse.Namespace) -> int:
     """``romap map GRID``: labelled map, regions and pictures in ``--out``."""
     from romap import pipeline  # noqa: PLC0415
     from romap.grids.mapping import map_grid  # noqa: PLC0415
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
 
-    pipeline.prepare_out_dir(args.out)
-    labeler = pipeline.resolve_labeler(args.model)
-    if hasattr(labeler, "seed"):
-        labeler.seed = args.seed
-    result = map_grid(args.log, args.out, labeler, resolution=args.resolution,
-                      progress=not args.quiet, image_format=args.format)
+    # As for logs: the run's files appear together, a failed run leaves no folder behind.
+    with OutputSet(args.out, force=args.force) as outputs:
+        labeler = pipeline.resolve_labeler(args.model)
+        if hasattr(labeler, "seed"):
+            labeler.seed = args.seed
+        result = map_grid(args.log, outputs.staging_folder(), labeler,
+                          resolution=args.resolution, progress=not args.quiet,
+                          image_format=args.format)
+        outputs.commit()
     found = result.grid_map
     _notes("map", found.notes)
     if not args.quiet:
@@ -73,16 +77,20 @@ def run_map(args: argparse.Namespace) -> int:
 def run_extract(args: argparse.Namespace) -> int:
     """``romap extract GRID --out MAP``: segments with hallways and regions; ``--plot``."""
     from romap.grids.mapping import extract_grid_map  # noqa: PLC0415
+    from romap.io.output_set import OutputSet  # noqa: PLC0415
     from romap.pipeline import write_map_json  # noqa: PLC0415
 
     found = extract_grid_map(args.log, args.resolution)
-    write_map_json(found.seg_map, args.out)
-    _notes("extract", found.notes)
-    if args.plot:
-        from romap.grids.plot import plot_grid_map  # noqa: PLC0415
+    with OutputSet() as outputs:  # the map and its picture are replaced together
+        write_map_json(found.seg_map, outputs.path(args.out))
+        if args.plot:
+            from romap.grids.plot import plot_grid_map  # noqa: PLC0415
 
-        plot_grid_map(found, args.plot, title=f"{Path(args.log).name}: {len(found.seg_map)} "
-                      f"segments, {len(found.seg_map.region_table)} regions")
+            plot_grid_map(found, outputs.path(args.plot), title=f"{Path(args.log).name}: "
+                          f"{len(found.seg_map)} segments, {len(found.seg_map.region_table)} "
+                          "regions")
+        outputs.commit()
+    _notes("extract", found.notes)
     if not args.quiet:
         h, w = found.grid.shape
         print(f"{w} x {h} grid -> {len(found.seg_map)} segments, "

@@ -27,7 +27,11 @@ import numpy as np
 
 from romap.errors import RomapError
 from romap.inference.gibbs import gibbs
-from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, PseudoLikelihoodData, objective
+from romap.learning.pseudo_likelihood import (
+    DEFAULT_SIGMA,
+    PseudoLikelihoodData,
+    minimize_pseudo_likelihood,
+)
 from romap.model.instance import build_instances
 from romap.model.model import RomapModel
 from romap.model.view import LabelView
@@ -95,14 +99,7 @@ def fit_weights(model: RomapModel, full: Sequence[SegmentMap], completed: Sequen
     some = known_rows(model, completed, known)
     data = PseudoLikelihoodData(np.concatenate([every.local, some.local]),
                                 np.concatenate([every.truth, some.truth]))
-    bounds = model.weight_bounds()
-    lower = np.array([-np.inf if b[0] is None else b[0] for b in bounds])
-    begin = model.initial_weights() if w0 is None else np.asarray(w0, dtype=float)
-    from scipy.optimize import minimize  # noqa: PLC0415  (slow to import; only for fitting)
-
-    result = minimize(objective, np.maximum(begin, lower), args=(data, sigma), jac=True,
-                      method="L-BFGS-B", bounds=bounds, options={"maxiter": 500})
-    return np.asarray(result.x, dtype=float)
+    return minimize_pseudo_likelihood(model, data, sigma=sigma, w0=w0)
 
 
 def fit_partial(features: str | Sequence[str], maps: Sequence[SegmentMap], *,

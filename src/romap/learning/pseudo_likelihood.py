@@ -68,6 +68,14 @@ def fit_pseudo_likelihood(model: RomapModel, maps: Sequence[SegmentMap], *,
         max_iter: L-BFGS-B iteration limit.
     """
     data = PseudoLikelihoodData.from_maps(model, maps)
+    return minimize_pseudo_likelihood(model, data, sigma=sigma, w0=w0, max_iter=max_iter)
+
+
+def minimize_pseudo_likelihood(model: RomapModel, data: PseudoLikelihoodData, *,
+                               sigma: float = DEFAULT_SIGMA, w0: np.ndarray | None = None,
+                               max_iter: int = 500) -> np.ndarray:
+    """L-BFGS-B on the penalised pseudo-likelihood of ``data`` within the model's weight bounds,
+    from ``w0`` (default ``model.initial_weights()``) raised to the lower bounds."""
     start = model.initial_weights() if w0 is None else np.asarray(w0, dtype=float)
     bounds = model.weight_bounds()
     start = np.clip(start, [b[0] if b[0] is not None else -np.inf for b in bounds], None)

@@ -60,7 +60,11 @@ def overview_figure(seg_map: SegmentMap, *, trajectory: np.ndarray | None = None
                     use_truth: bool = False, seed: int = 0) -> Figure:
     """The overview figure (see the module docstring); ``points`` (M, 2) laser points."""
     labels = seg_map.true_labels if use_truth else seg_map.labels
-    ends = np.vstack([seg_map.starts, seg_map.ends]) if len(seg_map) else np.zeros((1, 2))
+    outlines = _outlines(seg_map)
+    # The view holds every segment and every region outline (free space seen by the laser can
+    # reach past the last segment), so no region and no name is cut off.
+    ends = np.vstack([seg_map.starts, seg_map.ends, *(o for _, _, o in outlines)]) \
+        if len(seg_map) or outlines else np.zeros((1, 2))
     lo, hi = ends.min(axis=0), ends.max(axis=0)
     span = np.maximum(hi - lo, 1.0)
     scale = OVERVIEW_SIZE / span.max()
@@ -100,7 +104,7 @@ def overview_figure(seg_map: SegmentMap, *, trajectory: np.ndarray | None = None
             handles.append(Line2D([], [], color=colour, lw=1.0,
                                   label=f"{what} ({int(mask.sum())})"))
     kinds_drawn: set[str] = set()
-    for name, kind, outline in _outlines(seg_map):
+    for name, kind, outline in outlines:
         ring = np.vstack([outline, outline[:1]])
         colour = REGION_COLOURS.get(kind, "tab:gray")
         ax.plot(ring[:, 0], ring[:, 1], "--", color=colour, lw=0.7, zorder=1)
