@@ -33,6 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "data"
 SEGMENTS = SHARED / "radish-segments"
+DEFAULT_MODEL = ROOT / "src" / "romap" / "data" / "default_model.json"
 FR079 = SHARED / "radish-logs" / "corrected" / "freiburg-079-corrected.log.gz"
 
 #: Snippets timed inside one process (print the seconds of the timed part); ``{tree}`` and
@@ -55,6 +56,27 @@ import numpy as np
 inst = bench.build_instances(bench.synthetic_map(np.random.default_rng(0), 100))[0]
 wall, _ = bench.kernel_time(bench.pl_model("all"), inst, 1000, 3)
 print(wall)
+"""
+#: The kernel on a real hallway with one model file for both trees (this tree's default model):
+#: the largest hallway of l.map, 1,000 sweeps from random labels, seconds of the best of 5 runs.
+_GIBBS_REAL = """
+import time
+import numpy as np
+from romap.io.paper_format import read_paper_map
+from romap.labeler import Labeler
+from romap.model import build_instances
+from romap.inference.kernel import KernelSweeper
+model = Labeler.load({model!r})._fitted_model()
+insts = [i for i in build_instances(read_paper_map({data!r} + "/l.map")) if i.hallway >= 0]
+inst = max(insts, key=lambda i: i.n)
+rng = np.random.default_rng(0)
+labels, u = rng.integers(0, 3, inst.n), rng.random((1000, inst.n))
+sweeper = KernelSweeper(model, inst)
+sweeper(labels.copy(), u[:1])
+best = 1e9
+for _ in range(5):
+    t = time.process_time(); sweeper(labels.copy(), u); best = min(best, time.process_time() - t)
+print(best)
 """
 _TRAIN = """
 import time
@@ -95,6 +117,8 @@ FIGURES = (
            snippet=_LABEL_ENV),
     Figure("gibbs_all", "1,000 Gibbs sweeps, 100-segment hallway, all features",
            snippet=_GIBBS),
+    Figure("gibbs_real", "1,000 Gibbs sweeps, l.map's largest hallway (79 segments), this "
+           "tree's default model in both trees, CPU", snippet=_GIBBS_REAL),
     Figure("train_pl", "train one fold (3 environments), pseudo-likelihood", snippet=_TRAIN),
     Figure("evaluate_j1", "`romap evaluate` (all features, no baselines), `--jobs 1`",
            _romap("evaluate", "{data}", "-q", "--features", "all", "--baselines", "--jobs", "1")),
@@ -109,7 +133,8 @@ def measure(figure: Figure, tree: Path, tmp: Path, timeout: float) -> float | No
     """Seconds of one run of ``figure`` in ``tree``; None when the tree cannot run it."""
     env = {**os.environ, "PYTHONPATH": str(tree / "src"), "OPENBLAS_NUM_THREADS": "1"}
     if figure.snippet is not None:
-        code = figure.snippet.format(tree=str(tree), data=str(SEGMENTS), log=str(FR079))
+        code = figure.snippet.format(tree=str(tree), data=str(SEGMENTS), log=str(FR079),
+                                     model=str(DEFAULT_MODEL))
         cmd = [sys.executable, "-c", code]
     else:
         assert figure.command is not None
