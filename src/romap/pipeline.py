@@ -10,12 +10,10 @@ and writes the map JSON, one picture per hallway and an overview.
 
 from __future__ import annotations
 
-import copy
-import sys
 import tempfile
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
@@ -24,18 +22,16 @@ from romap.grids.from_scans import RasterParams, rasterise_scans
 from romap.hallways.detect import HallwayParams
 from romap.hallways.trajectory import TrajectoryParams
 from romap.io.formats import write_map
+from romap.labelling import (  # hallway_seed, label_hallways: moved there, re-exported
+    SupportsPredict,
+    hallway_seed,  # noqa: F401
+    label_hallways,
+)
 from romap.regions import RegionParams, RegionResult, find_regions
-from romap.regions.units import unit_view
 from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
 from romap.segment_map import NO_REGION, SegmentMap
-
-
-class SupportsPredict(Protocol):
-    """What ``map_log`` needs of a labeller: ``predict(map) -> map with labels (and marginals)``."""
-
-    def predict(self, seg_map: SegmentMap) -> SegmentMap: ...
 
 
 @dataclass(frozen=True)
@@ -112,66 +108,6 @@ def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredi
     if isinstance(model, str | Path):
         return Labeler.load(model)
     return model
-
-
-def hallway_seed(base_seed: int, hallway: int) -> int:
-    """The sampler seed of one hallway: drawn from ``SeedSequence([base_seed, hallway])``, so
-    hallways get independent random streams and the same base seed gives the same map."""
-    return int(np.random.SeedSequence([int(base_seed), int(hallway)]).generate_state(1)[0])
-
-
-def _for_hallway(labeler: SupportsPredict, h: int) -> SupportsPredict:
-    """A shallow copy of a labeller with a ``seed`` attribute, seeded for hallway ``h``; other
-    labellers as they are."""
-    base = getattr(labeler, "seed", None)
-    if not isinstance(base, int) or isinstance(base, bool):
-        return labeler
-    seeded = copy.copy(labeler)
-    seeded.seed = hallway_seed(base, h)  # type: ignore[attr-defined]
-    return seeded
-
-
-def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
-                   progress: bool = False) -> SegmentMap:
-    """A copy of the map with every region labelled (every hallway, when the map has no
-    regions); segments in no region stay unlabelled (with NaN marginals, written as null, when
-    the labeller gives marginals).
-
-    A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels region (or
-    hallway) ``r`` with seed :func:`hallway_seed` ``(seed, r)``, not the same random stream for
-    every unit; a hallway's region id is its hallway index, so hallways keep their seeds.
-    """
-    from tqdm import tqdm  # noqa: PLC0415
-
-    out = seg_map.copy()
-    marginals = np.full((len(out), 3), np.nan)
-    units = _units(out)
-    for unit, (idx, view) in tqdm(units.items(), desc="labelling regions", unit="region",
-                                  disable=not progress, file=sys.stderr):
-        labelled = _for_hallway(labeler, unit).predict(view)
-        out.labels[idx] = labelled.labels
-        if labelled.marginals is not None:
-            marginals[idx] = labelled.marginals
-    held = np.zeros(len(out), dtype=bool)
-    for idx, _ in units.values():
-        held[idx] = True
-    if held.any() and np.all(np.isfinite(marginals[held])):
-        # Unlabelled segments keep NaN marginals (written as null): no made-up 1/3 each.
-        out.marginals = marginals
-    return out
-
-
-def _units(seg_map: SegmentMap) -> dict[int, tuple[np.ndarray, SegmentMap]]:
-    """Labelling unit id -> (positions in the map, view to label): regions, else hallways."""
-    if seg_map.regions is None or not seg_map.region_table:
-        return {h: (idx, seg_map.subset(idx)) for h in seg_map.hallway_ids
-                for idx in [np.flatnonzero(seg_map.hallways == h)]}
-    units = {}
-    for rid, region in sorted(seg_map.region_table.items()):
-        idx, view = unit_view(seg_map, region)
-        if len(idx):
-            units[rid] = (idx, view)
-    return units
 
 
 def region_summary(seg_map: SegmentMap) -> str:

@@ -30,9 +30,9 @@ from romap.inference.gibbs import DECISIONS
 from romap.io.formats import read_map, write_map
 from romap.io.output_set import OutputSet
 from romap.labeler import Labeler
+from romap.labelling import label_hallways
 from romap.learning.defaults import default_model, default_model_info
 from romap.learning.model_file import read_training_record
-from romap.pipeline import label_hallways
 from romap.plot import picture_format, plot_map
 from romap.segment_map import NO_HALLWAY
 

@@ -14,7 +14,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import logsumexp
 
 from romap.model.model import RomapModel, training_views
 from romap.segment_map import SegmentMap
@@ -44,6 +43,8 @@ class PseudoLikelihoodData:
 def objective(w: np.ndarray, data: PseudoLikelihoodData, sigma: float = DEFAULT_SIGMA
               ) -> tuple[float, np.ndarray]:
     """Negative log pseudo-likelihood plus the prior, and its gradient."""
+    from scipy.special import logsumexp  # noqa: PLC0415  (1 s to import; fitting only)
+
     # Shift each segment's rows by its true row: differences only, well scaled.
     rows = np.arange(len(data.truth))
     diff = data.local - data.local[rows, data.truth][:, None, :]

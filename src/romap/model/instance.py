@@ -19,9 +19,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from romap.hallways.frames import estimate_frame, sides_in_frame
+from romap.model.point_pairs import close_pairs
 from romap.model.wall_groups import wall_groups
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, SegmentMap
 
@@ -121,7 +121,7 @@ def neighbour_pairs(a: np.ndarray, b: np.ndarray, radius: float = NEIGHBOUR_RADI
     if n < 2:
         return np.zeros((0, 2), dtype=np.int64)
     points = np.concatenate([a, b])
-    raw = cKDTree(points).query_pairs(radius, output_type="ndarray")
+    raw = close_pairs(points, radius)
     seg = raw % n
     seg = seg[seg[:, 0] != seg[:, 1]]
     seg = np.sort(seg, axis=1)
