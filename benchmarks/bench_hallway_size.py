@@ -8,7 +8,9 @@ side is cut into Wall objects of at most ``MAX_WALL_EXTENT`` metres (romap.model
 so a Wall flip moves one bounded group; the model sampled is exactly that model. Prints ms per
 sweep and the ratio to the 1,000-segment hallway (target: 10,000 segments <= 12x), and as its
 last line one JSON object. Timings are minimum CPU times over 7 round-robin repeats of 20
-sweeps from random labels (the first, compiling, call is excluded).
+sweeps from random labels (the first, compiling, call is excluded). A second table times the
+whole sampler (``romap.inference.gibbs``: instances, neighbour pairs, Wall groups, 2 chains x 100
+sweeps, marginals and R-hat) on the 1,000- and 10,000-segment hallways, minimum CPU of 3.
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 
 from tests.model.factories import synthetic_map  # noqa: E402
 
+from romap.inference import gibbs  # noqa: E402
 from romap.inference.kernel import KernelSweeper  # noqa: E402
 from romap.learning import fit_pseudo_likelihood  # noqa: E402
 from romap.model import RomapModel, build_instances  # noqa: E402
@@ -82,8 +85,26 @@ def main() -> None:
                      "ratio_to_1000": round(per / best[0], 2)})
     ratio = rows[-1]["ratio_to_1000"]
     print(f"10,000 / 1,000 segments: {ratio:.2f}x (target <= 12x)")
+    whole = whole_sampler(model)
     print(json.dumps({"max_wall_extent_m": MAX_WALL_EXTENT, "sizes": rows,
-                      "ratio_10000_over_1000": ratio}, separators=(",", ":")))
+                      "ratio_10000_over_1000": ratio, "whole_sampler": whole},
+                     separators=(",", ":")))
+
+
+def whole_sampler(model: RomapModel) -> dict:
+    """CPU seconds of the whole sampler on one hallway of 1,000 and of 10,000 segments."""
+    maps = {n: synthetic_map(np.random.default_rng(n), n) for n in (1000, 10000)}
+    best = dict.fromkeys(maps, float("inf"))
+    for _ in range(3):
+        for n, seg_map in maps.items():
+            t0 = time.process_time()
+            gibbs(model, seg_map, n_chains=2, n_sweeps=100, burn_in=20)
+            best[n] = min(best[n], time.process_time() - t0)
+    ratio = best[10000] / best[1000]
+    print("whole sampler (gibbs, 2 chains x 100 sweeps), CPU s: "
+          f"1,000 segments {best[1000]:.3f}, 10,000 segments {best[10000]:.3f}, {ratio:.2f}x")
+    return {"cpu_s_1000": round(best[1000], 4), "cpu_s_10000": round(best[10000], 4),
+            "ratio": round(ratio, 2)}
 
 
 if __name__ == "__main__":
