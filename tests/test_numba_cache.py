@@ -40,3 +40,18 @@ def test_writable_is_false_for_a_file(tmp_path: Path, path: str) -> None:
     target.write_text("x")
     assert not numba_cache._writable(target)
     assert numba_cache._writable(tmp_path / "new" / "dir")
+
+
+def test_every_module_with_cached_kernels_configures_the_cache_first() -> None:
+    """A module defining ``cache=True`` kernels calls :func:`numba_cache.configure` before the
+    first one (else a read-only install cannot even import it)."""
+    missing = []
+    for path in sorted(numba_cache.PACKAGE_DIR.rglob("*.py")):
+        text = path.read_text()
+        first = text.find("(cache=True")  # njit(cache=True ...), not prose
+        if first < 0 or path.name == "numba_cache.py":
+            continue
+        call = text.find("numba_cache.configure()")
+        if not 0 <= call < first:
+            missing.append(str(path.relative_to(numba_cache.PACKAGE_DIR)))
+    assert missing == []

@@ -19,9 +19,12 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from romap import numba_cache
 from romap.errors import InputError
 from romap.grids.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from romap.scan_log import ScanLog
+
+numba_cache.configure()  # before any cache=True kernel is defined
 
 
 @dataclass(frozen=True)

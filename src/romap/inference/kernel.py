@@ -33,6 +33,7 @@ import threading
 import numpy as np
 from numba import njit
 
+from romap import numba_cache
 from romap.inference.draw import draw_from_cdf, label_cdf
 from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import energy as _energy
@@ -60,6 +61,8 @@ from romap.model.templates_wall import (
     WallRelation,
 )
 from romap.model.view import LabelView
+
+numba_cache.configure()  # before any cache=True kernel is defined (kernel_terms does too)
 
 #: Seconds of compiling (or loading) before the one-line notice appears.
 NOTICE_AFTER_S = 1.0

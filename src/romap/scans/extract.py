@@ -23,7 +23,10 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from romap import numba_cache
 from romap.scan_log import ScanLog
+
+numba_cache.configure()  # before any cache=True kernel is defined
 
 
 @dataclass(frozen=True)
@@ -289,7 +292,10 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
                     tmp[k] = order[(k + shift) % nv]
                 for k in range(nv):
                     order[k] = tmp[k]
-                n_p = _split(px, py, order, 0, nv - 1, split_distance, piece_a, piece_b, 0)
+                # np.int64(0), not a literal 0: the same signature as the call above, so
+                # numba compiles _split once
+                n_p = _split(px, py, order, np.int64(0), nv - 1, split_distance, piece_a,
+                             piece_b, 0)
             # Merge adjacent collinear pieces (greedy, left to right).
             w = 0
             for p in range(1, n_p):

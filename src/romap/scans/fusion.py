@@ -30,8 +30,11 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from romap import numba_cache
 from romap.scans.extract import ScanLines
 from romap.segment_map import NO_HALLWAY, SegmentMap
+
+numba_cache.configure()  # before any cache=True kernel is defined
 
 
 @dataclass(frozen=True)
