@@ -134,12 +134,21 @@ def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # no
 
 @numba.njit(cache=True)
 def _union_groups(keys, members, t_lo, t_hi, starts, ends, lengths, cos_tol,  # noqa: PLR0917
-                  offset_tol, gap_tol, overlap_offset_tol, overlap_fraction, reach, n):
+                  offset_tol, gap_tol, overlap_offset_tol, overlap_fraction, reach, n,
+                  cell_lo, n_y, n_bins):
     """Union-find over lines sharing a grid key.
 
     Entries are sorted by key, then by ``t_lo``, the start of their extent ``[t_lo, t_hi]``
     along the key's angle bin: a line cannot be compatible with entries starting more than
     ``reach`` past its own end, so the inner loop stops there (a sweep).
+
+    A pair of lines shares every cell of the intersection of their cell ranges (``cell_lo``
+    (n, 2): each line's first cell, see :func:`_grid_entries`); it is tested only in the first of
+    them, its *canonical cell* (the intersection's lowest x and y). Within one angle bin the
+    sweep sees the same pair in the same order in every cell (order and extents depend on the
+    bin, not the cell), so this drops repeated visits only: the same pairs are tested, in the
+    same orientation, and the groups (each the component of its smallest line index) are the
+    same.
     """
     parent = np.arange(n)
     m = len(keys)
@@ -148,12 +157,18 @@ def _union_groups(keys, members, t_lo, t_hi, starts, ends, lengths, cos_tol,  # 
         b = a
         while b < m and keys[b] == keys[a]:
             b += 1
+        cell = keys[a] // n_bins
+        kx = cell // n_y
+        ky = cell - kx * n_y
         for p in range(a, b):
             i = members[p]
+            ix, iy = cell_lo[i, 0], cell_lo[i, 1]
             for q in range(p + 1, b):
                 if t_lo[q] > t_hi[p] + reach:
                     break
                 j = members[q]
+                if max(ix, cell_lo[j, 0]) != kx or max(iy, cell_lo[j, 1]) != ky:
+                    continue  # tested in the canonical cell of the pair
                 ri = _find(parent, i)
                 rj = _find(parent, j)
                 if ri == rj:
@@ -169,7 +184,9 @@ def _union_groups(keys, members, t_lo, t_hi, starts, ends, lengths, cos_tol,  # 
 
 def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tuple:
     """(keys, line indices, t_lo, t_hi) of every grid cell / angle bin a line is entered in,
-    sorted by key and t_lo (the line's extent along the bin's direction)."""
+    sorted by key and t_lo (the line's extent along the bin's direction), then each line's first
+    cell (n, 2), the number of cells along y and of angle bins (``key = (cx * n_y + cy) *
+    n_bins + bin``)."""
     n = len(starts)
     reach = max(p.offset_tolerance, p.gap_tolerance, p.overlap_offset_tolerance)
     lo = np.minimum(starts, ends) - reach
@@ -203,7 +220,7 @@ def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tupl
     t1 = ends[members, 0] * c + ends[members, 1] * s
     t_lo, t_hi = np.minimum(t0, t1), np.maximum(t0, t1)
     order = np.lexsort((t_lo, keys))
-    return keys[order], members[order], t_lo[order], t_hi[order]
+    return keys[order], members[order], t_lo[order], t_hi[order], c0, n_y, n_bins
 
 
 def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -288,7 +305,8 @@ def fuse_groups(lines: ScanLines,
     for n_pass in range(max(p.passes, 1)):
         if len(current) == 0:
             break
-        keys, members, t_lo, t_hi = _grid_entries(current.starts, current.ends, p)
+        keys, members, t_lo, t_hi, cell_lo, n_y, n_bins = _grid_entries(current.starts,
+                                                                         current.ends, p)
         # Compatible lines come within this distance of each other somewhere.
         reach = float(np.hypot(p.gap_tolerance, max(p.offset_tolerance,
                                                     p.overlap_offset_tolerance))) + 1e-9
@@ -296,7 +314,7 @@ def fuse_groups(lines: ScanLines,
                               current.lengths, float(np.cos(p.angle_tolerance)),
                               float(p.offset_tolerance), float(p.gap_tolerance),
                               float(p.overlap_offset_tolerance), float(p.overlap_fraction),
-                              reach, len(current))
+                              reach, len(current), cell_lo, n_y, n_bins)
         _, inverse = np.unique(roots, return_inverse=True)
         assignment = inverse[assignment]
         first = n_pass == 0
