@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import statistics
 import subprocess
 import sys
@@ -212,6 +213,9 @@ def main() -> int:
                         help="slow-down over the reference reported as a regression")
     parser.add_argument("--timeout", type=float, default=600.0, help="seconds per run")
     args = parser.parse_args()
+    # killed (SIGTERM, e.g. by a timeout): unwind, so the running child is killed and the
+    # reference worktree removed
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     chosen = [f for f in FIGURES if args.only is None or f.name in args.only]
     with tempfile.TemporaryDirectory(prefix="romap-bench-") as scratch:
         tmp = Path(scratch)
