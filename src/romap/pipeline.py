@@ -25,6 +25,7 @@ from romap.hallways.detect import HallwayParams
 from romap.hallways.trajectory import TrajectoryParams
 from romap.io.formats import write_map
 from romap.regions import RegionParams, RegionResult, find_regions
+from romap.regions.room_rules import apply_room_rules
 from romap.regions.units import unit_view
 from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
@@ -139,16 +140,21 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
 
     A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels region (or
     hallway) ``r`` with seed :func:`hallway_seed` ``(seed, r)``, not the same random stream for
-    every unit; a hallway's region id is its hallway index, so hallways keep their seeds.
+    every unit; a hallway's region id is its hallway index, so hallways keep their seeds. In rooms
+    and halls, the labels the region's geometry rules out are removed afterwards
+    (:func:`romap.regions.room_rules.apply_room_rules`).
     """
     from tqdm import tqdm  # noqa: PLC0415
 
     out = seg_map.copy()
     marginals = np.full((len(out), 3), np.nan)
     units = _units(out)
+    by_region = out.regions is not None and bool(out.region_table)
     for unit, (idx, view) in tqdm(units.items(), desc="labelling regions", unit="region",
                                   disable=not progress, file=sys.stderr):
         labelled = _for_hallway(labeler, unit).predict(view)
+        if by_region:
+            labelled = apply_room_rules(view, out.region_table[unit], labelled)
         out.labels[idx] = labelled.labels
         if labelled.marginals is not None:
             marginals[idx] = labelled.marginals
