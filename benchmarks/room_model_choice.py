@@ -1,18 +1,17 @@
 """How rooms and halls are labelled, chosen on simulated buildings the benchmark never shows.
 
-Usage: ``python benchmarks/room_model_choice.py [--train SEED ...] [--validate SEED ...]``.
-Defaults, fixed before any result was seen: train on buildings 100-105, validate on 106-107
-(``romap.sim.room_training``; seeds 0-2 are the benchmark's and never used here). Candidates:
+Usage: ``python benchmarks/room_model_choice.py [--seeds SEED ...] [--cache DIR]``. Default:
+4-fold cross-validation over buildings 100-107 (two buildings per fold;
+``romap.sim.room_training``), fixed before any result was seen; seeds 0-2 are the benchmark's and
+never used here. Scored: the room and hall segments of the held-out buildings. Candidates:
 
 * ``default``: the shipped hallway model on room units (round two's first session);
-* ``+lines``: in rooms a segment on no wall line cannot be Wall;
-* ``+free M``: ... and one standing more than M m inside the region's outline is Other
-  (:mod:`romap.regions.room_rules`);
-* ``room``: a model trained (pseudo-likelihood, ``all`` features) on the room units of the
-  training buildings, alone and with the rules.
+* ``default+rules``: the same, then the room rules (:mod:`romap.regions.room_rules`: Wall only
+  on a wall line, free-standing segments Other);
+* ``room s=S``: a room model trained (pseudo-likelihood, ``all`` features, prior std S) on the
+  room units of the other folds' buildings, with and without the rules.
 
-Prints, per candidate, validation accuracy of room and hall segments and its confusion matrix;
-the rules, which learn nothing, also over all training and validation buildings.
+Prints, per candidate, the cross-validated accuracy and confusion matrix (rows true W D O).
 """
 
 from __future__ import annotations
@@ -21,57 +20,61 @@ import argparse
 
 import numpy as np
 
-from romap.labels import Label
 from romap.learning.training import RomapLearner
 from romap.pipeline import resolve_labeler
 from romap.regions.room_rules import apply_room_rules
 from romap.segment_map import Region, SegmentMap
 from romap.sim.room_training import building_maps, room_units
 
-#: Candidates: name, model ("default" / "room"), rules (None: none; else the free margin or
-#: "lines" for the wall-line rule alone).
-CANDIDATES = (("default", "default", None), ("default+lines", "default", "lines"),
-              ("default+lines+free 0.5", "default", 0.5),
-              ("default+lines+free 1.0", "default", 1.0),
-              ("room", "room", None), ("room+lines+free 0.5", "room", 0.5))
+#: Candidates: name, prior std of the room model (None: the default model), rules on.
+CANDIDATES = (("default", None, False), ("default+rules", None, True),
+              ("room s=0.3 +rules", 0.3, True), ("room s=1 +rules", 1.0, True),
+              ("room s=3 +rules", 3.0, True), ("room s=1", 1.0, False))
+
+Unit = tuple[SegmentMap, Region]
 
 
-def _score(labeler, units: list[tuple[SegmentMap, Region]], rules) -> tuple[float, np.ndarray]:
-    confusion = np.zeros((3, 3), dtype=int)
+def _label(labeler, units: list[Unit], rules: bool, confusion: np.ndarray) -> None:
     for k, (unit, region) in enumerate(units):
         labeler.seed = k
         out = labeler.predict(unit)
-        if rules is not None:
-            out = apply_room_rules(unit, region, out,
-                                   margin=None if rules == "lines" else rules)
+        if rules:
+            out = apply_room_rules(unit, region, out)
         np.add.at(confusion, (unit.true_labels, out.labels), 1)
-    return float(np.trace(confusion) / confusion.sum()), confusion
 
 
-def _line(name: str, acc: float, confusion: np.ndarray) -> str:
-    rows = " | ".join(" ".join(f"{v:3d}" for v in row) for row in confusion)
-    return f"{name:24s} rooms/halls accuracy {acc:6.1%}  confusion (true W D O) {rows}"
+def cross_validate(units: dict[int, list[Unit]], folds: list[list[int]], sigma: float | None,
+                   rules: bool) -> np.ndarray:
+    """Confusion matrix of one candidate over the held-out folds."""
+    confusion = np.zeros((3, 3), dtype=int)
+    default = resolve_labeler(None)
+    for fold in folds:
+        held = [u for s in fold for u in units[s]]
+        if sigma is None:
+            labeler = default
+        else:
+            train = [view for s in units if s not in fold for view, _ in units[s]]
+            labeler = RomapLearner("all", method="pl", sigma=sigma).fit(train)
+        _label(labeler, held, rules, confusion)
+    return confusion
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--train", nargs="*", type=int, default=list(range(100, 106)))
-    parser.add_argument("--validate", nargs="*", type=int, default=[106, 107])
-    parser.add_argument("--cache", default=None)
+    parser.add_argument("--seeds", nargs="*", type=int, default=list(range(100, 108)))
+    parser.add_argument("--cache", default=None, help="cache folder of the building maps")
     args = parser.parse_args()
-    train = [u for m in building_maps(args.train, args.cache) for u in room_units(m)]
-    valid = [u for m in building_maps(args.validate, args.cache) for u in room_units(m)]
-    truth = np.concatenate([u.true_labels for u, _ in valid])
-    print(f"train: {len(train)} room units, {sum(len(u) for u, _ in train)} segments; "
-          f"validate: {len(valid)} units, {len(truth)} segments "
-          f"(W/D/O {', '.join(str(int(np.sum(truth == lab))) for lab in Label)})")
-    models = {"default": resolve_labeler(None),
-              "room": RomapLearner("all", method="pl").fit([u for u, _ in train])}
-    for name, model, rules in CANDIDATES:
-        print(_line(name, *_score(models[model], valid, rules)))
-    print("rules of the default model over training and validation buildings:")
-    for name, model, rules in CANDIDATES[:4]:
-        print(_line(name, *_score(models[model], train + valid, rules)))
+    maps = building_maps(args.seeds, args.cache)
+    units = {s: room_units(m) for s, m in zip(args.seeds, maps, strict=True)}
+    folds = [args.seeds[i:i + 2] for i in range(0, len(args.seeds), 2)]
+    n = sum(len(u) for us in units.values() for u, _ in us)
+    print(f"{len(folds)}-fold cross-validation over buildings {args.seeds}: "
+          f"{sum(map(len, units.values()))} room/hall units, {n} segments")
+    for name, sigma, rules in CANDIDATES:
+        c = cross_validate(units, folds, sigma, rules)
+        rows = " | ".join(" ".join(f"{v:3d}" for v in row) for row in c)
+        print(f"{name:20s} accuracy {np.trace(c) / c.sum():6.1%}  confusion (true W D O) {rows}",
+              flush=True)
 
 
 if __name__ == "__main__":

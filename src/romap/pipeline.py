@@ -132,16 +132,33 @@ def _for_hallway(labeler: SupportsPredict, h: int) -> SupportsPredict:
     return seeded
 
 
+def resolve_room_labeler(room_model: str | Path | SupportsPredict | None,
+                         labeler: SupportsPredict) -> SupportsPredict:
+    """The labeller of rooms and halls: a given object, a model file, or (None) the shipped
+    room model (:mod:`romap.regions.room_model`) with ``labeler``'s integer seed."""
+    if room_model is not None:
+        return resolve_labeler(room_model)
+    from romap.regions.room_model import default_room_model  # noqa: PLC0415
+
+    room = default_room_model()
+    base = getattr(labeler, "seed", None)
+    if isinstance(base, int) and not isinstance(base, bool):
+        room.seed = base
+    return room
+
+
 def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
-                   progress: bool = False) -> SegmentMap:
+                   progress: bool = False,
+                   room_model: str | Path | SupportsPredict | None = None) -> SegmentMap:
     """A copy of the map with every region labelled (every hallway, when the map has no
     regions); segments in no region stay unlabelled (with NaN marginals, written as null, when
     the labeller gives marginals).
 
     A labeller with an integer ``seed`` (a :class:`romap.labeler.Labeler`) labels region (or
     hallway) ``r`` with seed :func:`hallway_seed` ``(seed, r)``, not the same random stream for
-    every unit; a hallway's region id is its hallway index, so hallways keep their seeds. In rooms
-    and halls, the labels the region's geometry rules out are removed afterwards
+    every unit; a hallway's region id is its hallway index, so hallways keep their seeds. Rooms
+    and halls are labelled by ``room_model`` (:func:`resolve_room_labeler`: None is the shipped
+    room model), then the labels the region's geometry rules out are removed
     (:func:`romap.regions.room_rules.apply_room_rules`).
     """
     from tqdm import tqdm  # noqa: PLC0415
@@ -150,9 +167,12 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
     marginals = np.full((len(out), 3), np.nan)
     units = _units(out)
     by_region = out.regions is not None and bool(out.region_table)
+    rooms = [u for u in units if by_region and out.region_table[u].kind != "hallway"]
+    room_labeler = resolve_room_labeler(room_model, labeler) if rooms else labeler
     for unit, (idx, view) in tqdm(units.items(), desc="labelling regions", unit="region",
                                   disable=not progress, file=sys.stderr):
-        labelled = _for_hallway(labeler, unit).predict(view)
+        model = room_labeler if unit in rooms else labeler
+        labelled = _for_hallway(model, unit).predict(view)
         if by_region:
             labelled = apply_room_rules(view, out.region_table[unit], labelled)
         out.labels[idx] = labelled.labels

@@ -9,7 +9,9 @@ import pytest
 
 from romap import pipeline
 from romap.labels import Label
+from romap.learning.defaults import default_model_path
 from romap.regions import find_regions, units
+from romap.regions.room_model import default_room_model, room_model_path
 from romap.regions.units import unit_view
 from romap.segment_map import NO_SIDE, SegmentMap
 from tests.regions.world import corridor_and_room
@@ -75,7 +77,7 @@ def test_pipeline_labels_every_region() -> None:
     regions[0] = -1  # one segment in no region
     m = replace(m, regions=regions)
     labeler = _Recorder()
-    out = pipeline.label_hallways(m, labeler)
+    out = pipeline.label_hallways(m, labeler, room_model=labeler)
     assert np.all(out.labels[1:] == int(Label.WALL))
     assert out.labels[0] < 0
     assert np.isnan(out.marginals[0]).all()  # unlabelled: null marginals, not 1/3 each
@@ -83,3 +85,24 @@ def test_pipeline_labels_every_region() -> None:
     assert sorted(n for _, n in labeler.calls) == [4, 5]
     assert len({s for s, _ in labeler.calls}) == 2
     assert "1 segments in no region" in pipeline.region_summary(out)
+
+
+
+def test_rooms_get_the_room_model_with_the_hallway_labellers_seed(monkeypatch) -> None:
+    m = _found()
+    hallways, rooms = _Recorder(), _Recorder()
+    rooms.seed = 0
+    monkeypatch.setattr("romap.regions.room_model.default_room_model", lambda: rooms)
+    pipeline.label_hallways(m, hallways)
+    assert [n for _, n in hallways.calls] == [5]  # the hallway
+    assert [n for _, n in rooms.calls] == [5]  # the room
+    assert rooms.seed == hallways.seed == 7
+
+
+def test_shipped_room_model_loads_and_labels_a_room() -> None:
+    m = _found()
+    room = next(r for r in m.region_table.values() if r.kind == "room")
+    _, view = unit_view(m, room)
+    out = default_room_model().predict(view)
+    assert out.labels.shape == (len(view),) and np.all(out.labels >= 0)
+    assert room_model_path().read_text() != default_model_path().read_text()

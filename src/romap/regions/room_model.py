@@ -1,0 +1,81 @@
+"""The room model shipped with romap (``romap/data/room_model.json``): the RO-Map that labels
+rooms and halls, trained on simulated buildings, and how to rebuild it.
+
+Rooms are not hallways: their walls are short pieces seen through a door, furniture stands in
+them, a hall holds clutter. The hallway model calls much of that Wall or Door, so room and hall
+units get their own model, trained by pseudo-likelihood (``all`` features, prior std
+:data:`ROOM_SIGMA`) on the room and hall units of simulated buildings
+:data:`TRAINING_SEEDS` (:mod:`romap.sim.room_training`), then the room rules
+(:mod:`romap.regions.room_rules`). The prior std and the rules were chosen by 4-fold
+cross-validation over buildings 100-107 (``benchmarks/room_model_choice.py``); the benchmark's
+buildings 0-2 were never used for a choice. Rebuild with
+``python -m romap.regions.room_model --out src/romap/data/room_model.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from romap.errors import RomapError
+
+ROOM_MODEL_FILE = "room_model.json"
+#: Prior std of the room model's weights (chosen by cross-validation, module docstring).
+ROOM_SIGMA = 1.0
+#: Simulated buildings the shipped room model is trained on.
+TRAINING_SEEDS = tuple(range(100, 116))
+REBUILD_COMMAND = "python -m romap.regions.room_model --out src/romap/data/room_model.json"
+
+
+def room_model_path() -> Path:
+    """Where the packaged room model lives."""
+    return Path(str(resources.files("romap") / "data" / ROOM_MODEL_FILE))
+
+
+def default_room_model() -> Any:
+    """The packaged room labeller (a :class:`romap.labeler.Labeler`), ready to ``predict``."""
+    from romap.labeler import Labeler  # noqa: PLC0415  (the model is heavy)
+
+    path = room_model_path()
+    if not path.is_file():
+        msg = f"the room model {path} is missing from this romap installation"
+        raise RomapError(msg)
+    return Labeler.load(path)
+
+
+def train_room_model(seeds: Sequence[int] = TRAINING_SEEDS, cache_dir: str | Path | None = None,
+                     sigma: float = ROOM_SIGMA) -> tuple[Any, int]:
+    """A room labeller trained on the room units of buildings ``seeds``, and the unit count."""
+    from romap.learning.training import RomapLearner  # noqa: PLC0415
+    from romap.sim.room_training import building_maps, room_units  # noqa: PLC0415
+
+    units = [view for m in building_maps(seeds, cache_dir) for view, _ in room_units(m)]
+    if not units:
+        msg = "the simulated buildings hold no room or hall with true labels"
+        raise RomapError(msg)
+    return RomapLearner("all", method="pl", sigma=sigma).fit(units), len(units)
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    """Rebuild the room model file (see the module docstring)."""
+    from romap.learning.model_file import save_trained  # noqa: PLC0415
+    from romap.sim.room_training import ROOM_DATA_VERSION  # noqa: PLC0415
+
+    parser = argparse.ArgumentParser(description="Train romap's room model.")
+    parser.add_argument("--out", required=True, help="model file to write")
+    parser.add_argument("--cache", default=None, help="cache folder of the building maps")
+    args = parser.parse_args(argv)
+    learner, n_units = train_room_model(cache_dir=args.cache)
+    simulated = {"style": "building", "seeds": list(TRAINING_SEEDS),
+                 "data_version": ROOM_DATA_VERSION, "units": n_units,
+                 "chosen_by": "4-fold cross-validation over buildings 100-107 "
+                              "(benchmarks/room_model_choice.py)"}
+    save_trained(learner, args.out, files=[], command=REBUILD_COMMAND, simulated=simulated)
+    print(f"wrote {args.out}: {n_units} room/hall units, {learner.n_segments_} segments")
+
+
+if __name__ == "__main__":
+    main()
