@@ -264,6 +264,7 @@ class MapResult:
     misalignment_score: float = float("nan")
     warnings: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    region_paths: list[Path] = field(default_factory=list)
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -284,10 +285,11 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             params: PipelineParams | None = None, progress: bool = False,
             image_format: str = "png", log_options: dict[str, Any] | None = None,
             points: bool = False, pictures: str = "all", align: bool = False) -> MapResult:
-    """Extract, label every region, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
+    """Extract, label every region, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``
+    and ``room_R.EXT`` / ``hall_R.EXT`` (one per room and hall).
 
-    ``pictures`` (one of :data:`PICTURE_CHOICES`): ``all``, ``overview`` (no hallway pictures,
-    which cost most of the drawing on a building with many hallways) or ``none``.
+    ``pictures`` (one of :data:`PICTURE_CHOICES`): ``all``, ``overview`` (no hallway, room or
+    hall pictures, which cost most of the drawing on a large building) or ``none``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
@@ -326,6 +328,23 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture)
         hallway_paths.append(picture)
+    region_paths = _plot_rooms(seg_map, found, out, image_format) if pictures == "all" else []
     return MapResult(seg_map, map_path, overview, hallway_paths, n_scans=len(scan_log),
                      skipped=dict(scan_log.skipped), misalignment_score=score,
-                     warnings=warnings, notes=found.notes)
+                     warnings=warnings, notes=found.notes, region_paths=region_paths)
+
+
+def _plot_rooms(seg_map: SegmentMap, found: RegionResult, out: Path,
+                image_format: str) -> list[Path]:
+    """One picture per room and hall (``room_R.EXT``, ``hall_R.EXT``), with its doorways."""
+    from romap.plot.regions import plot_region  # noqa: PLC0415  (matplotlib on demand)
+
+    paths = []
+    for rid, region in sorted(seg_map.region_table.items()):
+        if region.kind == "hallway":
+            continue
+        picture = out / f"{region.kind}_{rid}.{image_format}"
+        doors = [d.centre for d in found.doorways if rid in d.regions]
+        plot_region(seg_map, rid, picture, doorways=doors)
+        paths.append(picture)
+    return paths

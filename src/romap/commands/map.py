@@ -30,7 +30,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers, "map", "laser log to a labelled map: extract, find regions, label, draw",
         "Extract the segment map of a CARMEN log or ROS bag, find its hallways, rooms and halls, "
         "label every region's segments Wall / Door / Other, and write DIR/map.json, "
-        "DIR/overview.EXT and DIR/hallway_H.EXT. The files of one run replace those of the "
+        "DIR/overview.EXT, DIR/hallway_H.EXT and one DIR/room_R.EXT or DIR/hall_R.EXT per room "
+        "and hall. The files of one run replace those of the "
         "previous run in DIR together (DIR/.romap-manifest.json lists them). An occupancy grid "
         "(map_server .yaml, .pgm/.png image) also gives DIR/regions.json.")
     add_log_options(parser)
@@ -45,8 +46,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_points(parser)
     add_plot(parser, "also write the overview picture to FILE, outside DIR")
     parser.add_argument("--pictures", choices=("all", "overview", "none"), default="all",
-                        help="pictures to draw: all, the overview only (no hallway_H pictures; "
-                        "faster on large buildings) or none")
+                        help="pictures to draw: all, the overview only (no hallway, room or "
+                        "hall pictures; faster on large buildings) or none")
     add_seed(parser)
     parser.add_argument("--chains", type=int, default=None,
                         help="Gibbs chains per hallway; None: the model's setting")
