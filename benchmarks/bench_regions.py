@@ -2,12 +2,13 @@
 
 Usage: ``python benchmarks/bench_regions.py [--logs NAME ...] [--seeds N ...]``. Defaults: the
 six shared corrected logs and simulated buildings of seeds 0, 1, 2. Per log: segments, the share
-of segments in a region and labelled (target >= 95%), hallways / rooms / halls found, seconds of
-``romap map``'s stages (extraction, ray-casting, region finding, labelling). Per simulated
-building: segments, segment accuracy of the labels against the world's truth (target >= 90%),
-accuracy in hallways and in rooms/halls, corridor pieces found / present and spurious
-hallways. The labeller is the shipped default model (trained on the paper's maps, never on
-these). Corridor counts a person sees in the logs' pictures are in docs/extraction.md.
+of segments in a region and labelled (target >= 95%), hallways / rooms / halls found against the
+corridors a person sees in the log's overview (:data:`EYE_COUNTS`, looked at picture by
+picture; docs/extraction.md), seconds of extraction + region finding and of labelling. Per
+simulated building: segments, segment accuracy of the labels against the world's truth (target
+>= 90%), accuracy in hallways, rooms and halls, corridor pieces found / present and spurious
+hallways. Labellers: the shipped default model in hallways, the shipped room model in rooms and
+halls (trained on simulated buildings 100-115, never on seeds 0-2; romap.regions.room_model).
 """
 
 from __future__ import annotations
@@ -28,6 +29,9 @@ from romap.sim.truth import assign_truth, hit_counts
 
 LOGS = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "radish-logs" / "corrected"
 NAMES = ("aces", "csail", "freiburg-079", "freiburg-101", "intel", "seattle")
+#: Corridors a person sees in each log's overview picture (docs/extraction.md says which).
+EYE_COUNTS = {"aces": 6, "csail": 8, "freiburg-079": 2, "freiburg-101": 2, "intel": 5,
+              "seattle": 5}
 
 
 def _kinds(seg_map) -> str:
@@ -46,8 +50,8 @@ def run_log(name: str, labeler) -> None:
     share = float(np.mean(m.labels >= 0)) if len(m) else 0.0
     loose = int(np.sum(m.regions == NO_REGION))
     print(f"{name:13s} {len(m):5d} segments  labelled {share:6.1%}  in no region {loose:3d}  "
-          f"hallways/rooms/halls {_kinds(m):9s}  extract+regions {t1 - t0:5.1f} s  "
-          f"label {t2 - t1:5.1f} s")
+          f"hallways/rooms/halls {_kinds(m):9s} (corridors seen {EYE_COUNTS[name]})  "
+          f"extract+regions {t1 - t0:5.1f} s  label {t2 - t1:5.1f} s", flush=True)
 
 
 def run_building(seed: int, labeler) -> None:
@@ -62,13 +66,13 @@ def run_building(seed: int, labeler) -> None:
     t2 = time.perf_counter()
     m = labelled
     right = m.labels == m.true_labels
-    in_hall = m.hallways >= 0
-    rooms = (m.regions >= 0) & ~in_hall
+    kind = np.array([m.region_table[r].kind if r >= 0 else "" for r in m.regions])
+    parts = ", ".join(f"{k}s {right[kind == k].mean():6.1%} of {int(np.sum(kind == k))}"
+                      for k in ("hallway", "room", "hall") if np.any(kind == k))
     sc = corridor_scores(m, world.hallways)
-    print(f"building {seed:3d} {len(m):5d} segments  accuracy {right.mean():6.1%}  "
-          f"(hallways {right[in_hall].mean():6.1%}, rooms/halls {right[rooms].mean():6.1%})  "
+    print(f"building {seed:3d} {len(m):5d} segments  accuracy {right.mean():6.1%}  ({parts})  "
           f"corridors {sc.found}/{sc.present} (+{sc.spurious} spurious)  regions {_kinds(m):8s}"
-          f"  simulate {t1 - t0:4.1f} s  map {t2 - t1:5.1f} s")
+          f"  simulate {t1 - t0:4.1f} s  map {t2 - t1:5.1f} s", flush=True)
 
 
 def main() -> None:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import sys
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
@@ -24,7 +25,7 @@ from romap.grids.from_scans import RasterParams, rasterise_scans
 from romap.hallways.detect import HallwayParams
 from romap.hallways.trajectory import TrajectoryParams
 from romap.io.formats import write_map
-from romap.regions import RegionParams, RegionResult, find_regions
+from romap.regions import Doorway, RegionParams, RegionResult, find_regions
 from romap.regions.room_rules import apply_room_rules
 from romap.regions.units import unit_view
 from romap.scan_log import ScanLog
@@ -213,10 +214,11 @@ def region_summary(seg_map: SegmentMap) -> str:
 
 
 def write_map_json(seg_map: SegmentMap, path: str | Path, *,
-                   misalignment_score: float | None = None) -> None:
+                   misalignment_score: float | None = None,
+                   doorways: Sequence[Doorway] = ()) -> None:
     """Write the map as a romap JSON document (atomically), with the misalignment score of
-    :func:`misalignment_of` when given."""
-    write_map(seg_map, path, misalignment_score=misalignment_score)
+    :func:`misalignment_of` and region finding's doorways when given."""
+    write_map(seg_map, path, misalignment_score=misalignment_score, doorways=doorways)
 
 
 def align_scans(log: ScanLog, *, progress: bool = False) -> tuple[ScanLog, list[str]]:
@@ -311,7 +313,7 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     score = misalignment_of(scan_log, found.seg_map)
     seg_map = label_hallways(found.seg_map, labeler, progress=progress)
     map_path = out / "map.json"
-    write_map_json(seg_map, map_path, misalignment_score=score)
+    write_map_json(seg_map, map_path, misalignment_score=score, doorways=found.doorways)
     overview = out / f"overview.{image_format}"
     hallway_paths: list[Path] = []
     if pictures == "none":
@@ -322,6 +324,7 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
 
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
                   points=scan_log.all_points() if points else None,
+                  doorways=np.array([d.centre for d in found.doorways]).reshape(-1, 2),
                   title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
                   f"{region_summary(seg_map)}")
     for h in seg_map.hallway_ids if pictures == "all" else ():

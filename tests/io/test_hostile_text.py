@@ -89,6 +89,6 @@ def test_json_reader_refuses_a_lone_surrogate_in_source() -> None:
 
 
 def test_json_reader_refuses_an_integer_of_thousands_of_digits() -> None:
-    text = format_json_map(random_map(3, n=3)).replace('"version": 2', '"version": ' + "9" * 5000)
+    text = format_json_map(random_map(3, n=3)).replace('"version": 3', '"version": ' + "9" * 5000)
     with pytest.raises(InputError, match="an integer of 5000 digits"):
         parse_json_map(text, "hostile.json")

@@ -90,10 +90,10 @@ BAD = [
      "m.json:1: missing key 'version' in the map object"),
     ('{"format": "romap-map", "version": 1}',
      "m.json:1: missing key 'segments' in the map object"),
-    (_doc(version=3),
-     "m.json:1: unsupported romap map version 3, this romap reads versions 1, 2"),
+    (_doc(version=4),
+     "m.json:1: unsupported romap map version 4, this romap reads versions 1, 2, 3"),
     (_doc(version="1"),
-     'm.json:1: unsupported romap map version "1", this romap reads versions 1, 2'),
+     'm.json:1: unsupported romap map version "1", this romap reads versions 1, 2, 3'),
     (_doc(format="geojson"),
      'm.json:1: not a romap map: "format" is "geojson", expected "romap-map"'),
     (_doc(colour="red"), "m.json:1: unknown key 'colour' in the map object, expected some of "

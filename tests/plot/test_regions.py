@@ -60,3 +60,20 @@ def test_unlabelled_room_has_one_panel(tmp_path) -> None:
     plot_region(m, rid, path)
     assert path.stat().st_size > 1000
     assert len(region_figure(m, rid).get_axes()) == 1
+
+
+def test_overview_marks_doorways_with_a_legend_entry() -> None:
+    from romap.plot.overview import overview_figure  # noqa: PLC0415
+
+    grid, seg_map, path = corridor_and_room()
+    found = find_regions(grid, seg_map, path)
+    centres = np.array([d.centre for d in found.doorways])
+    fig = overview_figure(found.seg_map, doorways=centres)
+    ax = fig.get_axes()[0]
+    marks = [c for c in ax.collections if c.get_gid() == "doorways"]
+    assert len(marks) == 1 and len(marks[0].get_offsets()) == len(centres) > 0
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert f"doorway between regions ({len(centres)})" in labels
+    names = {t.get_text() for t in ax.texts}
+    assert {"L0", next(f"R{r} room" for r, reg in found.seg_map.region_table.items()
+                       if reg.kind == "room")} <= names

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from romap.errors import InputError
 from romap.io.csv_format import read_csv_map, write_csv_map
+from romap.io.json_doorways import DoorwayLike
 from romap.io.json_format import read_json_map, write_json_map
 from romap.io.paper_format import PAPER_UNIT_METRES, read_paper_map, write_paper_map
 from romap.segment_map import SegmentMap
@@ -14,7 +15,7 @@ from romap.segment_map import SegmentMap
 #: Supported map file extensions and what they hold.
 MAP_FORMATS = {
     ".map": "the paper's labelled segment text format",
-    ".json": "romap JSON map document, version 1",
+    ".json": "romap JSON map document, version 3",
     ".csv": "CSV table, one row per segment",
 }
 
@@ -46,17 +47,18 @@ def read_map(path: str | Path, *, scale: float = PAPER_UNIT_METRES) -> SegmentMa
 
 
 def write_map(seg_map: SegmentMap, path: str | Path, *, scale: float = PAPER_UNIT_METRES,
-              use_predicted: bool = False, misalignment_score: float | None = None) -> None:
+              use_predicted: bool = False, misalignment_score: float | None = None,
+              doorways: Sequence[DoorwayLike] = ()) -> None:
     """Write ``seg_map`` to ``path`` atomically, in the format named by its extension.
 
     ``scale`` (metres per unit) and ``use_predicted`` (write predicted instead of true labels)
     apply to ``.map`` files only, which hold a single label column and no marginals;
-    ``misalignment_score`` to JSON only.
+    ``misalignment_score`` and ``doorways`` (region finding's) to JSON only.
     """
     kind = map_format(path)
     if kind == ".map":
         write_paper_map(seg_map, path, scale, use_predicted=use_predicted)
     elif kind == ".json":
-        write_json_map(seg_map, path, misalignment_score=misalignment_score)
+        write_json_map(seg_map, path, misalignment_score=misalignment_score, doorways=doorways)
     else:
         write_csv_map(seg_map, path)

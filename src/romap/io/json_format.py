@@ -1,7 +1,9 @@
-"""The romap JSON map document (``"format": "romap-map"``, version 2): writer and strict reader.
+"""The romap JSON map document (``"format": "romap-map"``, version 3): writer and strict reader.
 
-Version 2 adds regions (:mod:`romap.io.json_regions`): a ``regions`` list, an ``outline`` per
-hallway and a ``region`` and ``wall_group`` per segment. Version 1 documents are still read.
+Version 2 added regions (:mod:`romap.io.json_regions`): a ``regions`` list, an ``outline`` per
+hallway and a ``region`` and ``wall_group`` per segment. Version 3 adds ``doorways``
+(:mod:`romap.io.json_doorways`), read back by :func:`read_json_doorways`. Versions 1 and 2 are
+still read.
 
 The writer puts one hallway and one segment on each line, floats in ``repr`` form so that reading
 gives back exactly the same numbers. The reader checks everything and raises a one-line
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -20,6 +23,7 @@ from typing import Any
 from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
+from romap.io.json_doorways import DoorwayLike, doorways_to_document, read_doorways
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
 from romap.io.json_regions import (
     check_points,
@@ -39,12 +43,13 @@ from romap.io.records import (
 from romap.segment_map import NO_HALLWAY, HallwayFrame, SegmentMap
 
 FORMAT_NAME = "romap-map"
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 #: Versions this reader accepts.
-READ_VERSIONS = (1, 2)
+READ_VERSIONS = (1, 2, 3)
 _TOP_KEYS_V1 = ("format", "version", "frame", "units", "source", "misalignment_score",
                 "hallways", "segments")
-_TOP_KEYS = (*_TOP_KEYS_V1, "regions")
+_TOP_KEYS_V2 = (*_TOP_KEYS_V1, "regions")
+_TOP_KEYS = (*_TOP_KEYS_V2, "doorways")
 #: Header keys written one per line before the hallway, region and segment lists.
 _HEADER_KEYS = ("format", "version", "frame", "units", "source", "misalignment_score")
 _TOP_REQUIRED = ("format", "version", "segments")
@@ -57,11 +62,11 @@ _SEGMENT_REQUIRED = ("id", "start", "end")
 
 
 # ----- writing ---------------------------------------------------------------------------------
-def map_to_document(seg_map: SegmentMap, *,
-                    misalignment_score: float | None = None) -> dict[str, Any]:
+def map_to_document(seg_map: SegmentMap, *, misalignment_score: float | None = None,
+                    doorways: Sequence[DoorwayLike] = ()) -> dict[str, Any]:
     """The JSON-ready dictionary of a map (plain Python types only); ``misalignment_score``
     (:func:`romap.align.score.misalignment_score` of a map made from a log) is written when
-    given, as null when NaN."""
+    given, as null when NaN; ``doorways`` those region finding found."""
     hallways = [
         {"id": int(h), "origin": [float(f.origin[0]), float(f.origin[1])],
          "axis": [float(f.axis[0]), float(f.axis[1])], "width": float(f.width),
@@ -94,20 +99,23 @@ def map_to_document(seg_map: SegmentMap, *,
     if misalignment_score is not None:
         score = float(misalignment_score)
         doc["misalignment_score"] = score if math.isfinite(score) else None
-    doc.update(hallways=hallways, regions=regions_to_document(seg_map), segments=segments)
+    doc.update(hallways=hallways, regions=regions_to_document(seg_map),
+               doorways=doorways_to_document(doorways), segments=segments)
     return doc
 
 
-def format_json_map(seg_map: SegmentMap, *, misalignment_score: float | None = None) -> str:
-    """The JSON text of a map: header keys, then one hallway / one segment per line."""
-    doc = map_to_document(seg_map, misalignment_score=misalignment_score)
+def format_json_map(seg_map: SegmentMap, *, misalignment_score: float | None = None,
+                    doorways: Sequence[DoorwayLike] = ()) -> str:
+    """The JSON text of a map: header keys, then one hallway / region / doorway / segment per
+    line."""
+    doc = map_to_document(seg_map, misalignment_score=misalignment_score, doorways=doorways)
 
     def dump(value: object) -> str:
         return json.dumps(value, allow_nan=False)
 
     lines = ["{"]
     lines += [f"  {dump(k)}: {dump(doc[k])}," for k in _HEADER_KEYS if k in doc]
-    for key in ("hallways", "regions", "segments"):
+    for key in ("hallways", "regions", "doorways", "segments"):
         items = [f"    {dump(item)}" for item in doc[key]]
         end = "," if key != "segments" else ""
         if items:
@@ -119,10 +127,13 @@ def format_json_map(seg_map: SegmentMap, *, misalignment_score: float | None = N
 
 
 def write_json_map(seg_map: SegmentMap, path: str | Path, *,
-                   misalignment_score: float | None = None) -> None:
-    """Write a map as a romap JSON document, atomically (temporary file, then rename)."""
+                   misalignment_score: float | None = None,
+                   doorways: Sequence[DoorwayLike] = ()) -> None:
+    """Write a map (and its doorways) as a romap JSON document, atomically (temporary file,
+    then rename)."""
     try:
-        text = format_json_map(seg_map, misalignment_score=misalignment_score)
+        text = format_json_map(seg_map, misalignment_score=misalignment_score,
+                               doorways=doorways)
     except ValueError as err:
         raise InputError(path, f"cannot write a map with non-finite numbers as JSON ({err})"
                          ) from None
@@ -136,8 +147,20 @@ def read_json_map(path: str | Path) -> SegmentMap:
     return parse_json_map(read_text(path), path)
 
 
+def read_json_doorways(path: str | Path) -> list[dict[str, Any]]:
+    """The doorways of a romap JSON map file (the whole file is validated): ``centre`` (x, y),
+    ``width`` and ``regions`` (a, b) per doorway; ``[]`` for versions 1 and 2."""
+    return _parse_document(read_text(path), path)[1]
+
+
 def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
     """Parse and validate the text of a romap JSON map (see :func:`read_json_map`)."""
+    return _parse_document(text, path)[0]
+
+
+def _parse_document(text: str, path: str | Path | None) -> tuple[SegmentMap,
+                                                                  list[dict[str, Any]]]:
+    """The map and doorways of a romap JSON map's text, validated."""
     try:
         doc = loads_located(text)
     except JsonSyntaxError as err:
@@ -158,7 +181,8 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
         raise InputError(path, f"unsupported romap map version {_show(version)}, this romap "
                          f"reads versions {', '.join(map(str, READ_VERSIONS))}", doc.line)
     v1 = version == 1
-    _check_keys(path, doc, "the map object", _TOP_KEYS_V1 if v1 else _TOP_KEYS, _TOP_REQUIRED)
+    known = {1: _TOP_KEYS_V1, 2: _TOP_KEYS_V2}.get(version, _TOP_KEYS)
+    _check_keys(path, doc, "the map object", known, _TOP_REQUIRED)
     meta = {}
     for key, default in (("frame", "map"), ("units", "m"), ("source", "")):
         value = doc.get(key, default)
@@ -180,12 +204,13 @@ def parse_json_map(text: str, path: str | Path | None = None) -> SegmentMap:
     # hallways the file gives no frame for get an estimated one, null sides a computed one
     seg_map = assign_hallway_frames(builder.build(frames=frames, **meta))
     if v1:
-        return seg_map
+        return seg_map, []
     table = read_regions(path, doc, set(frames))
     regions, groups = check_segment_regions(path, table, refs)
+    doorways = read_doorways(path, doc, table)
     if not table:
-        return seg_map
-    return replace(seg_map, regions=regions, region_table=table, wall_groups=groups)
+        return seg_map, doorways
+    return replace(seg_map, regions=regions, region_table=table, wall_groups=groups), doorways
 
 
 def _read_hallways(path: str | Path | None, doc: LocatedDict,

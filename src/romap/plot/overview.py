@@ -3,7 +3,8 @@
 Colours follow :mod:`romap.plot.style` (Wall black dashed, Door red, Other green); segments
 without a label are grey (darker inside a hallway or region than outside every one). Hallways
 and regions are outlined and named as in map.json (``L0`` for hallway 0, ``R3 room`` for
-region 3) and every colour and line has a legend entry. Laser points can be drawn behind.
+region 3) and every colour and line has a legend entry. Doorways between regions (when given)
+are orange diamonds. Laser points can be drawn behind.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from romap.segment_map import NO_HALLWAY, NO_REGION, SegmentMap
 #: Outline colour per region kind; hallways without regions use the hallway colour.
 REGION_COLOURS = {"hallway": "tab:orange", "room": "tab:purple", "hall": "tab:cyan"}
 UNLABELLED_INSIDE, UNLABELLED_OUTSIDE = "0.35", "0.75"
-PATH_COLOUR, POINT_COLOUR = "tab:blue", "#6baed6"
+PATH_COLOUR, POINT_COLOUR, DOORWAY_COLOUR = "tab:blue", "#6baed6", "tab:orange"
 #: Longest side of the overview (inches) and the most laser points drawn (a random subset).
 OVERVIEW_SIZE = 14.0
 MAX_POINTS = 200_000
@@ -57,8 +58,10 @@ def _in_a_part(seg_map: SegmentMap) -> np.ndarray:
 
 def overview_figure(seg_map: SegmentMap, *, trajectory: np.ndarray | None = None,
                     points: np.ndarray | None = None, title: str = "",
-                    use_truth: bool = False, seed: int = 0) -> Figure:
-    """The overview figure (see the module docstring); ``points`` (M, 2) laser points."""
+                    use_truth: bool = False, seed: int = 0,
+                    doorways: np.ndarray | None = None) -> Figure:
+    """The overview figure (see the module docstring); ``points`` (M, 2) laser points,
+    ``doorways`` (D, 2) doorway centres."""
     labels = seg_map.true_labels if use_truth else seg_map.labels
     outlines = _outlines(seg_map)
     # The view holds every segment and every region outline (free space seen by the laser can
@@ -114,6 +117,12 @@ def overview_figure(seg_map: SegmentMap, *, trajectory: np.ndarray | None = None
             kinds_drawn.add(kind)
             handles.append(Line2D([], [], color=colour, ls="--", lw=0.9,
                                   label=f"{kind} outline"))
+    if doorways is not None and len(doorways):
+        xy = np.asarray(doorways, dtype=float).reshape(-1, 2)
+        ax.scatter(xy[:, 0], xy[:, 1], marker="D", s=14, color=DOORWAY_COLOUR, zorder=5,
+                   linewidths=0, gid="doorways")
+        handles.append(Line2D([], [], ls="none", marker="D", markersize=4, color=DOORWAY_COLOUR,
+                              label=f"doorway between regions ({len(xy)})"))
     ax.set_xlim(lo[0] - 1, hi[0] + 1)
     ax.set_ylim(lo[1] - 1, hi[1] + 1)
     ax.set_aspect("equal")
@@ -136,9 +145,10 @@ def _default_title(seg_map: SegmentMap) -> str:
 
 def plot_overview(seg_map: SegmentMap, path: str | Path, *,
                   trajectory: np.ndarray | None = None, points: np.ndarray | None = None,
-                  title: str = "", use_truth: bool = False) -> None:
+                  title: str = "", use_truth: bool = False,
+                  doorways: np.ndarray | None = None) -> None:
     """Draw the overview of ``seg_map`` and save it to ``path`` (.png, .svg or .pdf)."""
     picture_format(path)  # fail on a bad extension before drawing
     fig = overview_figure(seg_map, trajectory=trajectory, points=points, title=title,
-                          use_truth=use_truth)
+                          use_truth=use_truth, doorways=doorways)
     save_figure(fig, path)

@@ -21,14 +21,13 @@ from matplotlib.lines import Line2D
 
 from romap.plot import style as S  # noqa: N812
 from romap.plot.hallways import draw_endpoints, draw_segments, legend_handles
-from romap.plot.overview import REGION_COLOURS
+from romap.plot.overview import DOORWAY_COLOUR, REGION_COLOURS
 from romap.plot.save import picture_format, save_figure
 from romap.segment_map import Region, SegmentMap
 
 #: Longest side of one region panel (inches): bounds the picture of a large hall.
 REGION_MAX_SIDE = 9.0
 WALL_LINE_COLOUR = "0.55"
-DOORWAY_COLOUR = "tab:orange"
 
 
 def region_name(region: Region) -> str:
