@@ -28,6 +28,8 @@ from romap.segment_map import Region, SegmentMap
 #: Longest side of one region panel (inches): bounds the picture of a large hall.
 REGION_MAX_SIDE = 9.0
 WALL_LINE_COLOUR = "0.55"
+#: Narrowest picture (inches): room for the title and a three-column legend.
+MIN_WIDTH = 6.5
 
 
 def region_name(region: Region) -> str:
@@ -105,8 +107,8 @@ def region_figure(seg_map: SegmentMap, region_id: int, *,
     margin_l, gap = S.LEFT_MARGIN, 0.6
     width = margin_l + len(panels) * panel_w + (len(panels) - 1) * gap + S.RIGHT_MARGIN
     height = S.HEADER_HEIGHT + 0.3 + panel_h + S.PANEL_OVERHEAD
-    fig = Figure(figsize=(max(width, 4.5), height))
-    width = max(width, 4.5)
+    width = max(width, MIN_WIDTH)
+    fig = Figure(figsize=(width, height))
     for k, (head, labels, mistakes) in enumerate(panels):
         left = margin_l + k * (panel_w + gap)
         ax = fig.add_axes((left / width, (S.PANEL_OVERHEAD - 0.3) / height, panel_w / width,
@@ -117,7 +119,7 @@ def region_figure(seg_map: SegmentMap, region_id: int, *,
     default = (f"{name + ': ' if name else ''}{region_name(region)}, "
                f"{len(region.wall_lines)} wall lines, {1 / scale:.1f} m per inch")
     fig.suptitle(title or default, x=margin_l / width, y=1 - 0.05 / height, ha="left",
-                 va="top", fontsize=11)
+                 va="top", fontsize=10)
     handles = legend_handles(mistakes=any(m is not None for _, _, m in panels))
     handles += [Line2D([], [], color=REGION_COLOURS.get(region.kind, "tab:gray"), ls="--",
                        lw=0.9, label=f"{region.kind} outline"),
@@ -125,8 +127,9 @@ def region_figure(seg_map: SegmentMap, region_id: int, *,
     if len(doorways):
         handles.append(Line2D([], [], ls="none", marker="D", color=DOORWAY_COLOUR,
                               label="doorway"))
-    fig.legend(handles=handles, loc="upper left", bbox_to_anchor=(margin_l / width - 0.01,
-               1 - 0.32 / height), ncol=min(len(handles), 4), frameon=False, fontsize=8)
+    fig.legend(handles=handles, loc="upper left",
+               bbox_to_anchor=(margin_l / width - 0.01, 1 - 0.32 / height),
+               ncol=min(len(handles), 3 if width < 9 else 4), frameon=False, fontsize=8)
     return fig
 
 
