@@ -1,0 +1,56 @@
+"""Room training data: room and hall units with truth, cached building maps, the shipped file."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from romap.learning.model_file import read_training_record
+from romap.regions import find_regions
+from romap.regions.room_model import TRAINING_SEEDS, room_model_path
+from romap.sim import room_training
+from romap.sim.room_training import building_maps, room_units
+from tests.regions.world import corridor_and_room
+
+
+def _map_with_truth():
+    grid, seg_map, path = corridor_and_room()
+    m = find_regions(grid, seg_map, path).seg_map
+    truth = np.zeros(len(m), dtype=np.int8)
+    truth[-1] = -1  # one room segment without truth
+    return replace(m, true_labels=truth)
+
+
+def test_room_units_hold_rooms_only_and_only_segments_with_truth() -> None:
+    m = _map_with_truth()
+    units = room_units(m)
+    rooms = [r for r in m.region_table.values() if r.kind != "hallway"]
+    assert [r.id for _, r in units] == [r.id for r in rooms]
+    view, region = units[0]
+    in_room = np.flatnonzero(m.regions == region.id)
+    assert len(view) == int(np.sum(m.true_labels[in_room] >= 0))
+    assert np.all(view.true_labels >= 0) and np.all(view.hallways == 0)
+
+
+def test_building_maps_are_simulated_once_then_read(tmp_path, monkeypatch) -> None:
+    calls = []
+
+    def fake(seed: int):
+        calls.append(seed)
+        return _map_with_truth()
+
+    monkeypatch.setattr(room_training, "simulate_building_map", fake)
+    first = building_maps([5], tmp_path)
+    again = building_maps([5], tmp_path)
+    assert calls == [5]
+    np.testing.assert_array_equal(first[0].regions, again[0].regions)
+    assert (tmp_path / "building-v1-seed5.json").is_file()
+
+
+def test_shipped_room_model_records_its_training() -> None:
+    record = read_training_record(room_model_path())
+    assert record["simulated"]["seeds"] == list(TRAINING_SEEDS)
+    assert min(TRAINING_SEEDS) >= room_training.FIRST_TRAINING_SEED  # never the report seeds
+    assert record["sigma"] == 1.0 and record["features"] == "all"
+    assert "romap.regions.room_model" in record["command"]
