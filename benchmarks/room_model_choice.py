@@ -1,9 +1,10 @@
 """How rooms and halls are labelled, chosen on simulated buildings the benchmark never shows.
 
-Usage: ``python benchmarks/room_model_choice.py [--seeds SEED ...] [--cache DIR]``. Default:
-4-fold cross-validation over buildings 100-107 (two buildings per fold;
-``romap.sim.room_training``), fixed before any result was seen; seeds 0-2 are the benchmark's and
-never used here. Scored: the room and hall segments of the held-out buildings. Candidates:
+Usage: ``python benchmarks/room_model_choice.py [--seeds SEED ...] [--cache DIR]
+[--only NAME ...]``. Default: 4-fold cross-validation over buildings 100-107 (two buildings per
+fold; ``romap.sim.room_training``), fixed before any result was seen; the prior std was then
+settled with ``--seeds 100 ... 115`` (8 folds). Seeds 0-3 are the benchmark's and never used
+here. Scored: the room and hall segments of the held-out buildings. Candidates:
 
 * ``default``: the shipped hallway model on room units (round two's first session);
 * ``default+rules``: the same, then the room rules (:mod:`romap.regions.room_rules`: Wall only
@@ -28,7 +29,8 @@ from romap.sim.room_training import building_maps, room_units
 
 #: Candidates: name, prior std of the room model (None: the default model), rules on.
 CANDIDATES = (("default", None, False), ("default+rules", None, True),
-              ("room s=0.3 +rules", 0.3, True), ("room s=1 +rules", 1.0, True),
+              ("room s=0.3 +rules", 0.3, True), ("room s=0.5 +rules", 0.5, True),
+              ("room s=1 +rules", 1.0, True), ("room s=1.5 +rules", 1.5, True),
               ("room s=3 +rules", 3.0, True), ("room s=1", 1.0, False))
 
 Unit = tuple[SegmentMap, Region]
@@ -63,6 +65,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", nargs="*", type=int, default=list(range(100, 108)))
     parser.add_argument("--cache", default=None, help="cache folder of the building maps")
+    parser.add_argument("--only", nargs="*", default=None, help="candidate names to run")
     args = parser.parse_args()
     maps = building_maps(args.seeds, args.cache)
     units = {s: room_units(m) for s, m in zip(args.seeds, maps, strict=True)}
@@ -71,6 +74,8 @@ def main() -> None:
     print(f"{len(folds)}-fold cross-validation over buildings {args.seeds}: "
           f"{sum(map(len, units.values()))} room/hall units, {n} segments")
     for name, sigma, rules in CANDIDATES:
+        if args.only is not None and name not in args.only:
+            continue
         c = cross_validate(units, folds, sigma, rules)
         rows = " | ".join(" ".join(f"{v:3d}" for v in row) for row in c)
         print(f"{name:20s} accuracy {np.trace(c) / c.sum():6.1%}  confusion (true W D O) {rows}",

@@ -8,7 +8,7 @@ import numpy as np
 
 from romap.learning.model_file import read_training_record
 from romap.regions import find_regions
-from romap.regions.room_model import TRAINING_SEEDS, room_model_path
+from romap.regions.room_model import ROOM_SIGMA, TRAINING_SEEDS, room_model_path
 from romap.sim import room_training
 from romap.sim.room_training import building_maps, room_units
 from tests.regions.world import corridor_and_room
@@ -52,5 +52,5 @@ def test_shipped_room_model_records_its_training() -> None:
     record = read_training_record(room_model_path())
     assert record["simulated"]["seeds"] == list(TRAINING_SEEDS)
     assert min(TRAINING_SEEDS) >= room_training.FIRST_TRAINING_SEED  # never the report seeds
-    assert record["sigma"] == 1.0 and record["features"] == "all"
+    assert record["sigma"] == ROOM_SIGMA and record["features"] == "all"
     assert "romap.regions.room_model" in record["command"]

@@ -6,9 +6,10 @@ them, a hall holds clutter. The hallway model calls much of that Wall or Door, s
 units get their own model, trained by pseudo-likelihood (``all`` features, prior std
 :data:`ROOM_SIGMA`) on the room and hall units of simulated buildings
 :data:`TRAINING_SEEDS` (:mod:`romap.sim.room_training`), then the room rules
-(:mod:`romap.regions.room_rules`). The prior std and the rules were chosen by 4-fold
-cross-validation over buildings 100-107 (``benchmarks/room_model_choice.py``); the benchmark's
-buildings 0-2 were never used for a choice. Rebuild with
+(:mod:`romap.regions.room_rules`). The rules were chosen by 4-fold cross-validation over
+buildings 100-107 and the prior std by 8-fold cross-validation over buildings 100-115
+(``benchmarks/room_model_choice.py``); the benchmark's buildings 0-3 were never used for a
+choice. Rebuild with
 ``python -m romap.regions.room_model --out src/romap/data/room_model.json``.
 """
 
@@ -24,7 +25,7 @@ from romap.errors import RomapError
 
 ROOM_MODEL_FILE = "room_model.json"
 #: Prior std of the room model's weights (chosen by cross-validation, module docstring).
-ROOM_SIGMA = 1.0
+ROOM_SIGMA = 0.5
 #: Simulated buildings the shipped room model is trained on.
 TRAINING_SEEDS = tuple(range(100, 116))
 REBUILD_COMMAND = "python -m romap.regions.room_model --out src/romap/data/room_model.json"
@@ -71,8 +72,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     learner, n_units = train_room_model(cache_dir=args.cache)
     simulated = {"style": "building", "seeds": list(TRAINING_SEEDS),
                  "data_version": ROOM_DATA_VERSION, "units": n_units,
-                 "chosen_by": "4-fold cross-validation over buildings 100-107 "
-                              "(benchmarks/room_model_choice.py)"}
+                 "chosen_by": "8-fold cross-validation over buildings 100-115 "
+                              "(benchmarks/room_model_choice.py --seeds 100 ... 115)"}
     save_trained(learner, args.out, files=[], command=REBUILD_COMMAND, simulated=simulated)
     print(f"wrote {args.out}: {n_units} room/hall units, {learner.n_segments_} segments")
 
