@@ -51,8 +51,8 @@ def test_predicted_labels_to_paper_format(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     ("name", "content", "reason"),
-    [("in.json", '{"format": "romap-map", "version": 3, "segments": []}',
-      "{path}:1: unsupported romap map version 3, this romap reads versions 1, 2"),
+    [("in.json", '{"format": "romap-map", "version": 4, "segments": []}',
+      "{path}:1: unsupported romap map version 4, this romap reads versions 1, 2, 3"),
      ("in.txt", "", "{path}: unknown map file extension '.txt', expected one of .map, .json, "
       ".csv"),
      ("in.csv", "id,x1,y1,x2,y2\na,0,0,1,0\na,0,0,2,0\n",
