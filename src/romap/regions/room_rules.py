@@ -21,7 +21,6 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-from matplotlib.path import Path as PolygonPath
 
 from romap.labels import Label
 from romap.segment_map import NO_WALL_GROUP, Region, SegmentMap
@@ -48,6 +47,8 @@ def free_standing(view: SegmentMap, outline: np.ndarray, margin: float) -> np.nd
     outline = np.asarray(outline, dtype=float).reshape(-1, 2)
     if len(outline) < 3 or len(view) == 0:
         return np.zeros(len(view), dtype=bool)
+    from matplotlib.path import Path as PolygonPath  # noqa: PLC0415  (labelling never draws)
+
     mids = view.midpoints
     inside = PolygonPath(outline).contains_points(mids)
     return inside & (distance_to_outline(mids, outline) > margin)
