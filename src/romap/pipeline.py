@@ -11,6 +11,7 @@ and writes the map JSON, one picture per hallway and an overview.
 from __future__ import annotations
 
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -22,12 +23,13 @@ from romap.grids.from_scans import RasterParams, rasterise_scans
 from romap.hallways.detect import HallwayParams
 from romap.hallways.trajectory import TrajectoryParams
 from romap.io.formats import write_map
-from romap.labelling import (  # hallway_seed, label_hallways: moved there, re-exported
+from romap.labelling import (  # hallway_seed, label_hallways, resolve_labeler: re-exported
     SupportsPredict,
     hallway_seed,  # noqa: F401
     label_hallways,
+    resolve_labeler,
 )
-from romap.regions import RegionParams, RegionResult, find_regions
+from romap.regions import Doorway, RegionParams, RegionResult, find_regions
 from romap.scan_log import ScanLog
 from romap.scans.extract import ExtractParams, extract_lines
 from romap.scans.fusion import FusionParams, fuse_lines
@@ -98,18 +100,6 @@ def extract_map(log: str | Path | ScanLog, params: PipelineParams | None = None,
     return extract_regions(log, params, progress=progress, **stage_params).seg_map
 
 
-def resolve_labeler(model: str | Path | SupportsPredict | None) -> SupportsPredict:
-    """The labeller to use: a given object, a model file, or (None) the shipped default model."""
-    from romap.labeler import Labeler  # noqa: PLC0415  (the model is heavy; extraction needs none)
-    from romap.learning.defaults import default_model  # noqa: PLC0415
-
-    if model is None:
-        return default_model()
-    if isinstance(model, str | Path):
-        return Labeler.load(model)
-    return model
-
-
 def region_summary(seg_map: SegmentMap) -> str:
     """``H hallways, R rooms, K halls`` (and segments in no region) of a map with regions."""
     kinds = [r.kind for r in seg_map.region_table.values()]
@@ -123,10 +113,11 @@ def region_summary(seg_map: SegmentMap) -> str:
 
 
 def write_map_json(seg_map: SegmentMap, path: str | Path, *,
-                   misalignment_score: float | None = None) -> None:
+                   misalignment_score: float | None = None,
+                   doorways: Sequence[Doorway] = ()) -> None:
     """Write the map as a romap JSON document (atomically), with the misalignment score of
-    :func:`misalignment_of` when given."""
-    write_map(seg_map, path, misalignment_score=misalignment_score)
+    :func:`misalignment_of` and region finding's doorways when given."""
+    write_map(seg_map, path, misalignment_score=misalignment_score, doorways=doorways)
 
 
 def align_scans(log: ScanLog, *, progress: bool = False) -> tuple[ScanLog, list[str]]:
@@ -174,6 +165,7 @@ class MapResult:
     misalignment_score: float = float("nan")
     warnings: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    region_paths: list[Path] = field(default_factory=list)
 
 
 def prepare_out_dir(out_dir: str | Path) -> Path:
@@ -194,10 +186,11 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
             params: PipelineParams | None = None, progress: bool = False,
             image_format: str = "png", log_options: dict[str, Any] | None = None,
             points: bool = False, pictures: str = "all", align: bool = False) -> MapResult:
-    """Extract, label every region, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``.
+    """Extract, label every region, and write ``map.json``, ``overview.EXT``, ``hallway_H.EXT``
+    and ``room_R.EXT`` / ``hall_R.EXT`` (one per room and hall).
 
-    ``pictures`` (one of :data:`PICTURE_CHOICES`): ``all``, ``overview`` (no hallway pictures,
-    which cost most of the drawing on a building with many hallways) or ``none``.
+    ``pictures`` (one of :data:`PICTURE_CHOICES`): ``all``, ``overview`` (no hallway, room or
+    hall pictures, which cost most of the drawing on a large building) or ``none``.
 
     ``model`` is a model file, a labeller object with ``predict``, or None for the default model
     shipped with romap. The output folder and the model are checked before extraction.
@@ -219,7 +212,7 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
     score = misalignment_of(scan_log, found.seg_map)
     seg_map = label_hallways(found.seg_map, labeler, progress=progress)
     map_path = out / "map.json"
-    write_map_json(seg_map, map_path, misalignment_score=score)
+    write_map_json(seg_map, map_path, misalignment_score=score, doorways=found.doorways)
     overview = out / f"overview.{image_format}"
     hallway_paths: list[Path] = []
     if pictures == "none":
@@ -230,12 +223,30 @@ def map_log(log: str | Path | ScanLog, out_dir: str | Path,
 
     plot_overview(seg_map, overview, trajectory=trajectory_of(scan_log),
                   points=scan_log.all_points() if points else None,
+                  doorways=np.array([d.centre for d in found.doorways]).reshape(-1, 2),
                   title=f"{Path(scan_log.source).name}: {len(seg_map)} segments, "
                   f"{region_summary(seg_map)}")
     for h in seg_map.hallway_ids if pictures == "all" else ():
         picture = out / f"hallway_{h}.{image_format}"
         _plot_one_hallway(seg_map, h, picture)
         hallway_paths.append(picture)
+    region_paths = _plot_rooms(seg_map, found, out, image_format) if pictures == "all" else []
     return MapResult(seg_map, map_path, overview, hallway_paths, n_scans=len(scan_log),
                      skipped=dict(scan_log.skipped), misalignment_score=score,
-                     warnings=warnings, notes=found.notes)
+                     warnings=warnings, notes=found.notes, region_paths=region_paths)
+
+
+def _plot_rooms(seg_map: SegmentMap, found: RegionResult, out: Path,
+                image_format: str) -> list[Path]:
+    """One picture per room and hall (``room_R.EXT``, ``hall_R.EXT``), with its doorways."""
+    from romap.plot.regions import plot_region  # noqa: PLC0415  (matplotlib on demand)
+
+    paths = []
+    for rid, region in sorted(seg_map.region_table.items()):
+        if region.kind == "hallway":
+            continue
+        picture = out / f"{region.kind}_{rid}.{image_format}"
+        doors = [d.centre for d in found.doorways if rid in d.regions]
+        plot_region(seg_map, rid, picture, doorways=doors)
+        paths.append(picture)
+    return paths
