@@ -5,8 +5,9 @@ Drift (fixed beforehand, ``romap.align.drift.DriftParams``): the corrected relat
 integrated with a 2% translation scale error, 0.5 degree/m heading bias and per-step noise
 (1 cm and 0.2 degree per metre, seed 0). The aligner's parameters are its defaults, the same
 for every log. Reported per log: ATE RMSE after the best rigid fit (evo's APE convention), RPE
-between consecutive scans, seconds of ``align_log``, the process's peak memory and the load
-average (the machine is shared). Usage:
+between consecutive scans, CPU seconds of ``align_log`` (the machine is shared: wall seconds
+depend on the other users' load, CPU seconds hardly), CPU seconds per 2,000 scans, the
+process's peak memory and the load average. Usage:
 
     PYTHONPATH=src python benchmarks/bench_align.py [--logs intel aces ...] [--no-raw]
 """
@@ -33,20 +34,21 @@ CORRECTED = ("freiburg-101", "seattle", "csail", "aces", "intel", "freiburg-079"
 
 def _row(name: str, scans: int, before: float, result_poses: np.ndarray, reference: np.ndarray,
          *, seconds: float, loops: str) -> str:
+    """One table row; ``seconds`` are CPU seconds."""
     ate = ate_rmse(result_poses, reference)
     rpe_m, rpe_deg = rpe_rmse(result_poses, reference)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     load = os.getloadavg()[0]
     return (f"| {name} | {scans} | {before:.2f} | {ate:.3f} | {rpe_m:.3f} / {rpe_deg:.2f} | "
-            f"{seconds:.1f} | {loops} | {peak:.0f} | {load:.1f} |")
+            f"{seconds:.1f} | {2000 * seconds / scans:.0f} | {loops} | {peak:.0f} | {load:.1f} |")
 
 
 def drifted(name: str) -> str:
     log = read_log(LOGS / "corrected" / f"{name}-corrected.log.gz")
     noisy = drift_log(log, DriftParams(seed=0))
-    start = time.perf_counter()
+    start = time.process_time()
     result = align_log(noisy)
-    seconds = time.perf_counter() - start
+    seconds = time.process_time() - start
     loops = f"{len(result.accepted_loops)}/{len(result.loops)}"
     return _row(f"{name} (drifted)", len(log), ate_rmse(noisy.laser_poses, log.laser_poses),
                 result.log.laser_poses, log.laser_poses, seconds=seconds, loops=loops)
@@ -58,9 +60,9 @@ def raw_fr101() -> str:
     associated by their identical range readings, which is exact."""
     raw = read_log(LOGS / "raw" / "fr101.carmen.log.gz")
     ref = read_log(LOGS / "corrected" / "freiburg-101-corrected.log.gz")
-    start = time.perf_counter()
+    start = time.process_time()
     result = align_log(raw)
-    seconds = time.perf_counter() - start
+    seconds = time.process_time() - start
     key = {np.nan_to_num(r, nan=-1.0).round(3).tobytes(): k for k, r in enumerate(raw.ranges)}
     pairs = [(key[np.nan_to_num(r, nan=-1.0).round(3).tobytes()], k)
              for k, r in enumerate(ref.ranges) if np.nan_to_num(r, nan=-1.0).round(3).tobytes()
@@ -83,9 +85,9 @@ def main() -> None:
     parser.add_argument("--no-raw", action="store_true", help="skip raw fr101")
     args = parser.parse_args()
     print(f"# {os.cpu_count()} cores, load average at start {os.getloadavg()[0]:.1f}")
-    print("| log | scans | ATE before (m) | ATE after (m) | RPE (m / deg) | seconds | loops "
-          "accepted/tried | peak RSS (MB) | load |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| log | scans | ATE before (m) | ATE after (m) | RPE (m / deg) | CPU s | CPU s per "
+          "2,000 scans | loops accepted/tried | peak RSS (MB) | load |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name in args.logs:
         print(drifted(name), flush=True)
     if not args.no_raw:

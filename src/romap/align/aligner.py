@@ -11,7 +11,7 @@ from romap.align import geometry
 from romap.align.frontend import Track, TrackingParams, fill_poses, scan_points, track
 from romap.align.loops import LoopClosure, LoopParams, find_loops
 from romap.align.pose_graph import Edge, GraphParams, optimise
-from romap.align.registration import RegistrationParams
+from romap.align.registration import RegistrationParams, step_covariance
 from romap.errors import InputError, RomapError
 from romap.scan_log import ScanLog
 
@@ -29,9 +29,6 @@ class AlignParams:
         min_points: a scan with fewer returns is not registered and keeps its odometry motion.
         max_unregistered: share of scans whose registration may fail before alignment is
             declared diverged (an error, not a wrong map).
-        tracked_sigmas: standard deviation of a registered step between neighbouring scans.
-        odometry_sigmas: of an unregistered step (odometry only), per metre of the step and
-            at least a tenth of that.
         loop_sigmas: standard deviation of a loop closure.
     """
 
@@ -45,8 +42,6 @@ class AlignParams:
     rounds: int = 2
     min_points: int = 20
     max_unregistered: float = 0.5
-    tracked_sigmas: tuple[float, float, float] = (0.02, 0.02, 0.005)
-    odometry_sigmas: tuple[float, float, float] = (0.2, 0.2, 0.1)
     loop_sigmas: tuple[float, float, float] = (0.03, 0.03, 0.008)
 
 
@@ -99,26 +94,25 @@ def _check(log: ScanLog, scans: list[np.ndarray], p: AlignParams) -> list[str]:
     return []
 
 
-def _sequential_edges(tracked: Track, odometry: np.ndarray, p: AlignParams) -> list[Edge]:
-    """Edges between consecutive tracked nodes (graph node ``n`` is scan ``nodes[n]``)."""
-    edges = []
-    for k in range(1, len(tracked.poses)):
-        a, b = tracked.nodes[k - 1], tracked.nodes[k]
-        if tracked.registered[k]:
-            step, sigmas = (geometry.relative(tracked.poses[k - 1], tracked.poses[k])[0],
-                            np.asarray(p.tracked_sigmas))
-        else:
-            step = (geometry.relative(odometry[a], odometry[b])[0] if tracked.has_odometry
-                    else geometry.relative(tracked.poses[k - 1], tracked.poses[k])[0])
-            sigmas = np.asarray(p.odometry_sigmas) * max(0.1, float(np.hypot(*step[:2])))
-        edges.append(Edge(k - 1, k, step, sigmas))
-    return edges
+def _sequential_edges(tracked: Track) -> list[Edge]:
+    """Edges between consecutive tracked nodes (graph node ``n`` is scan ``nodes[n]``): the
+    tracked step with the covariance tracking gave it."""
+    steps = geometry.relative(tracked.poses[:-1], tracked.poses[1:])
+    return [Edge(k - 1, k, steps[k - 1], np.sqrt(np.diag(tracked.covariances[k])),
+                 covariance=tracked.covariances[k]) for k in range(1, len(tracked.poses))]
 
 
 def _loop_edges(loops: list[LoopClosure], node_of: dict[int, int],
                 p: AlignParams) -> list[tuple[int, Edge]]:
-    return [(k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas), loop=True))
-            for k, c in enumerate(loops) if c.accepted]
+    """Edges of the accepted closures: covariance shaped by the registration's Hessian, its
+    best determined translation at ``loop_sigmas[0]`` (the fixed sigmas when degenerate)."""
+    edges = []
+    for k, c in enumerate(loops):
+        if c.accepted:
+            covariance = step_covariance(c.information, p.loop_sigmas[0])
+            edges.append((k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas),
+                                  loop=True, covariance=covariance)))
+    return edges
 
 
 def align_log(log: ScanLog, params: AlignParams | None = None, *,
@@ -150,7 +144,7 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
         warnings.append("the log's poses do not move (no odometry): tracked from the scans "
                         "alone with constant velocity")
     odometry = log.laser_poses
-    sequential = _sequential_edges(tracked, odometry, p)
+    sequential = _sequential_edges(tracked)
     node_of = {int(scan): n for n, scan in enumerate(tracked.nodes)}
     tracked_poses = fill_poses(odometry, tracked.nodes, tracked.poses)
     poses, loops = tracked_poses, []

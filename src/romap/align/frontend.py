@@ -10,7 +10,14 @@ import numpy as np
 from tqdm import tqdm
 
 from romap.align import geometry
-from romap.align.registration import Registration, RegistrationParams, prepare, register
+from romap.align.odometry import OdometryNoise, fuse
+from romap.align.registration import (
+    Registration,
+    RegistrationParams,
+    prepare,
+    register,
+    step_covariance,
+)
 from romap.scan_log import ScanLog
 
 
@@ -30,6 +37,12 @@ class TrackingParams:
         min_motion: only scans after the odometry moved this far since the last registered
             scan are registered (the others follow the odometry between them)...
         min_turn: ...or turned this much.
+        registration_sigma: standard deviation of the best determined translation of a
+            registered step; the other directions follow the shape of GICP's Hessian.
+        odometry: the noise of an odometry step, fused with each registration (and alone for
+            scans whose registration was rejected).
+        lost_sigmas: of a step neither registered nor measured by odometry (constant-velocity
+            guess), per metre of the step and at least a tenth of that.
     """
 
     max_range: float = 30.0
@@ -41,6 +54,9 @@ class TrackingParams:
     max_correction_angle: float = 0.35
     min_motion: float = 0.2
     min_turn: float = 0.1
+    registration_sigma: float = 0.02
+    odometry: OdometryNoise = field(default_factory=OdometryNoise)
+    lost_sigmas: tuple[float, float, float] = (0.2, 0.2, 0.1)
 
 
 @dataclass
@@ -50,13 +66,16 @@ class Track:
     ``nodes`` are the indices of the registered scans (see ``min_motion``), ``poses`` their
     laser poses; ``registered[n]`` is False where registration was rejected and the guess kept;
     ``keyframes`` are the scan indices that made local maps; ``has_odometry`` tells whether the
-    log's poses moved (otherwise guesses are constant velocity).
+    log's poses moved (otherwise guesses are constant velocity). ``covariances[n]`` is the
+    (3, 3) covariance of the step from node ``n - 1`` to node ``n`` in the frame of node ``n``
+    (``covariances[0]`` unused).
     """
 
     nodes: np.ndarray
     poses: np.ndarray
     registered: np.ndarray
     fitness: np.ndarray
+    covariances: np.ndarray
     keyframes: list[int] = field(default_factory=list)
     has_odometry: bool = True
 
@@ -116,6 +135,24 @@ def _accept(result: Registration, guess: np.ndarray, p: TrackingParams) -> bool:
                 and abs(step[2]) <= p.max_correction_angle)
 
 
+def _step(result: Registration, guess: np.ndarray, step: np.ndarray, moving: bool,
+          p: TrackingParams) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Pose, step covariance and whether registered, for one scan: the registration fused with
+    the odometry step (or alone without odometry); the guess when registration is rejected."""
+    covariance = (step_covariance(result.information, p.registration_sigma)
+                  if _accept(result, guess, p) else None)
+    odometry = p.odometry.covariance(step) if moving else None
+    if covariance is None:
+        if odometry is None:
+            sigmas = np.asarray(p.lost_sigmas) * max(0.1, float(np.hypot(step[0], step[1])))
+            odometry = np.diag(sigmas ** 2)
+        return guess, odometry, False
+    if odometry is None:
+        return result.pose, covariance, True
+    pose, covariance = fuse(guess, odometry, result.pose, covariance)
+    return pose, covariance, True
+
+
 def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None = None,
           registration: RegistrationParams | None = None, *, progress: bool = False) -> Track:
     """Laser poses of every scan of ``log`` (points ``scans`` in the laser frame), the first
@@ -132,6 +169,7 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
     registered[0] = True
     fitness = np.zeros(n)
     fitness[0] = 1.0
+    covariances = np.tile(np.eye(3), (n, 1, 1))
     keyframes = [0]
     target = prepare(geometry.transform(poses[0], scans[nodes[0]]), registration)
     velocity = np.zeros(3)
@@ -142,8 +180,7 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
         guess = geometry.compose(poses[k - 1], step)[0]
         result = register(target, prepare(scans[b], registration), guess, registration)
         fitness[k] = result.fitness
-        registered[k] = _accept(result, guess, p)
-        poses[k] = result.pose if registered[k] else guess
+        poses[k], covariances[k], registered[k] = _step(result, guess, step, moving, p)
         velocity = geometry.relative(poses[k - 1], poses[k])[0]
         last = geometry.relative(poses[keyframes[-1]], poses[k])[0]
         if np.hypot(last[0], last[1]) >= p.keyframe_distance or abs(last[2]) >= p.keyframe_angle:
@@ -151,4 +188,5 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
             window = keyframes[-p.window:]
             target = prepare(np.concatenate([geometry.transform(poses[i], scans[nodes[i]])
                                              for i in window]), registration)
-    return Track(nodes, poses, registered, fitness, [int(nodes[i]) for i in keyframes], moving)
+    return Track(nodes, poses, registered, fitness, covariances,
+                 [int(nodes[i]) for i in keyframes], moving)

@@ -5,14 +5,14 @@ from __future__ import annotations
 
 import itertools
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
 from tqdm import tqdm
 
 from romap.align import geometry
-from romap.align.registration import Cloud, RegistrationParams, prepare, register
+from romap.align.registration import Cloud, Registration, RegistrationParams, prepare, register
 
 
 @dataclass(frozen=True)
@@ -49,7 +49,8 @@ class LoopParams:
 @dataclass(frozen=True)
 class LoopClosure:
     """A verified (or refused) closure: ``pose`` of keyframe scan ``j`` in the frame of scan
-    ``i`` (``i`` earlier), with the fitness of its registration."""
+    ``i`` (``i`` earlier), with the fitness of its registration and its (3, 3) planar
+    information (GICP's Hessian, see :class:`~romap.align.registration.Registration`)."""
 
     i: int
     j: int
@@ -57,6 +58,7 @@ class LoopClosure:
     fitness: float
     rmse: float
     accepted: bool
+    information: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
 
 
 def travelled(poses: np.ndarray) -> np.ndarray:
@@ -115,13 +117,13 @@ def submap(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int], cen
 
 
 def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
-           registration: RegistrationParams) -> tuple[np.ndarray, float, float]:
+           registration: RegistrationParams) -> Registration:
     """Register ``source`` onto ``target`` from ``guess`` (and, when that fails, from guesses
-    around it); the best pose with its fitness and rmse."""
+    around it); the registration of best fitness."""
     p = params
     best = register(target, source, guess, registration)
     if (best.fitness >= p.min_fitness and best.rmse <= p.max_rmse) or p.search_offset <= 0:
-        return best.pose, best.fitness, best.rmse
+        return best
     steps = (-p.search_offset, 0.0, p.search_offset)
     for dx, dy in itertools.product(steps, steps):
         if dx == dy == 0.0:
@@ -130,7 +132,7 @@ def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
         result = register(target, source, start, registration)
         if result.fitness > best.fitness:
             best = result
-    return best.pose, best.fitness, best.rmse
+    return best
 
 
 def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
@@ -152,7 +154,8 @@ def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
     for i, j in tqdm(pairs, desc="verifying loop closures", unit="pair", disable=not progress,
                      file=sys.stderr):
         guess = geometry.relative(poses[i], poses[j])[0]
-        pose, fit, rmse = verify(cloud(i), cloud(j), guess, p, reg)
-        ok = fit >= p.min_fitness and rmse <= p.max_rmse
-        closures.append(LoopClosure(i, j, pose, fit, rmse, ok))
+        found = verify(cloud(i), cloud(j), guess, p, reg)
+        ok = found.fitness >= p.min_fitness and found.rmse <= p.max_rmse
+        closures.append(LoopClosure(i, j, found.pose, found.fitness, found.rmse, ok,
+                                    found.information))
     return closures

@@ -20,13 +20,28 @@ from romap.align._backend import require
 @dataclass(frozen=True)
 class Edge:
     """A measured pose of node ``j`` in the frame of node ``i`` with standard deviations
-    ``sigmas`` (metres, metres, radians); ``loop`` marks a loop closure."""
+    ``sigmas`` (metres, metres, radians), or a full (3, 3) ``covariance`` (which then wins);
+    ``loop`` marks a loop closure."""
 
     i: int
     j: int
     pose: np.ndarray
     sigmas: np.ndarray
     loop: bool = False
+    covariance: np.ndarray | None = None
+
+    def whiten(self, error: np.ndarray) -> np.ndarray:
+        """``error`` in units of standard deviations (its square norm is chi-square)."""
+        error = np.asarray(error, dtype=float)
+        if self.covariance is None:
+            return error / self.sigmas
+        return np.linalg.solve(np.linalg.cholesky(self.covariance), error)
+
+    def noise(self, gtsam: object) -> object:
+        """The gtsam noise model of the edge."""
+        if self.covariance is None:
+            return gtsam.noiseModel.Diagonal.Sigmas(np.asarray(self.sigmas, dtype=float))
+        return gtsam.noiseModel.Gaussian.Covariance(np.asarray(self.covariance, dtype=float))
 
 
 @dataclass(frozen=True)
@@ -64,7 +79,7 @@ def _optimise(gtsam: object, edges: list[Edge], initial: np.ndarray, prior: np.n
     graph.add(gtsam.PriorFactorPose2(0, gtsam.Pose2(*prior), tight))
     factors = []
     for e in edges:
-        noise = gtsam.noiseModel.Diagonal.Sigmas(np.asarray(e.sigmas, dtype=float))
+        noise = e.noise(gtsam)
         if e.loop and p.robust_scale > 0:
             kernel = gtsam.noiseModel.mEstimator.Cauchy.Create(p.robust_scale)
             noise = gtsam.noiseModel.Robust.Create(kernel, noise)
@@ -99,7 +114,7 @@ def optimise(initial: np.ndarray, edges: list[Edge], params: GraphParams | None 
         by_edge = dict(zip([id(e) for e in active], errors, strict=True))
         for n, k in enumerate(loops):
             if kept[n]:
-                err = np.asarray(by_edge[id(edges[k])]) / edges[k].sigmas
+                err = edges[k].whiten(by_edge[id(edges[k])])
                 chi2[n] = float(err @ err)
         worst = np.flatnonzero(kept & (chi2 > p.chi2_threshold))
         if len(worst) == 0:

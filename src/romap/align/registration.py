@@ -10,7 +10,7 @@ ground plane (z, roll and pitch dropped).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -67,13 +67,16 @@ class Registration:
 
     ``fitness`` is the share of (downsampled) source points within ``inlier_distance`` of a
     target point, ``rmse`` their root mean square distance (metres), ``converged`` small_gicp's
-    own flag of the fine pass.
+    own flag of the fine pass. ``information`` is the (3, 3) Gauss-Newton Hessian of the fine
+    pass for the planar motion ``(x, y, theta)`` in the source frame (zeros when not
+    registered): large where the scene pins the motion down, small along a corridor.
     """
 
     pose: np.ndarray
     fitness: float
     rmse: float
     converged: bool
+    information: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
 
 
 def _extrude(points: np.ndarray, params: RegistrationParams) -> np.ndarray:
@@ -122,7 +125,7 @@ def register(target: Cloud, source: Cloud, guess: np.ndarray,
     if len(source) < p.neighbours or len(target) < p.neighbours:
         return Registration(guess, 0.0, float("inf"), False)
     matrix = geometry.to_matrix(guess)
-    converged = False
+    converged, hessian = False, np.zeros((6, 6))
     passes = ((p.coarse_distance, p.coarse_iterations), (p.fine_distance, p.max_iterations))
     for distance, iterations in passes:
         if iterations <= 0:
@@ -131,8 +134,33 @@ def register(target: Cloud, source: Cloud, guess: np.ndarray,
                           init_T_target_source=matrix, registration_type="GICP",
                           max_correspondence_distance=distance, max_iterations=iterations)
         matrix, converged = result.T_target_source, bool(result.converged)
+        hessian = np.asarray(result.H, dtype=float)
     pose = geometry.from_matrix(matrix)
-    if not np.all(np.isfinite(pose)):
+    if not np.all(np.isfinite(pose)) or not np.all(np.isfinite(hessian)):
         return Registration(guess, 0.0, float("inf"), False)
     share, rmse = fitness(target, source, pose, p.inlier_distance)
-    return Registration(pose, share, rmse, converged)
+    return Registration(pose, share, rmse, converged, planar_information(hessian))
+
+
+def planar_information(hessian: np.ndarray) -> np.ndarray:
+    """The (x, y, theta) block of small_gicp's 6x6 Hessian (ordered rx, ry, rz, tx, ty, tz,
+    right perturbation: the source frame), the other motions held fixed."""
+    order = [3, 4, 2]
+    return np.asarray(hessian, dtype=float)[np.ix_(order, order)]
+
+
+def step_covariance(information: np.ndarray, min_sigma: float) -> np.ndarray | None:
+    """(3, 3) covariance of a registration from its ``information``, scaled so that its best
+    determined translation has standard deviation ``min_sigma``.
+
+    GICP's Hessian counts every (extruded, downsampled, mutually correlated) point as an
+    independent measurement, so its scale is not a calibrated precision, but its shape is:
+    the ratio between directions says which the scene pins down. None when the Hessian is not
+    positive definite (nothing registered)."""
+    info = 0.5 * (information + information.T)
+    eigen = np.linalg.eigvalsh(info)
+    if not np.all(np.isfinite(info)) or eigen[0] <= 1e-12 * max(eigen[-1], 1e-300):
+        return None
+    covariance = np.linalg.inv(info)
+    best = float(np.linalg.eigvalsh(covariance[:2, :2])[0])
+    return covariance * (min_sigma ** 2 / best)
