@@ -154,9 +154,11 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
         # Later rounds search around optimised poses: near guesses, no wide search.
         search = p.loops if round_ == 0 else replace(p.loops, search_offset=0.0)
         found = find_loops(scans, poses, tracked.keyframes, search, p.loop_registration,
-                           tested=tested, progress=progress)
-        tested |= {(c.i, c.j) for c in found}
-        loops += found
+                           tested=tested, confirm=round_ > 0, progress=progress)
+        # Refused pairs are tried again around the optimised poses of the next round.
+        tested |= {(c.i, c.j) for c in found if c.accepted}
+        retried = {(c.i, c.j) for c in found}
+        loops = [c for c in loops if (c.i, c.j) not in retried] + found
         numbered = _loop_edges(loops, node_of, p)
         if not numbered or not found:
             break

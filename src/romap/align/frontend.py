@@ -4,7 +4,7 @@ the log's odometry (or, without odometry, constant velocity) as the initial gues
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from tqdm import tqdm
@@ -41,6 +41,10 @@ class TrackingParams:
             registered step; the other directions follow the shape of GICP's Hessian.
         odometry: the noise of an odometry step, fused with each registration (and alone for
             scans whose registration was rejected).
+        retry_fitness: a registration with less fitness is tried again with a coarse pass
+            first (``retry_iterations`` iterations at the registration's ``coarse_distance``),
+            which reaches an odometry guess several degrees off (a wheel slip); the better
+            fit is kept.
         lost_sigmas: of a step neither registered nor measured by odometry (constant-velocity
             guess), per metre of the step and at least a tenth of that.
     """
@@ -56,6 +60,8 @@ class TrackingParams:
     min_turn: float = 0.1
     registration_sigma: float = 0.02
     odometry: OdometryNoise = field(default_factory=OdometryNoise)
+    retry_fitness: float = 0.5
+    retry_iterations: int = 8
     lost_sigmas: tuple[float, float, float] = (0.2, 0.2, 0.1)
 
 
@@ -178,7 +184,12 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
         a, b = nodes[k - 1], nodes[k]
         step = geometry.relative(odometry[a], odometry[b])[0] if moving else velocity
         guess = geometry.compose(poses[k - 1], step)[0]
-        result = register(target, prepare(scans[b], registration), guess, registration)
+        source = prepare(scans[b], registration)
+        result = register(target, source, guess, registration)
+        if result.fitness < p.retry_fitness:
+            wide = register(target, source, guess,
+                            replace(registration, coarse_iterations=p.retry_iterations))
+            result = wide if wide.fitness > result.fitness else result
         fitness[k] = result.fitness
         poses[k], covariances[k], registered[k] = _step(result, guess, step, moving, p)
         velocity = geometry.relative(poses[k - 1], poses[k])[0]

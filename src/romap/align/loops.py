@@ -32,6 +32,12 @@ class LoopParams:
         max_rmse: root mean square distance of those inliers for a closure.
         search_offset: when the guess fails, also start from the 8 guesses this far off in x
             and y (drift moves a revisit by metres, beyond the coarse pass's reach); 0: never.
+        confirm_fitness: in a search around optimised poses (``confirm=True``), a closure with
+            this lower fitness (and ``max_rmse``) is accepted too when it confirms the optimised
+            map: it moves the scan at most ``confirm_distance`` and ``confirm_angle`` from
+            where the optimised poses put it. Partial overlap (a revisit from another side)
+            lowers fitness; agreement with a map already closed by strict closures is what a
+            wrong match rarely has.
     """
 
     min_travel: float = 10.0
@@ -44,6 +50,9 @@ class LoopParams:
     min_fitness: float = 0.5
     max_rmse: float = 0.05
     search_offset: float = 1.0
+    confirm_fitness: float = 0.3
+    confirm_distance: float = 0.2
+    confirm_angle: float = 0.03
 
 
 @dataclass(frozen=True)
@@ -135,11 +144,24 @@ def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
     return best
 
 
+def _accepted(found: Registration, guess: np.ndarray, p: LoopParams, confirm: bool) -> bool:
+    if found.rmse > p.max_rmse:
+        return False
+    if found.fitness >= p.min_fitness:
+        return True
+    moved = geometry.relative(guess, found.pose)[0]
+    return bool(confirm and found.fitness >= p.confirm_fitness
+                and np.hypot(moved[0], moved[1]) <= p.confirm_distance
+                and abs(moved[2]) <= p.confirm_angle)
+
+
 def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
                params: LoopParams | None = None, registration: RegistrationParams | None = None,
-               *, tested: set[tuple[int, int]] | None = None,
+               *, tested: set[tuple[int, int]] | None = None, confirm: bool = False,
                progress: bool = False) -> list[LoopClosure]:
-    """Verify the loop candidates of keyframe poses; accepted and refused closures."""
+    """Verify the loop candidates of keyframe poses (those not in ``tested``); accepted and
+    refused closures. ``confirm``: the poses are optimised, closures confirming them need
+    less fitness (see :class:`LoopParams`)."""
     p = params or LoopParams()
     reg = registration or RegistrationParams()
     pairs = candidates(poses, keyframes, p, tested)
@@ -155,7 +177,7 @@ def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
                      file=sys.stderr):
         guess = geometry.relative(poses[i], poses[j])[0]
         found = verify(cloud(i), cloud(j), guess, p, reg)
-        ok = found.fitness >= p.min_fitness and found.rmse <= p.max_rmse
+        ok = _accepted(found, guess, p, confirm)
         closures.append(LoopClosure(i, j, found.pose, found.fitness, found.rmse, ok,
                                     found.information))
     return closures

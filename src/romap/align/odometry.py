@@ -29,7 +29,7 @@ class OdometryNoise:
     per_metre: float = 0.2
     translation_floor: float = 0.01
     heading_per_radian: float = 0.1
-    heading_per_metre: float = 0.2
+    heading_per_metre: float = 0.05
     heading_floor: float = 0.005
 
     def covariance(self, step: np.ndarray) -> np.ndarray:
