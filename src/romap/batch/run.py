@@ -37,13 +37,15 @@ def run_batch(logs: Sequence[str], out_dir: str | Path, *, model: str | None = N
               seed: int = 0, image_format: str = "png",
               log_options: dict[str, Any] | None = None, scheduler: str | None = None,
               jobs: int = 1, resume: bool = False, progress: bool = False,
+              align: bool = False,
               task_fn: Callable[[MapTask], LogOutcome] = map_one) -> BatchResult:
     """Map every log into ``out_dir/NAME/`` exactly as ``romap map`` does.
 
     ``scheduler`` None runs a local joblib pool of ``jobs`` processes (in this process for
     ``jobs == 1``); ``"local"`` starts a Dask LocalCluster of ``jobs`` workers; any other value
     is the address of a running Dask scheduler. ``resume`` skips logs whose folder already
-    holds a complete map of the same file. One bad log never stops the others; each outcome,
+    holds a complete map of the same file. ``align`` aligns each log's scans first (as
+    ``romap map --align``; needs ``romap[slam]``). One bad log never stops the others; each outcome,
     failed or not, is in ``summary.json`` / ``summary.csv``.
     """
     from romap import pipeline  # noqa: PLC0415
@@ -62,7 +64,8 @@ def run_batch(logs: Sequence[str], out_dir: str | Path, *, model: str | None = N
         folder = str((out / name).resolve()) if remote else str(out / name)
         model_path = str(Path(model).resolve()) if remote and model else model
         tasks[i] = MapTask(log=log_path, out_dir=folder, model=model_path, seed=seed,
-                           image_format=image_format, log_options=dict(log_options or {}))
+                           image_format=image_format, log_options=dict(log_options or {}),
+                           align=align)
     outcomes: dict[int, LogOutcome] = {}
     if resume:
         for i, task in tasks.items():

@@ -12,7 +12,7 @@ from romap.io.atomic import atomic_write_text
 
 SUMMARY_VERSION = 1
 COLUMNS = ("log", "out_dir", "status", "error", "seconds", "scans", "segments",
-           "labelled_share", "alignment_score", "resumed")
+           "labelled_share", "alignment_score", "resumed", "warnings")
 
 
 def summary_document(outcomes: list[LogOutcome], *, scheduler: str) -> dict:
@@ -29,7 +29,9 @@ def summary_csv(outcomes: list[LogOutcome]) -> str:
     writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
     writer.writeheader()
     for o in outcomes:
-        writer.writerow({k: ("" if v is None else v) for k, v in o.to_dict().items()})
+        row = {k: ("" if v is None else v) for k, v in o.to_dict().items()}
+        row["warnings"] = "; ".join(o.warnings)
+        writer.writerow(row)
     return buffer.getvalue()
 
 

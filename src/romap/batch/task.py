@@ -32,6 +32,7 @@ class MapTask:
     seed: int = 0
     image_format: str = "png"
     log_options: dict[str, Any] = field(default_factory=dict)
+    align: bool = False
 
 
 @dataclass
@@ -48,6 +49,7 @@ class LogOutcome:
     labelled_share: float | None = None
     alignment_score: float | None = None
     resumed: bool = False
+    warnings: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dictionary."""
@@ -77,7 +79,7 @@ def map_one(task: MapTask) -> LogOutcome:
             labeler.seed = task.seed
         result = pipeline.map_log(task.log, task.out_dir, labeler,
                                   image_format=task.image_format,
-                                  log_options=dict(task.log_options))
+                                  log_options=dict(task.log_options), align=task.align)
     except RomapError as err:
         outcome.error = str(err)
     except MemoryError:
@@ -93,12 +95,14 @@ def map_one(task: MapTask) -> LogOutcome:
                                   else 0.0)
         score = result.misalignment_score
         outcome.alignment_score = float(score) if math.isfinite(score) else None
+        outcome.warnings = [w.replace("\n", " ") for w in result.warnings]
     outcome.error = None if outcome.error is None else outcome.error.replace("\n", " ")
     outcome.seconds = time.perf_counter() - start
     if outcome.status != "ok" and not existed:
         _remove_if_empty(Path(task.out_dir))
     if outcome.status == "ok":
-        entry = {"log": log_identity(task.log), "outcome": outcome.to_dict()}
+        entry = {"log": log_identity(task.log), "align": task.align,
+                 "outcome": outcome.to_dict()}
         try:
             atomic_write_text(Path(task.out_dir) / ENTRY_FILE, json.dumps(entry, indent=1))
         except RomapError as err:
@@ -114,14 +118,15 @@ def _remove_if_empty(folder: Path) -> None:
 
 def completed_outcome(task: MapTask) -> LogOutcome | None:
     """The recorded outcome when ``task.out_dir`` already holds a complete map of the same log
-    (same path, size and modification time), else None."""
+    (same path, size and modification time) made with the same ``align``, else None."""
     folder = Path(task.out_dir)
     try:
         entry = json.loads((folder / ENTRY_FILE).read_text(encoding="utf-8"))
         recorded = LogOutcome(**entry["outcome"])
     except (OSError, ValueError, TypeError, KeyError):
         return None
-    if entry.get("log") != log_identity(task.log) or recorded.status != "ok":
+    if (entry.get("log") != log_identity(task.log) or recorded.status != "ok"
+            or entry.get("align", False) != task.align):
         return None
     if not (folder / "map.json").is_file():
         return None

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from romap.commands._common import add_jobs, add_out, add_quiet, add_seed, add_verb
-from romap.commands._log_options import LOG_HELP, add_log_options, log_options
+from romap.commands._log_options import LOG_HELP, add_align_option, add_log_options, log_options
 from romap.errors import InputError
 from romap.io.atomic import read_text
 
@@ -39,6 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "log file (same path, size and modification time)")
     add_seed(parser)
     add_quiet(parser)
+    add_align_option(parser)
     add_log_options(parser, positional=False)
     parser.set_defaults(func=run)
 
@@ -62,13 +63,19 @@ def run(args: argparse.Namespace) -> int:
     from romap.batch import run_batch  # noqa: PLC0415
 
     logs = list(args.logs) + (read_log_list(args.list) if args.list else [])
+    if args.align:
+        from romap.align._backend import require_slam  # noqa: PLC0415
+
+        require_slam()  # once, before any log
     result = run_batch(logs, args.out, model=args.model, seed=args.seed,
                        image_format=args.format, log_options=log_options(args),
                        scheduler=args.scheduler, jobs=args.jobs, resume=args.resume,
-                       progress=not args.quiet)
+                       progress=not args.quiet, align=args.align)
     for outcome in result.outcomes:
         if outcome.status != "ok":
             print(f"romap batch: failed: {outcome.error}", file=sys.stderr)
+        for line in outcome.warnings:
+            print(f"romap batch: warning: {outcome.log}: {line}", file=sys.stderr)
     if not args.quiet:
         resumed = sum(o.resumed for o in result.outcomes)
         done = len(result.outcomes) - result.failed
