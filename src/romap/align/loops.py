@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import itertools
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -127,21 +127,27 @@ def submap(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int], cen
 
 def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
            registration: RegistrationParams) -> Registration:
-    """Register ``source`` onto ``target`` from ``guess`` (and, when that fails, from guesses
-    around it); the registration of best fitness."""
+    """Register ``source`` onto ``target`` from ``guess``; when that fails, the coarse pass alone
+    from 8 guesses around it, and the fine pass from the best of all. The registration of best
+    fitness."""
     p = params
     best = register(target, source, guess, registration)
     if (best.fitness >= p.min_fitness and best.rmse <= p.max_rmse) or p.search_offset <= 0:
         return best
+    coarse = replace(registration, max_iterations=0)
     steps = (-p.search_offset, 0.0, p.search_offset)
+    start, start_fitness = None, best.fitness
     for dx, dy in itertools.product(steps, steps):
         if dx == dy == 0.0:
             continue
-        start = geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
-        result = register(target, source, start, registration)
-        if result.fitness > best.fitness:
-            best = result
-    return best
+        offset = geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
+        result = register(target, source, offset, coarse)
+        if result.fitness > start_fitness:
+            start, start_fitness = result.pose, result.fitness
+    if start is None:
+        return best
+    fine = register(target, source, start, replace(registration, coarse_iterations=0))
+    return fine if fine.fitness > best.fitness else best
 
 
 def _accepted(found: Registration, guess: np.ndarray, p: LoopParams, confirm: bool) -> bool:
