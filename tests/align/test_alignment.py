@@ -8,9 +8,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from romap.align import align_log
+from romap.align import align_log, geometry
 from romap.align.drift import DriftParams, drift_log
 from romap.align.evaluate import ate_rmse
+from romap.align.loops import LoopClosure
 from romap.errors import InputError, RomapError
 from romap.scan_log import ScanLog
 from tests.align.simulated import clean_log
@@ -75,3 +76,27 @@ def test_scans_that_do_not_overlap_make_registration_diverge() -> None:
     noise = replace(log, ranges=rng.uniform(0.5, 20.0, size=log.ranges.shape))
     with pytest.raises(RomapError, match="registration diverged"):
         align_log(noise)
+
+
+def test_a_contradicting_loop_closure_is_rejected_and_named(monkeypatch) -> None:
+    from romap.align import aligner  # noqa: PLC0415
+
+    truth = clean_log()
+    drifted = drift_log(truth, DriftParams(scale_error=0.05, heading_bias=np.radians(3.0), seed=1))
+    real_find = aligner.find_loops
+    first, last = 0, len(truth) - 1
+    # A confident closure (sharp Hessian, high fitness) 2 m and 20 degrees away from the truth.
+    wrong_pose = geometry.compose(geometry.relative(truth.laser_poses[first],
+                                                    truth.laser_poses[last])[0],
+                                  np.array([2.0, -1.0, np.radians(20.0)]))[0]
+    wrong = LoopClosure(first, last, wrong_pose, 0.9, 0.01, True, np.eye(3) * 1e6)
+
+    def with_a_wrong_closure(*args, **kwargs):
+        found = real_find(*args, **kwargs)
+        return found if kwargs.get("confirm") else [*found, wrong]
+
+    monkeypatch.setattr(aligner, "find_loops", with_a_wrong_closure)
+    result = align_log(drifted)
+    assert any("rejected 1 loop closure(s) that contradict" in w and f"scans {first}-{last}" in w
+               for w in result.warnings)
+    assert ate_rmse(result.log.laser_poses, truth.laser_poses) <= TOLERANCE

@@ -1,4 +1,5 @@
-"""Registration information from GICP's Hessian, the odometry noise model and their fusion."""
+"""Registration information from GICP's Hessian, the odometry noise model, their fusion, and the
+chain a loop closure is tested against."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import numpy as np
 import pytest
 
 from romap.align import geometry
+from romap.align.consistency import Chain
 from romap.align.odometry import OdometryNoise, fuse
 from romap.align.pose_graph import Edge
 from romap.align.registration import prepare, register, step_covariance
@@ -68,3 +70,19 @@ def test_an_edge_with_a_covariance_whitens_by_it() -> None:
     error = np.array([0.5, -1.0, 0.2])
     white = edge.whiten(error)
     assert white @ white == pytest.approx(error @ np.linalg.solve(covariance, error), rel=1e-12)
+
+
+def test_a_chain_accumulates_step_covariances_with_their_lever_arms() -> None:
+    a, b = 0.01 ** 2, 0.02 ** 2
+    step = np.diag([a, a, b])
+    chain = Chain(np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]]),
+                  np.stack([np.eye(3), step, step]))
+    # Node 2 seen from node 0: both steps' noise, and step 1's heading noise swings node 2
+    # sideways by 1 m per radian.
+    expected = np.array([[2 * a, 0.0, 0.0], [0.0, 2 * a + b, b], [0.0, b, 2 * b]])
+    np.testing.assert_allclose(chain.relative_covariance(0, 2), expected, atol=1e-15)
+    np.testing.assert_allclose(chain.relative_covariance(1, 2), step, atol=1e-15)
+    # A closure matching the chain scores zero; one 10 standard deviations off, 100.
+    assert chain.chi2(0, 2, np.array([2.0, 0.0, 0.0]), np.zeros((3, 3))) == pytest.approx(0.0)
+    off = np.array([2.0 + 10 * np.sqrt(2 * a), 0.0, 0.0])
+    assert chain.chi2(0, 2, off, np.zeros((3, 3))) == pytest.approx(100.0, rel=1e-6)

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from romap.align import geometry
+from romap.align.consistency import Chain
 from romap.align.frontend import Track, TrackingParams, fill_poses, scan_points, track
 from romap.align.loops import LoopClosure, LoopParams, find_loops
 from romap.align.pose_graph import Edge, GraphParams, optimise
@@ -102,17 +103,26 @@ def _sequential_edges(tracked: Track) -> list[Edge]:
                  covariance=tracked.covariances[k]) for k in range(1, len(tracked.poses))]
 
 
-def _loop_edges(loops: list[LoopClosure], node_of: dict[int, int],
-                p: AlignParams) -> list[tuple[int, Edge]]:
-    """Edges of the accepted closures: covariance shaped by the registration's Hessian, its
-    best determined translation at ``loop_sigmas[0]`` (the fixed sigmas when degenerate)."""
-    edges = []
-    for k, c in enumerate(loops):
-        if c.accepted:
-            covariance = step_covariance(c.information, p.loop_sigmas[0])
-            edges.append((k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas),
-                                  loop=True, covariance=covariance)))
-    return edges
+def _loop_covariance(c: LoopClosure, p: AlignParams) -> np.ndarray:
+    """Covariance shaped by the registration's Hessian, its best determined translation at
+    ``loop_sigmas[0]`` (the fixed sigmas when the Hessian is degenerate)."""
+    covariance = step_covariance(c.information, p.loop_sigmas[0])
+    return np.diag(np.asarray(p.loop_sigmas) ** 2) if covariance is None else covariance
+
+
+def _loop_edges(loops: list[LoopClosure], node_of: dict[int, int], p: AlignParams,
+                refused: set[tuple[int, int]]) -> list[tuple[int, Edge]]:
+    """Edges of the accepted closures not in ``refused``."""
+    return [(k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas), loop=True,
+                     covariance=_loop_covariance(c, p)))
+            for k, c in enumerate(loops) if c.accepted and (c.i, c.j) not in refused]
+
+
+def _inconsistent(found: list[LoopClosure], chain: Chain, node_of: dict[int, int],
+                  p: AlignParams) -> set[tuple[int, int]]:
+    """Accepted closures whose innovation against the tracked chain fails the chi-square test."""
+    return {(c.i, c.j) for c in found if c.accepted and chain.chi2(
+        node_of[c.i], node_of[c.j], c.pose, _loop_covariance(c, p)) > p.graph.chi2_threshold}
 
 
 def align_log(log: ScanLog, params: AlignParams | None = None, *,
@@ -134,7 +144,7 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
     if failed > p.max_unregistered * len(tracked.nodes):
         msg = (f"{log.source or '<log>'}: registration diverged on {failed} of "
                f"{len(tracked.nodes)} registered scans "
-               "scans (too few points matched the local map): the scans do not overlap enough "
+               "(too few points matched the local map): the scans do not overlap enough "
                "to align")
         raise RomapError(msg)
     if failed:
@@ -150,6 +160,8 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
     poses, loops = tracked_poses, []
     contradicted: list[int] = []
     tested: set[tuple[int, int]] = set()
+    chain = Chain(tracked.poses, tracked.covariances)
+    inconsistent: set[tuple[int, int]] = set()
     for round_ in range(max(1, p.rounds)):
         # Later rounds search around optimised poses: near guesses, no wide search.
         search = p.loops if round_ == 0 else replace(p.loops, search_offset=0.0)
@@ -159,13 +171,17 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
         tested |= {(c.i, c.j) for c in found if c.accepted}
         retried = {(c.i, c.j) for c in found}
         loops = [c for c in loops if (c.i, c.j) not in retried] + found
-        numbered = _loop_edges(loops, node_of, p)
+        if round_ == 0:  # later rounds only confirm the optimised map
+            inconsistent = _inconsistent(found, chain, node_of, p)
+        numbered = _loop_edges(loops, node_of, p, inconsistent)
+        contradicted = [k for k, c in enumerate(loops) if (c.i, c.j) in inconsistent]
         if not numbered or not found:
             break
         result = optimise(tracked.poses, sequential + [e for _, e in numbered], p.graph)
         poses = fill_poses(odometry, tracked.nodes, result.poses)
-        contradicted = [k for (k, _), keep in zip(numbered, result.kept, strict=True)
-                        if not keep]
+        contradicted += [k for (k, _), keep in zip(numbered, result.kept, strict=True)
+                         if not keep]
+    contradicted.sort()
     if contradicted:
         pairs = ", ".join(f"scans {loops[k].i}-{loops[k].j}" for k in contradicted[:5])
         more = f" and {len(contradicted) - 5} more" if len(contradicted) > 5 else ""
