@@ -26,11 +26,14 @@ class AlignParams:
             good guess between neighbouring scans).
         loops, loop_registration: loop-closure search and verification (coarse and fine pass).
         graph: pose-graph optimisation.
-        rounds: search-verify-optimise rounds (later rounds search around optimised poses).
+        rounds: search-verify-optimise rounds (later rounds search around optimised poses,
+            retry refused pairs and accept closures that confirm the optimised map).
         min_points: a scan with fewer returns is not registered and keeps its odometry motion.
         max_unregistered: share of scans whose registration may fail before alignment is
             declared diverged (an error, not a wrong map).
-        loop_sigmas: standard deviation of a loop closure.
+        loop_sigmas: standard deviation of a loop closure whose Hessian is degenerate; the
+            first is also the best determined translation of any other (its Hessian gives the
+            rest).
     """
 
     tracking: TrackingParams = field(default_factory=TrackingParams)
