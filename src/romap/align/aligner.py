@@ -8,10 +8,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from romap.align import geometry
+from romap.align.consistency import Chain
 from romap.align.frontend import Track, TrackingParams, fill_poses, scan_points, track
 from romap.align.loops import LoopClosure, LoopParams, find_loops
 from romap.align.pose_graph import Edge, GraphParams, optimise
-from romap.align.registration import RegistrationParams
+from romap.align.registration import RegistrationParams, step_covariance
 from romap.errors import InputError, RomapError
 from romap.scan_log import ScanLog
 
@@ -25,14 +26,14 @@ class AlignParams:
             good guess between neighbouring scans).
         loops, loop_registration: loop-closure search and verification (coarse and fine pass).
         graph: pose-graph optimisation.
-        rounds: search-verify-optimise rounds (later rounds search around optimised poses).
+        rounds: search-verify-optimise rounds (later rounds search around optimised poses,
+            retry refused pairs and accept closures that confirm the optimised map).
         min_points: a scan with fewer returns is not registered and keeps its odometry motion.
         max_unregistered: share of scans whose registration may fail before alignment is
             declared diverged (an error, not a wrong map).
-        tracked_sigmas: standard deviation of a registered step between neighbouring scans.
-        odometry_sigmas: of an unregistered step (odometry only), per metre of the step and
-            at least a tenth of that.
-        loop_sigmas: standard deviation of a loop closure.
+        loop_sigmas: standard deviation of a loop closure whose Hessian is degenerate; the
+            first is also the best determined translation of any other (its Hessian gives the
+            rest).
     """
 
     tracking: TrackingParams = field(default_factory=TrackingParams)
@@ -45,8 +46,6 @@ class AlignParams:
     rounds: int = 2
     min_points: int = 20
     max_unregistered: float = 0.5
-    tracked_sigmas: tuple[float, float, float] = (0.02, 0.02, 0.005)
-    odometry_sigmas: tuple[float, float, float] = (0.2, 0.2, 0.1)
     loop_sigmas: tuple[float, float, float] = (0.03, 0.03, 0.008)
 
 
@@ -99,26 +98,34 @@ def _check(log: ScanLog, scans: list[np.ndarray], p: AlignParams) -> list[str]:
     return []
 
 
-def _sequential_edges(tracked: Track, odometry: np.ndarray, p: AlignParams) -> list[Edge]:
-    """Edges between consecutive tracked nodes (graph node ``n`` is scan ``nodes[n]``)."""
-    edges = []
-    for k in range(1, len(tracked.poses)):
-        a, b = tracked.nodes[k - 1], tracked.nodes[k]
-        if tracked.registered[k]:
-            step, sigmas = (geometry.relative(tracked.poses[k - 1], tracked.poses[k])[0],
-                            np.asarray(p.tracked_sigmas))
-        else:
-            step = (geometry.relative(odometry[a], odometry[b])[0] if tracked.has_odometry
-                    else geometry.relative(tracked.poses[k - 1], tracked.poses[k])[0])
-            sigmas = np.asarray(p.odometry_sigmas) * max(0.1, float(np.hypot(*step[:2])))
-        edges.append(Edge(k - 1, k, step, sigmas))
-    return edges
+def _sequential_edges(tracked: Track) -> list[Edge]:
+    """Edges between consecutive tracked nodes (graph node ``n`` is scan ``nodes[n]``): the
+    tracked step with the covariance tracking gave it."""
+    steps = geometry.relative(tracked.poses[:-1], tracked.poses[1:])
+    return [Edge(k - 1, k, steps[k - 1], np.sqrt(np.diag(tracked.covariances[k])),
+                 covariance=tracked.covariances[k]) for k in range(1, len(tracked.poses))]
 
 
-def _loop_edges(loops: list[LoopClosure], node_of: dict[int, int],
-                p: AlignParams) -> list[tuple[int, Edge]]:
-    return [(k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas), loop=True))
-            for k, c in enumerate(loops) if c.accepted]
+def _loop_covariance(c: LoopClosure, p: AlignParams) -> np.ndarray:
+    """Covariance shaped by the registration's Hessian, its best determined translation at
+    ``loop_sigmas[0]`` (the fixed sigmas when the Hessian is degenerate)."""
+    covariance = step_covariance(c.information, p.loop_sigmas[0])
+    return np.diag(np.asarray(p.loop_sigmas) ** 2) if covariance is None else covariance
+
+
+def _loop_edges(loops: list[LoopClosure], node_of: dict[int, int], p: AlignParams,
+                refused: set[tuple[int, int]]) -> list[tuple[int, Edge]]:
+    """Edges of the accepted closures not in ``refused``."""
+    return [(k, Edge(node_of[c.i], node_of[c.j], c.pose, np.asarray(p.loop_sigmas), loop=True,
+                     covariance=_loop_covariance(c, p)))
+            for k, c in enumerate(loops) if c.accepted and (c.i, c.j) not in refused]
+
+
+def _inconsistent(found: list[LoopClosure], chain: Chain, node_of: dict[int, int],
+                  p: AlignParams) -> set[tuple[int, int]]:
+    """Accepted closures whose innovation against the tracked chain fails the chi-square test."""
+    return {(c.i, c.j) for c in found if c.accepted and chain.chi2(
+        node_of[c.i], node_of[c.j], c.pose, _loop_covariance(c, p)) > p.graph.chi2_threshold}
 
 
 def align_log(log: ScanLog, params: AlignParams | None = None, *,
@@ -140,7 +147,7 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
     if failed > p.max_unregistered * len(tracked.nodes):
         msg = (f"{log.source or '<log>'}: registration diverged on {failed} of "
                f"{len(tracked.nodes)} registered scans "
-               "scans (too few points matched the local map): the scans do not overlap enough "
+               "(too few points matched the local map): the scans do not overlap enough "
                "to align")
         raise RomapError(msg)
     if failed:
@@ -150,26 +157,34 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
         warnings.append("the log's poses do not move (no odometry): tracked from the scans "
                         "alone with constant velocity")
     odometry = log.laser_poses
-    sequential = _sequential_edges(tracked, odometry, p)
+    sequential = _sequential_edges(tracked)
     node_of = {int(scan): n for n, scan in enumerate(tracked.nodes)}
     tracked_poses = fill_poses(odometry, tracked.nodes, tracked.poses)
     poses, loops = tracked_poses, []
     contradicted: list[int] = []
     tested: set[tuple[int, int]] = set()
+    chain = Chain(tracked.poses, tracked.covariances)
+    inconsistent: set[tuple[int, int]] = set()
     for round_ in range(max(1, p.rounds)):
         # Later rounds search around optimised poses: near guesses, no wide search.
         search = p.loops if round_ == 0 else replace(p.loops, search_offset=0.0)
         found = find_loops(scans, poses, tracked.keyframes, search, p.loop_registration,
-                           tested=tested, progress=progress)
-        tested |= {(c.i, c.j) for c in found}
-        loops += found
-        numbered = _loop_edges(loops, node_of, p)
+                           tested=tested, confirm=round_ > 0, progress=progress)
+        # Refused pairs are tried again around the optimised poses of the next round.
+        tested |= {(c.i, c.j) for c in found if c.accepted}
+        retried = {(c.i, c.j) for c in found}
+        loops = [c for c in loops if (c.i, c.j) not in retried] + found
+        if round_ == 0:  # later rounds only confirm the optimised map
+            inconsistent = _inconsistent(found, chain, node_of, p)
+        numbered = _loop_edges(loops, node_of, p, inconsistent)
+        contradicted = [k for k, c in enumerate(loops) if (c.i, c.j) in inconsistent]
         if not numbered or not found:
             break
         result = optimise(tracked.poses, sequential + [e for _, e in numbered], p.graph)
         poses = fill_poses(odometry, tracked.nodes, result.poses)
-        contradicted = [k for (k, _), keep in zip(numbered, result.kept, strict=True)
-                        if not keep]
+        contradicted += [k for (k, _), keep in zip(numbered, result.kept, strict=True)
+                         if not keep]
+    contradicted.sort()
     if contradicted:
         pairs = ", ".join(f"scans {loops[k].i}-{loops[k].j}" for k in contradicted[:5])
         more = f" and {len(contradicted) - 5} more" if len(contradicted) > 5 else ""

@@ -5,14 +5,14 @@ from __future__ import annotations
 
 import itertools
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.spatial import cKDTree
 from tqdm import tqdm
 
 from romap.align import geometry
-from romap.align.registration import Cloud, RegistrationParams, prepare, register
+from romap.align.registration import Cloud, Registration, RegistrationParams, prepare, register
 
 
 @dataclass(frozen=True)
@@ -32,6 +32,12 @@ class LoopParams:
         max_rmse: root mean square distance of those inliers for a closure.
         search_offset: when the guess fails, also start from the 8 guesses this far off in x
             and y (drift moves a revisit by metres, beyond the coarse pass's reach); 0: never.
+        confirm_fitness: in a search around optimised poses (``confirm=True``), a closure with
+            this lower fitness (and ``max_rmse``) is accepted too when it confirms the optimised
+            map: it moves the scan at most ``confirm_distance`` and ``confirm_angle`` from
+            where the optimised poses put it. Partial overlap (a revisit from another side)
+            lowers fitness; agreement with a map already closed by strict closures is what a
+            wrong match rarely has.
     """
 
     min_travel: float = 10.0
@@ -44,12 +50,16 @@ class LoopParams:
     min_fitness: float = 0.5
     max_rmse: float = 0.05
     search_offset: float = 1.0
+    confirm_fitness: float = 0.3
+    confirm_distance: float = 0.2
+    confirm_angle: float = 0.03
 
 
 @dataclass(frozen=True)
 class LoopClosure:
     """A verified (or refused) closure: ``pose`` of keyframe scan ``j`` in the frame of scan
-    ``i`` (``i`` earlier), with the fitness of its registration."""
+    ``i`` (``i`` earlier), with the fitness of its registration and its (3, 3) planar
+    information (GICP's Hessian, see :class:`~romap.align.registration.Registration`)."""
 
     i: int
     j: int
@@ -57,6 +67,7 @@ class LoopClosure:
     fitness: float
     rmse: float
     accepted: bool
+    information: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
 
 
 def travelled(poses: np.ndarray) -> np.ndarray:
@@ -115,29 +126,48 @@ def submap(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int], cen
 
 
 def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
-           registration: RegistrationParams) -> tuple[np.ndarray, float, float]:
-    """Register ``source`` onto ``target`` from ``guess`` (and, when that fails, from guesses
-    around it); the best pose with its fitness and rmse."""
+           registration: RegistrationParams) -> Registration:
+    """Register ``source`` onto ``target`` from ``guess``; when that fails, the coarse pass alone
+    from 8 guesses around it, and the fine pass from the best of all. The registration of best
+    fitness."""
     p = params
     best = register(target, source, guess, registration)
     if (best.fitness >= p.min_fitness and best.rmse <= p.max_rmse) or p.search_offset <= 0:
-        return best.pose, best.fitness, best.rmse
+        return best
+    coarse = replace(registration, max_iterations=0)
     steps = (-p.search_offset, 0.0, p.search_offset)
+    start, start_fitness = None, best.fitness
     for dx, dy in itertools.product(steps, steps):
         if dx == dy == 0.0:
             continue
-        start = geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
-        result = register(target, source, start, registration)
-        if result.fitness > best.fitness:
-            best = result
-    return best.pose, best.fitness, best.rmse
+        offset = geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
+        result = register(target, source, offset, coarse)
+        if result.fitness > start_fitness:
+            start, start_fitness = result.pose, result.fitness
+    if start is None:
+        return best
+    fine = register(target, source, start, replace(registration, coarse_iterations=0))
+    return fine if fine.fitness > best.fitness else best
+
+
+def _accepted(found: Registration, guess: np.ndarray, p: LoopParams, confirm: bool) -> bool:
+    if found.rmse > p.max_rmse:
+        return False
+    if found.fitness >= p.min_fitness:
+        return True
+    moved = geometry.relative(guess, found.pose)[0]
+    return bool(confirm and found.fitness >= p.confirm_fitness
+                and np.hypot(moved[0], moved[1]) <= p.confirm_distance
+                and abs(moved[2]) <= p.confirm_angle)
 
 
 def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
                params: LoopParams | None = None, registration: RegistrationParams | None = None,
-               *, tested: set[tuple[int, int]] | None = None,
+               *, tested: set[tuple[int, int]] | None = None, confirm: bool = False,
                progress: bool = False) -> list[LoopClosure]:
-    """Verify the loop candidates of keyframe poses; accepted and refused closures."""
+    """Verify the loop candidates of keyframe poses (those not in ``tested``); accepted and
+    refused closures. ``confirm``: the poses are optimised, closures confirming them need
+    less fitness (see :class:`LoopParams`)."""
     p = params or LoopParams()
     reg = registration or RegistrationParams()
     pairs = candidates(poses, keyframes, p, tested)
@@ -152,7 +182,8 @@ def find_loops(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int],
     for i, j in tqdm(pairs, desc="verifying loop closures", unit="pair", disable=not progress,
                      file=sys.stderr):
         guess = geometry.relative(poses[i], poses[j])[0]
-        pose, fit, rmse = verify(cloud(i), cloud(j), guess, p, reg)
-        ok = fit >= p.min_fitness and rmse <= p.max_rmse
-        closures.append(LoopClosure(i, j, pose, fit, rmse, ok))
+        found = verify(cloud(i), cloud(j), guess, p, reg)
+        ok = _accepted(found, guess, p, confirm)
+        closures.append(LoopClosure(i, j, found.pose, found.fitness, found.rmse, ok,
+                                    found.information))
     return closures
