@@ -60,13 +60,14 @@ def kiss(target: np.ndarray, source: np.ndarray, guess: np.ndarray) -> np.ndarra
 def karto(log: object, k: int, guess_world: np.ndarray, reference: np.ndarray) -> np.ndarray:
     import karto_scanmatcher as ks  # noqa: PLC0415
 
-    start, step = float(log.angles[0, 0]), float(log.angles[0, 1] - log.angles[0, 0])
-    config = ks.LaserScanConfig(start, start + step * (log.ranges.shape[1] - 1), step, 0.1,
+    first = log.scan_angles(0)
+    start, step = float(first[0]), float(first[1] - first[0])
+    config = ks.LaserScanConfig(start, start + step * (len(first) - 1), step, 0.1,
                                 30.0, 30.0, "laser")
 
     def scan(i: int, pose: np.ndarray) -> object:
         p = ks.Pose2(*pose)
-        return ks.LocalizedRangeScan(config, np.nan_to_num(log.ranges[i], nan=30.0).tolist(),
+        return ks.LocalizedRangeScan(config, np.nan_to_num(log.scan_ranges(i), nan=30.0).tolist(),
                                      p, p, i, float(log.times[i]))
 
     matcher = ks.Wrapper(ks.ScanMatcherConfig())

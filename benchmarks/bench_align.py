@@ -61,9 +61,9 @@ def raw_fr101() -> str:
     start = time.perf_counter()
     result = align_log(raw)
     seconds = time.perf_counter() - start
-    key = {np.nan_to_num(r, nan=-1.0).round(3).tobytes(): k for k, r in enumerate(raw.ranges)}
+    key = {np.nan_to_num(r, nan=-1.0).round(3).tobytes(): k for k, r in enumerate(raw.padded()[0])}
     pairs = [(key[np.nan_to_num(r, nan=-1.0).round(3).tobytes()], k)
-             for k, r in enumerate(ref.ranges) if np.nan_to_num(r, nan=-1.0).round(3).tobytes()
+             for k, r in enumerate(ref.padded()[0]) if np.nan_to_num(r, nan=-1.0).round(3).tobytes()
              in key]
     ours = np.array([i for i, _ in pairs])
     theirs = np.array([k for _, k in pairs])

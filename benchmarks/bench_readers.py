@@ -35,7 +35,7 @@ def best_time(read: Callable[[], ScanLog], repeat: int) -> tuple[ScanLog, float]
 
 
 def row(name: str, log: ScanLog, seconds: float) -> None:
-    print(f"{name:<34} {len(log):>6} {log.ranges.shape[1]:>5} {seconds:>7.3f} "
+    print(f"{name:<34} {len(log):>6} {int(log.widths.max()) if len(log) else 0:>5} {seconds:>7.3f} "
           f"{len(log) / seconds:>9.0f}")
 
 

@@ -56,7 +56,7 @@ def run_building(seed: int, labeler) -> None:
     sim = simulate_scans(world, seed=seed)
     t1 = time.perf_counter()
     found = pipeline.extract_regions(sim.log)
-    hits = hit_counts(sim.hits, sim.log.ranges, len(sim.surfaces))
+    hits = hit_counts(sim.hits, sim.log.beam_ranges, len(sim.surfaces))
     seg_map, _ = assign_truth(found.seg_map, sim.surfaces, visible=hits > 0)
     labelled = pipeline.label_hallways(seg_map, labeler)
     t2 = time.perf_counter()

@@ -42,7 +42,7 @@ def main() -> None:
             surf = sim.surfaces
             seg_map = SegmentMap.from_arrays(surf.starts, surf.ends)  # every surface a segment
             t_truth, _ = _best(lambda m=seg_map, w=world: assign_truth(m, w), args.repeat)
-            rays = sim.log.ranges.size
+            rays = sim.log.beam_ranges.size
             print(f"{style:<11} {len(surf):>8} {len(sim.log):>6} {t_gen:>10.3f} {t_cast:>7.3f} "
                   f"{rays / t_cast:>10.0f} {t_write:>8.3f} {t_truth:>8.3f}")
 

@@ -24,9 +24,6 @@ MAX_POSE_COORDINATE = 1e5
 #: Readings beyond this range (metres) are no return, whatever the scanner's range_max says (no
 #: laser measures 10 km; a range of 1e30 would put segments beyond MAX_COORDINATE).
 MAX_RANGE = 1e4
-#: Scans are padded to the widest one; the padded arrays may hold at most this many times the
-#: beams of the log (plus a few MB), else the log is refused.
-MAX_PADDING_FACTOR = 4
 #: Longest text line (characters) of a CARMEN log or a map file: a longer line is refused
 #: without being held in memory whole.
 MAX_LINE_CHARS = 4_000_000

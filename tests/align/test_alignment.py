@@ -32,7 +32,8 @@ def test_a_drifted_simulated_log_returns_to_the_truth() -> None:
     assert ate_rmse(result.log.laser_poses, truth.laser_poses) <= TOLERANCE
     # Same scans and times, robot poses moved with the laser poses.
     np.testing.assert_array_equal(result.log.times, truth.times)
-    np.testing.assert_array_equal(result.log.ranges, truth.ranges)
+    np.testing.assert_array_equal(result.log.beam_ranges, truth.beam_ranges)
+    np.testing.assert_array_equal(result.log.offsets, truth.offsets)
     assert ate_rmse(result.log.robot_poses, truth.robot_poses) <= TOLERANCE
 
 
@@ -47,9 +48,7 @@ def test_a_log_without_odometry_is_tracked_from_the_scans() -> None:
 
 def _subset(count: int) -> ScanLog:
     log = clean_log()
-    return replace(log, times=log.times[:count], laser_poses=log.laser_poses[:count],
-                   robot_poses=log.robot_poses[:count], ranges=log.ranges[:count],
-                   angles=log.angles[:count], max_ranges=log.max_ranges[:count])
+    return log.subset(slice(0, count))
 
 
 def test_one_scan_is_an_error() -> None:
@@ -64,7 +63,7 @@ def test_no_scan_is_an_error() -> None:
 
 def test_only_max_range_readings_is_an_error() -> None:
     log = _subset(10)
-    blind = replace(log, ranges=np.full_like(log.ranges, np.nan))
+    blind = replace(log, beam_ranges=np.full_like(log.beam_ranges, np.nan))
     with pytest.raises(InputError, match="only max-range readings"):
         align_log(blind)
 
@@ -72,6 +71,6 @@ def test_only_max_range_readings_is_an_error() -> None:
 def test_scans_that_do_not_overlap_make_registration_diverge() -> None:
     log = _subset(30)
     rng = np.random.default_rng(0)
-    noise = replace(log, ranges=rng.uniform(0.5, 20.0, size=log.ranges.shape))
+    noise = replace(log, beam_ranges=rng.uniform(0.5, 20.0, size=log.beam_ranges.shape))
     with pytest.raises(RomapError, match="registration diverged"):
         align_log(noise)

@@ -21,8 +21,9 @@ def _log_with_returns_at(points: np.ndarray) -> ScanLog:
     """One scan at the origin, heading 0, with returns at ``points``."""
     r = np.hypot(points[:, 0], points[:, 1])
     a = np.arctan2(points[:, 1], points[:, 0])
-    return ScanLog(times=[0.0], laser_poses=[[0.0, 0.0, 0.0]], robot_poses=[[0.0, 0.0, 0.0]],
-                   ranges=r[None, :], angles=a[None, :], max_ranges=[30.0])
+    return ScanLog.from_rows(times=[0.0], laser_poses=[[0.0, 0.0, 0.0]],
+                             robot_poses=[[0.0, 0.0, 0.0]], ranges=r[None, :],
+                             angles=a[None, :], max_ranges=[30.0])
 
 
 def test_the_score_counts_returns_within_the_distance_exactly() -> None:
@@ -45,8 +46,8 @@ def test_an_empty_map_scores_zero_and_no_returns_nan() -> None:
     log = _log_with_returns_at(np.array([[2.0, 1.0]]))
     assert misalignment_score(log, SegmentMap.from_arrays(np.zeros((0, 2)),
                                                           np.zeros((0, 2)))) == 0.0
-    blind = ScanLog(times=[0.0], laser_poses=[[0, 0, 0]], robot_poses=[[0, 0, 0]],
-                    ranges=[[np.nan]], angles=[[0.0]], max_ranges=[30.0])
+    blind = ScanLog.from_rows(times=[0.0], laser_poses=[[0, 0, 0]], robot_poses=[[0, 0, 0]],
+                              ranges=[[np.nan]], angles=[[0.0]], max_ranges=[30.0])
     assert np.isnan(misalignment_score(blind, _one_wall_map()))
     assert warning_line(float("nan"), "map") is None
 

@@ -26,10 +26,7 @@ SCANS = 500
 @pytest.fixture(scope="module")
 def raw_prefix(logs_dir: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     log = read_log(logs_dir / "raw" / "fr101.carmen.log.gz")
-    part = replace(log, times=log.times[:SCANS], laser_poses=log.laser_poses[:SCANS],
-                   robot_poses=log.robot_poses[:SCANS], ranges=log.ranges[:SCANS],
-                   angles=log.angles[:SCANS], max_ranges=log.max_ranges[:SCANS],
-                   odometry=np.zeros((0, 4)))
+    part = replace(log.subset(slice(0, SCANS)), odometry=np.zeros((0, 4)))
     path = tmp_path_factory.mktemp("raw") / "fr101-start.log.gz"
     write_carmen(part, path)
     return path
@@ -45,7 +42,7 @@ def test_align_writes_a_log_a_trajectory_and_a_picture(raw_prefix: Path, tmp_pat
     before, after = read_log(raw_prefix), read_log(out)
     assert len(after) == len(before)
     np.testing.assert_allclose(after.times, before.times, atol=1e-6)
-    np.testing.assert_allclose(after.ranges, before.ranges, atol=5e-4, equal_nan=True)
+    np.testing.assert_allclose(after.beam_ranges, before.beam_ranges, atol=5e-4, equal_nan=True)
     assert not np.allclose(after.laser_poses, before.laser_poses, atol=1e-3)
     trajectory = read_tum(tum)
     assert len(trajectory) == len(before)
@@ -87,9 +84,7 @@ def test_a_bad_picture_name_fails_before_any_work(tmp_path: Path,
 def test_a_one_scan_log_is_one_line(raw_prefix: Path, tmp_path: Path,
                                     capsys: pytest.CaptureFixture) -> None:
     log = read_log(raw_prefix)
-    one = replace(log, times=log.times[:1], laser_poses=log.laser_poses[:1],
-                  robot_poses=log.robot_poses[:1], ranges=log.ranges[:1], angles=log.angles[:1],
-                  max_ranges=log.max_ranges[:1], odometry=np.zeros((0, 4)))
+    one = replace(log.subset(slice(0, 1)), odometry=np.zeros((0, 4)))
     path = tmp_path / "one.log"
     write_carmen(one, path)
     assert main(["align", str(path), "--out", str(tmp_path / "a.log"), "-q"]) == 1

@@ -64,7 +64,7 @@ def write_ros1_bag(log, path) -> None:
     from tests.io.test_rosbag import Bag  # noqa: PLC0415  (the readers' bag writer)
 
     bag = Bag(path, 1)
-    angles = log.angles[0]
+    angles = log.scan_angles(0)
     for i in range(len(log)):
         t = 1.0 + 0.1 * i
         bag.odom("/odom", t, log.laser_poses[i])
@@ -72,7 +72,7 @@ def write_ros1_bag(log, path) -> None:
             header=bag.header(t, "laser"), angle_min=float(angles[0]),
             angle_max=float(angles[-1]), angle_increment=float(angles[1] - angles[0]),
             time_increment=0.0, scan_time=0.1, range_min=0.05, range_max=30.0,
-            ranges=np.nan_to_num(log.ranges[i], nan=np.inf).astype(np.float32),
+            ranges=np.nan_to_num(log.scan_ranges(i), nan=np.inf).astype(np.float32),
             intensities=np.array([], np.float32))
         bag.write("/scan", "sensor_msgs/msg/LaserScan", t, msg)
     bag.close()

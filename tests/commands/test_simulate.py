@@ -29,7 +29,7 @@ def test_simulate_writes_world_log_truth_and_picture(
     assert (out / "world.png").read_bytes()[:4] == b"\x89PNG"
     log = read_carmen(out / "scans.log.gz")
     assert len(log) == truth["hits"].shape[0]
-    assert np.all(truth["hits"][np.isfinite(log.ranges)] >= 0)  # every return hit a surface
+    assert np.all(truth["hits"][np.isfinite(log.padded()[0])] >= 0)  # every return hit a surface
 
 
 def test_simulate_a_given_world_with_another_scanner(tmp_path: Path) -> None:

@@ -69,7 +69,7 @@ def test_far_returns_cut_to_free_space() -> None:
 
 def test_bad_logs() -> None:
     log = scan_log(ROOM, np.array([[2.0, 2.0, 0.0]]), n_beams=8, fov=2 * np.pi)
-    log.ranges[:] = np.nan
+    log.beam_ranges[:] = np.nan
     with pytest.raises(InputError, match="no laser returns"):
         rasterise_scans(log)
     log = scan_log(ROOM, np.array([[2.0, 2.0, 0.0]]), n_beams=8, fov=2 * np.pi)

@@ -55,7 +55,7 @@ def write(tmp_path: Path, lines, name="log.txt", compress=False) -> Path:
                           (401, -50, 0.25, 50.0), (1, -90, 0.0, -90.0)])
 def test_flaser_beam_rule(tmp_path, n, first_deg, step_deg, last_deg):
     log = read_carmen(write(tmp_path, [flaser([1.0] * n)]))
-    angles = np.degrees(log.angles[0])
+    angles = np.degrees(log.padded()[1][0])
     assert angles[0] == pytest.approx(first_deg)
     assert np.diff(angles) == pytest.approx(np.full(n - 1, step_deg))
     assert angles[-1] == pytest.approx(last_deg)
@@ -69,7 +69,7 @@ def test_flaser_fields(tmp_path):
     assert log.times.tolist() == [10.0]
     assert log.laser_poses.tolist() == [[1.0, 2.0, 0.5]]
     assert log.robot_poses.tolist() == [[1.1, 2.1, 0.6]]
-    assert log.ranges.tolist() == [[1.0, 2.0, 3.0]]
+    assert log.padded()[0].tolist() == [[1.0, 2.0, 3.0]]
     assert log.odometry.tolist() == [[9.5, 1.0, 2.0, 3.0]]
     pts = log.points(0)
     expect = np.array([1.0, 2.0]) + 1.0 * np.array([math.cos(0.5 - math.pi / 2),
@@ -80,11 +80,11 @@ def test_flaser_fields(tmp_path):
 def test_robotlaser_geometry_and_poses(tmp_path):
     log = read_carmen(write(tmp_path, [robotlaser([1.0, 2.0, 3.0, 25.0], start=-1.0, res=0.25,
                                                   max_range=20.0)]))
-    assert log.angles[0] == pytest.approx([-1.0, -0.75, -0.5, -0.25])
+    assert log.padded()[1][0] == pytest.approx([-1.0, -0.75, -0.5, -0.25])
     assert log.laser_poses.tolist() == [[1.0, 2.0, 0.5]]
     assert log.robot_poses.tolist() == [[0.9, 2.0, 0.5]]
     assert log.max_ranges.tolist() == [20.0]
-    assert np.isnan(log.ranges[0, 3])
+    assert np.isnan(log.padded()[0][0, 3])
 
 
 def test_rawlaser_poses_from_odometry_and_mounting(tmp_path):
@@ -112,10 +112,10 @@ def test_rawlaser_without_odometry(tmp_path):
 def test_no_return_rule(tmp_path):
     lines = [flaser(["nan", "inf", "-1", "0", "81.91", "81.83", "79.99", "80", "1.5"])]
     log = read_carmen(write(tmp_path, lines))
-    assert np.isnan(log.ranges[0, :6]).all()
-    assert log.ranges[0, 6] == 79.99
-    assert np.isnan(log.ranges[0, 7])
-    assert log.ranges[0, 8] == 1.5
+    assert np.isnan(log.padded()[0][0, :6]).all()
+    assert log.padded()[0][0, 6] == 79.99
+    assert np.isnan(log.padded()[0][0, 7])
+    assert log.padded()[0][0, 8] == 1.5
     assert log.max_ranges.tolist() == [80.0]
 
 
@@ -123,17 +123,17 @@ def test_repeated_largest_reading_is_a_sentinel(tmp_path):
     lines = [flaser([50.0, 3.0, 50.0]), flaser([4.0, 49.9, 2.0])]
     log = read_carmen(write(tmp_path, lines))
     assert log.max_ranges.tolist() == [50.0, 50.0]
-    assert np.isnan(log.ranges[0, [0, 2]]).all()
-    assert log.ranges[1, 1] == 49.9
+    assert np.isnan(log.padded()[0][0, [0, 2]]).all()
+    assert log.padded()[0][1, 1] == 49.9
     once = read_carmen(write(tmp_path, [flaser([50.0, 3.0]), flaser([4.0, 2.0])], "b.txt"))
     assert once.max_ranges.tolist() == [80.0, 80.0]
-    assert once.ranges[0, 0] == 50.0
+    assert once.padded()[0][0, 0] == 50.0
 
 
 def test_max_range_override(tmp_path):
     log = read_carmen(write(tmp_path, [flaser([5.0, 10.0, 20.0])]), max_range=10.0)
-    assert log.ranges[0, 0] == 5.0
-    assert np.isnan(log.ranges[0, 1:]).all()
+    assert log.padded()[0][0, 0] == 5.0
+    assert np.isnan(log.padded()[0][0, 1:]).all()
     with pytest.raises(InputError, match="max_range"):
         read_carmen(tmp_path / "log.txt", max_range=-1.0)
 
@@ -141,7 +141,7 @@ def test_max_range_override(tmp_path):
 def test_sick_codes_below_message_maximum(tmp_path):
     log = read_carmen(write(tmp_path, [robotlaser([81.91, 81.83, 79.0], max_range=81.92)]))
     assert log.max_ranges.tolist() == [80.0]
-    assert np.isnan(log.ranges[0, :2]).all() and log.ranges[0, 2] == 79.0
+    assert np.isnan(log.padded()[0][0, :2]).all() and log.padded()[0][0, 2] == 79.0
 
 
 def test_unknown_messages_counted(tmp_path):
@@ -163,10 +163,10 @@ def test_laser_choice(tmp_path):
     lines = [flaser([1.0], t=1.0), flaser([2.0, 3.0], t=2.0, name="RLASER")]
     path = write(tmp_path, lines)
     front = read_carmen(path)
-    assert front.ranges.tolist() == [[1.0]]
+    assert front.padded()[0].tolist() == [[1.0]]
     assert front.skipped == {"RLASER:other-laser": 1}
     rear = read_carmen(path, laser=2)
-    assert rear.ranges.tolist() == [[2.0, 3.0]]
+    assert rear.padded()[0].tolist() == [[2.0, 3.0]]
     with pytest.raises(InputError, match=r"no scans of laser 3; the log has laser\(s\) \[1, 2\]"):
         read_carmen(path, laser=3)
 
@@ -174,14 +174,14 @@ def test_laser_choice(tmp_path):
 def test_gzip_detected_by_magic_bytes(tmp_path):
     zipped = write(tmp_path, [flaser([1.0, 2.0])], name="log.txt", compress=True)
     plain = write(tmp_path, [flaser([1.0, 2.0])], name="plain.gz")
-    assert read_carmen(zipped).ranges.tolist() == read_carmen(plain).ranges.tolist()
+    assert read_carmen(zipped).padded()[0].tolist() == read_carmen(plain).padded()[0].tolist()
 
 
 @pytest.mark.parametrize("compress", [bz2.compress, lzma.compress])
 def test_bzip2_and_xz(tmp_path, compress):
     text = ("\n".join([flaser([1.0, 2.0]), flaser([3.0, 4.0], t=11.0)]) + "\n").encode()
     (tmp_path / "log").write_bytes(compress(text))
-    assert read_carmen(tmp_path / "log").ranges.tolist() == [[1.0, 2.0], [3.0, 4.0]]
+    assert read_carmen(tmp_path / "log").padded()[0].tolist() == [[1.0, 2.0], [3.0, 4.0]]
 
 
 def test_progress_bar_on_stderr(tmp_path, capsys):
@@ -250,7 +250,7 @@ def test_rawlaser_outside_odometry_is_skipped_not_frozen(tmp_path):
     log = read_carmen(write(tmp_path, lines))
     assert log.times.tolist() == [1.5, 2.0]  # on the span's ends still interpolated
     assert log.robot_poses[:, 0].tolist() == [1.0, 2.0]
-    assert log.ranges[:, 0].tolist() == [2.0, 3.0]
+    assert log.padded()[0][:, 0].tolist() == [2.0, 3.0]
     assert log.skipped == {"RAWLASER1:outside-odometry": 2}
 
 

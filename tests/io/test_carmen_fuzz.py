@@ -45,8 +45,8 @@ def _check(data: bytes, name: str = "log") -> None:
                 assert "\n" not in str(err)
                 continue
             assert isinstance(log, ScanLog) and len(log) > 0
-            assert log.ranges.shape == log.angles.shape
-            finite = log.ranges[np.isfinite(log.ranges)]
+            assert log.beam_ranges.shape == log.beam_angles.shape == (log.offsets[-1],)
+            finite = log.beam_ranges[np.isfinite(log.beam_ranges)]
             assert np.all(finite > 0)
 
 

@@ -28,14 +28,14 @@ def test_shared_log(logs_dir, name):
     scans, beams, max_range = LOGS[name]
     log = read_carmen(logs_dir / name)
     assert len(log) == scans
-    assert log.ranges.shape == (scans, beams)
+    assert log.padded()[0].shape == (scans, beams)
     assert np.all(log.max_ranges == max_range)
-    valid = log.ranges[np.isfinite(log.ranges)]
+    valid = log.padded()[0][np.isfinite(log.padded()[0])]
     assert valid.min() > 0 and valid.max() < max_range
-    assert 0.3 < valid.size / log.ranges.size <= 1.0  # most beams see something indoors
+    assert 0.3 < valid.size / log.padded()[0].size <= 1.0  # most beams see something indoors
     assert np.isfinite(log.laser_poses).all() and np.isfinite(log.robot_poses).all()
-    assert np.isfinite(log.angles).all()
-    assert log.angles[0, 0] == pytest.approx(-np.pi / 2)
+    assert np.isfinite(log.padded()[1]).all()
+    assert log.padded()[1][0, 0] == pytest.approx(-np.pi / 2)
     assert len(log.odometry) > 0
     if name.startswith("corrected/"):  # GMapping-corrected: laser pose == odometry pose
         assert np.array_equal(log.laser_poses, log.robot_poses)
@@ -49,7 +49,8 @@ def test_csail_raw_triplicates_are_read_once(logs_dir):
     assert log.skipped["RAWLASER1:duplicate"] == 1988
     assert len(np.unique(log.times)) == 1988
     assert np.all(np.diff(log.times) > 0)
-    assert log.angles[0, 1] - log.angles[0, 0] == pytest.approx(0.008727)  # from the message
+    first = log.scan_angles(0)
+    assert first[1] - first[0] == pytest.approx(0.008727)  # from the message
 
 
 def _misalignment(log) -> float:
@@ -69,13 +70,14 @@ def test_beam_rule_aligns_scans_best(logs_dir, name):
     """The GMapping-corrected poses fit CARMEN's beam rule better than the alternatives: a
     half-step shift either way, or 180/360 beams spread over 180 degrees with both ends."""
     log = read_carmen(logs_dir / "corrected" / name)
-    n = log.ranges.shape[1]
-    step = log.angles[0, 1] - log.angles[0, 0]
+    n = int(log.widths[0])
+    assert (log.widths == n).all()
+    step = log.beam_angles[1] - log.beam_angles[0]
     carmen = _misalignment(log)
-    rule = log.angles.copy()
+    rule = log.beam_angles.copy()
     for angles in (rule + step / 2, rule - step / 2,
-                   np.tile(np.radians(-90 + np.arange(n) * 180 / (n - 1)), (len(log), 1))):
-        log.angles = angles
+                   np.tile(np.radians(-90 + np.arange(n) * 180 / (n - 1)), len(log))):
+        log.beam_angles = angles
         assert carmen < _misalignment(log)
 
 
@@ -91,7 +93,7 @@ def test_rawlaser_poses_match_carmens_robotlaser(logs_dir, tmp_path):
     ref = read_carmen(source)
     assert raw.skipped["RAWLASER1:outside-odometry"] == 1
     assert raw.times == pytest.approx(ref.times[1:], abs=1e-6)
-    np.testing.assert_array_equal(raw.ranges, ref.ranges[1:])
+    np.testing.assert_array_equal(raw.beam_ranges, ref.subset(slice(1, None)).beam_ranges)
     diff = raw.laser_poses - ref.laser_poses[1:]
     assert np.hypot(diff[:, 0], diff[:, 1]).max() < 1e-3
     heading = np.abs((diff[:, 2] + np.pi) % (2 * np.pi) - np.pi)

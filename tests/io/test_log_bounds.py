@@ -1,5 +1,5 @@
-"""Bounded memory and clear errors for robot logs (issue 15, section 2): beams per scan, padding
-to the widest scan, line length, pose range, and options that used to be ignored."""
+"""Bounded memory and clear errors for robot logs (issue 15, section 2): beams per scan, ragged
+scans (no padding to the widest), line length, pose range, and options that used to be ignored."""
 
 from __future__ import annotations
 
@@ -25,17 +25,22 @@ def _log(tmp_path: Path, lines: list[str], name: str = "log.txt") -> Path:
     return path
 
 
-def test_one_wide_scan_among_narrow_ones_is_refused_not_padded(tmp_path: Path) -> None:
-    lines = [flaser([1.0], t=float(k)) for k in range(2000)] + [flaser([1.0] * 5000, t=2000.0)]
-    with pytest.raises(InputError, match=r"scan 2001 has 5000 beams but the scans have 3 on "
-                       r"average; padding all 2001 scans to it would take 0\.1 GiB"):
-        read_carmen(_log(tmp_path, lines))
+def test_one_wide_scan_among_narrow_ones_is_read_in_memory_of_its_beams(tmp_path: Path) -> None:
+    wide = [round(x, 3) for x in np.linspace(2.0, 3.0, 5000)]
+    lines = [flaser([1.0], t=float(k)) for k in range(2000)] + [flaser(wide, t=2000.0)]
+    log = read_carmen(_log(tmp_path, lines))
+    assert len(log) == 2001 and log.beam_ranges.shape == (2000 + 5000,)  # no padding
+    assert log.widths[:2000].tolist() == [1] * 2000 and log.widths[2000] == 5000
+    assert log.scan_ranges(2000).tolist() == wide and log.scan_ranges(7).tolist() == [1.0]
+    assert log.scan_angles(2000)[[0, -1]] == pytest.approx([-np.pi / 2, np.pi / 2])
 
 
-def test_scans_of_similar_width_are_padded(tmp_path: Path) -> None:
+def test_scans_of_different_widths_keep_their_own_beams(tmp_path: Path) -> None:
     lines = [flaser([1.0] * (180 + k % 2 * 180), t=float(k)) for k in range(10)]
     log = read_carmen(_log(tmp_path, lines))
-    assert log.ranges.shape == (10, 360) and np.isnan(log.ranges[0, 180:]).all()
+    assert log.widths.tolist() == [180, 360] * 5
+    ranges, _ = log.padded()
+    assert ranges.shape == (10, 360) and np.isnan(ranges[0, 180:]).all()
 
 
 def test_a_scan_of_more_beams_than_the_limit_is_refused(tmp_path: Path) -> None:

@@ -139,8 +139,8 @@ def test_odometry_poses_with_tf_mounting(tmp_path, ros):
     assert log.robot_poses == pytest.approx(expected_robot(), abs=1e-9)
     laser = compose(expected_robot(), np.tile(MOUNT, (3, 1)))
     assert log.laser_poses == pytest.approx(laser, abs=1e-9)
-    assert log.angles[0] == pytest.approx([-1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
-    r = log.ranges[0]
+    assert log.padded()[1][0] == pytest.approx([-1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
+    r = log.padded()[0][0]
     assert r[0] == 1.0 and r[5] == 2.5
     assert np.isnan(r[1:5]).all()  # inf, nan, below range_min, at range_max
     assert log.max_ranges.tolist() == [30.0] * 3
@@ -251,8 +251,8 @@ def test_header_stamp_is_the_time_unless_zero(tmp_path):
     log = read_rosbag(tmp_path / "z.bag")
     assert log.times == pytest.approx([0.5, 1.5])
     assert log.robot_poses[1] == pytest.approx(base(1.5))
-    assert log.ranges.shape == (2, 6) and np.isnan(log.ranges[1, 2:]).all()  # NaN padding
-    assert np.isnan(log.angles[1, 2:]).all()
+    assert log.widths.tolist() == [6, 2]  # ragged: each scan keeps its own beams
+    assert log.beam_ranges.shape == log.beam_angles.shape == (8,)
 
 
 def test_storage_file_stands_for_its_folder(tmp_path):
@@ -299,7 +299,7 @@ def test_cli_log_options(tmp_path):
     carmen.write_text("FLASER 2 1.0 2.0 0 0 0 0 0 0 1.0 host 1.0\nFLASER 1 x\n")
     args = parser.parse_args([str(carmen), "--lenient", "--max-range", "1.5"])
     log = read_args_log(args, progress=False)
-    assert log.skipped == {"FLASER:malformed": 1} and np.isnan(log.ranges[0, 1])
+    assert log.skipped == {"FLASER:malformed": 1} and np.isnan(log.padded()[0][0, 1])
     with pytest.raises(InputError, match="option 'use_tf' applies to ROS bag files"):
         read_args_log(parser.parse_args([str(carmen), "--tf"]), progress=False)
 

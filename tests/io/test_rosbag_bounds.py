@@ -55,7 +55,7 @@ def test_an_unknown_base_frame_with_odometry_is_refused(tmp_path: Path) -> None:
 
 def test_a_nan_angle_increment_gives_no_returns(tmp_path: Path) -> None:
     log = read_rosbag(_bag(tmp_path, increment=math.nan))
-    assert np.isnan(log.ranges).all()
+    assert np.isnan(log.padded()[0]).all()
 
 
 def test_a_scan_beyond_the_beam_limit_is_refused(tmp_path: Path) -> None:

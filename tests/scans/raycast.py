@@ -38,8 +38,9 @@ def scan_log(walls: np.ndarray, poses: np.ndarray, *, n_beams: int = 361,
     ranges = np.array([cast(walls, tuple(p), angles, max_range) for p in poses])
     ranges = ranges + noise * rng.standard_normal(ranges.shape)
     s = len(poses)
-    return ScanLog(times=np.arange(s, dtype=float), laser_poses=poses, robot_poses=poses,
-                   ranges=ranges, angles=np.tile(angles, (s, 1)), max_ranges=np.full(s, max_range))
+    return ScanLog.from_rows(times=np.arange(s, dtype=float), laser_poses=poses,
+                             robot_poses=poses, ranges=ranges, angles=np.tile(angles, (s, 1)),
+                             max_ranges=np.full(s, max_range))
 
 
 def corridor_walls(length: float = 20.0, width: float = 2.0, door_at: float = 8.0,
@@ -65,7 +66,7 @@ def write_flaser(log: ScanLog, path, *, no_return: float = 81.91) -> None:
 
     lines = ["# synthetic CARMEN log written by the romap tests"]
     for i in range(len(log)):
-        r = np.where(np.isfinite(log.ranges[i]), log.ranges[i], no_return)
+        r = np.where(np.isfinite(log.scan_ranges(i)), log.scan_ranges(i), no_return)
         x, y, th = log.laser_poses[i]
         values = " ".join(f"{v:.4f}" for v in r)
         t = log.times[i]

@@ -32,7 +32,7 @@ def test_single_straight_wall_gives_one_line() -> None:
     assert angle_error(seg, wall) < ANGLE_TOL
     assert offset_error(seg, wall) < OFFSET_TOL
     assert endpoint_error(seg, wall) < END_TOL
-    assert lines.counts[0] == np.isfinite(log.ranges[0]).sum()
+    assert lines.counts[0] == np.isfinite(log.padded()[0][0]).sum()
     assert lines.scans[0] == 0
 
 
@@ -102,7 +102,7 @@ def test_partial_scan_is_not_wrapped() -> None:
 def test_no_return_beams_break_a_line() -> None:
     wall = np.array([-5.0, 2.0, 5.0, 2.0])
     log = scan_log(wall, [(0.0, 0.0, np.pi / 2)])
-    log.ranges[0, 180] = np.nan  # straight ahead, x = 0
+    log.beam_ranges[180] = np.nan  # scan 0, straight ahead, x = 0
     found = rows(extract_lines(log))
     assert len(found) == 2
     for seg in found:
@@ -124,7 +124,7 @@ def test_all_nan_and_very_few_points_give_no_lines() -> None:
 def test_minimum_points_and_length_respected() -> None:
     wall = np.array([-5.0, 2.0, 5.0, 2.0])
     log = scan_log(wall, [(0.0, 0.0, np.pi / 2)])
-    n = int(np.isfinite(log.ranges).sum())
+    n = int(np.isfinite(log.padded()[0]).sum())
     assert len(extract_lines(log, ExtractParams(min_points=n))) == 1
     assert len(extract_lines(log, ExtractParams(min_points=n + 1))) == 0
     assert len(extract_lines(log, ExtractParams(min_length=11.0))) == 0
@@ -140,8 +140,9 @@ def test_range_gap_splits_collinear_walls() -> None:
 
 
 def test_scan_without_beams() -> None:
-    log = ScanLog(times=np.zeros(1), laser_poses=np.zeros((1, 3)), robot_poses=np.zeros((1, 3)),
-                  ranges=np.zeros((1, 0)), angles=np.zeros((1, 0)), max_ranges=np.ones(1))
+    log = ScanLog.from_rows(times=np.zeros(1), laser_poses=np.zeros((1, 3)),
+                            robot_poses=np.zeros((1, 3)), ranges=np.zeros((1, 0)),
+                            angles=np.zeros((1, 0)), max_ranges=np.ones(1))
     assert len(extract_lines(log)) == 0
 
 

@@ -36,7 +36,7 @@ def test_flaser_layout_matches_the_real_logs(tmp_path: Path) -> None:
     for k, tokens in enumerate(flaser):
         assert int(tokens[1]) == 361 and len(tokens) == 372  # as seattle-corrected.log.gz
         ranges = np.array(tokens[2:363], float)
-        expected = np.where(np.isnan(sim.log.ranges[k]), 81.92, sim.log.ranges[k])
+        expected = np.where(np.isnan(sim.log.scan_ranges(k)), 81.92, sim.log.scan_ranges(k))
         np.testing.assert_allclose(ranges, expected, atol=5e-4)
         np.testing.assert_allclose(np.array(tokens[363:366], float), sim.log.laser_poses[k],
                                    atol=5e-7)
@@ -68,6 +68,6 @@ def test_read_carmen_reads_what_we_write(tmp_path: Path, beams: int, fov: float)
     assert len(log) == len(sim.log)
     np.testing.assert_allclose(log.laser_poses, sim.log.laser_poses, atol=5e-7)
     np.testing.assert_allclose(log.times, sim.log.times, atol=5e-7)
-    np.testing.assert_allclose(log.angles, sim.log.angles, atol=1e-6)
-    np.testing.assert_array_equal(np.isnan(log.ranges), np.isnan(sim.log.ranges))
-    np.testing.assert_allclose(log.ranges, sim.log.ranges, atol=5e-4)
+    np.testing.assert_allclose(log.padded()[1], sim.log.padded()[1], atol=1e-6)
+    np.testing.assert_array_equal(np.isnan(log.padded()[0]), np.isnan(sim.log.padded()[0]))
+    np.testing.assert_allclose(log.padded()[0], sim.log.padded()[0], atol=5e-4)

@@ -98,7 +98,7 @@ def test_noise_free_scans_match_exact_ranges() -> None:
     expected = np.where(a > 0, 1.0 / np.sin(np.where(a > 0, a, 1)),
                         1.5 / np.sin(np.where(a < 0, -a, 1)))
     expected[np.abs(a) < 1e-12] = np.nan  # along the walls: no return
-    np.testing.assert_allclose(sim.log.ranges, np.tile(expected, (6, 1)), rtol=1e-9)
+    np.testing.assert_allclose(sim.log.padded()[0], np.tile(expected, (6, 1)), rtol=1e-9)
     assert np.all(sim.hits[:, a > 0] == 0) and np.all(sim.hits[:, a < 0] == 1)
     np.testing.assert_array_equal(sim.log.laser_poses, sim.true_poses)
     np.testing.assert_allclose(sim.log.points(2)[:, 1].max(), 1.0)
@@ -112,17 +112,18 @@ def test_noise_dropout_and_pose_error_have_their_sizes() -> None:
     sim = simulate_scans(world, sc, seed=1)
     a = np.abs(sc.angles)
     grazing = a <= np.deg2rad(10.5)  # incidence above 80 degrees on walls along the axis
-    lost = np.isnan(sim.log.ranges)[:, ~grazing]
+    lost = np.isnan(sim.log.padded()[0])[:, ~grazing]
     assert lost.mean() == pytest.approx(0.05, abs=0.01)
-    assert np.all(np.isnan(sim.log.ranges[:, a < np.deg2rad(9.5)]))
+    assert np.all(np.isnan(sim.log.padded()[0][:, a < np.deg2rad(9.5)]))
     with np.errstate(divide="ignore"):
         exact = 1.0 / np.abs(np.sin(sc.angles))
-    err = (sim.log.ranges - exact[None])[:, ~grazing]
+    err = (sim.log.padded()[0] - exact[None])[:, ~grazing]
     assert np.nanstd(err) == pytest.approx(0.02, rel=0.1)
     pose_err = sim.log.laser_poses - sim.true_poses
     assert np.std(pose_err[:, :2]) == pytest.approx(0.03, rel=0.3)
     assert np.std(pose_err[:, 2]) == pytest.approx(np.deg2rad(0.5), rel=0.3)
-    assert simulate_scans(world, sc, seed=1).log.ranges.tobytes() == sim.log.ranges.tobytes()
+    again = simulate_scans(world, sc, seed=1).log
+    assert again.beam_ranges.tobytes() == sim.log.beam_ranges.tobytes()
 
 
 def test_scan_poses_follow_the_trajectory() -> None:

@@ -63,7 +63,7 @@ class Track:
 
 def scan_points(log: ScanLog, index: int, max_range: float) -> np.ndarray:
     """(K, 2) returns of scan ``index`` in the laser frame, at most ``max_range`` away."""
-    r, a = log.ranges[index], log.angles[index]
+    r, a = log.scan_ranges(index), log.scan_angles(index)
     ok = np.isfinite(r) & np.isfinite(a) & (r <= max_range)
     return np.column_stack([r[ok] * np.cos(a[ok]), r[ok] * np.sin(a[ok])])
 

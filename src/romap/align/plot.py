@@ -15,11 +15,13 @@ MAX_POINTS = 60_000
 
 
 def _points(log: ScanLog, poses: np.ndarray, max_range: float) -> np.ndarray:
-    th = poses[:, 2:3] + log.angles
+    scan = log.beam_scans()
+    r = log.beam_ranges
+    th = poses[scan, 2] + log.beam_angles
     with np.errstate(invalid="ignore"):
-        ok = np.isfinite(log.ranges) & np.isfinite(th) & (log.ranges <= max_range)
-    x = poses[:, 0:1] + log.ranges * np.cos(th)
-    y = poses[:, 1:2] + log.ranges * np.sin(th)
+        ok = np.isfinite(r) & np.isfinite(th) & (r <= max_range)
+    x = poses[scan, 0] + r * np.cos(th)
+    y = poses[scan, 1] + r * np.sin(th)
     pts = np.column_stack([x[ok], y[ok]])
     step = max(1, len(pts) // MAX_POINTS)
     return pts[::step]

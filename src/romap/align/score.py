@@ -43,12 +43,14 @@ def returns_for_score(log: ScanLog, max_range: float, max_scans: int = 1000) -> 
     if len(log) == 0:
         return np.zeros((0, 2))
     chosen = np.unique(np.linspace(0, len(log) - 1, min(len(log), max_scans)).round().astype(int))
-    r, a = log.ranges[chosen], log.angles[chosen]
-    th = log.laser_poses[chosen, 2:3] + a
+    picked = log.subset(chosen)
+    scan = picked.beam_scans()
+    r, a = picked.beam_ranges, picked.beam_angles
+    th = picked.laser_poses[scan, 2] + a
     with np.errstate(invalid="ignore"):
         ok = np.isfinite(r) & np.isfinite(th) & (r <= max_range)
-    x = log.laser_poses[chosen, 0:1] + r * np.cos(th)
-    y = log.laser_poses[chosen, 1:2] + r * np.sin(th)
+    x = picked.laser_poses[scan, 0] + r * np.cos(th)
+    y = picked.laser_poses[scan, 1] + r * np.sin(th)
     return np.column_stack([x[ok], y[ok]])
 
 

@@ -120,7 +120,8 @@ def run(args: argparse.Namespace) -> int:
           f"({sum(d.leaves == 2 for d in world.doors)} double, "
           f"{sum(d.is_open for d in world.doors)} open), {len(world.clutter)} clutter, "
           f"{len(files.simulated.surfaces)} surfaces")
-    say(args, f"{len(log)} scans x {log.ranges.shape[1]} beams ({files.message}) along "
+    beams = int(log.widths.max()) if len(log) else 0
+    say(args, f"{len(log)} scans x {beams} beams ({files.message}) along "
           f"{world.hallways[0].length:.1f} m" if world.hallways else f"{len(log)} scans")
     for path in (files.world_path, files.log_path, files.truth_path, files.picture_path):
         say(args, f"wrote {path}")

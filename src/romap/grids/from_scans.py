@@ -70,17 +70,19 @@ def beams_of(log: ScanLog, max_range: float,
              scans: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(R, 2) beam origins, (R, 2) end points cut to ``max_range``, (R,) bool: ends in a hit;
     of the scans ``scans`` (default all)."""
-    ok = np.isfinite(log.ranges) & np.isfinite(log.angles) & (log.ranges > 0)
+    ok = np.isfinite(log.beam_ranges) & np.isfinite(log.beam_angles) & (log.beam_ranges > 0)
+    scan = log.beam_scans()
     if scans is not None:
         chosen = np.zeros(len(log), dtype=bool)
         chosen[scans] = True
-        ok &= chosen[:, None]
-    scan, beam = np.nonzero(ok)
-    r = log.ranges[scan, beam]
+        ok &= chosen[scan]
+    beam = np.flatnonzero(ok)
+    scan = scan[beam]
+    r = log.beam_ranges[beam]
     hit = r <= max_range
     r = np.minimum(r, max_range)
     pose = log.laser_poses[scan]
-    th = pose[:, 2] + log.angles[scan, beam]
+    th = pose[:, 2] + log.beam_angles[beam]
     origins = pose[:, :2]
     ends = origins + r[:, None] * np.stack([np.cos(th), np.sin(th)], axis=1)
     return origins, ends, hit

@@ -22,12 +22,13 @@ SENTINEL_FRACTION = 0.01
 SENTINEL_MIN_COUNT = 2
 
 
-def no_return_thresholds(ranges: np.ndarray, message_max: np.ndarray,
+def no_return_thresholds(ranges: np.ndarray, widths: np.ndarray, message_max: np.ndarray,
                          max_range: float | None = None) -> np.ndarray:
     """(S,) thresholds in metres: a reading at or beyond its scan's threshold is no return.
 
     Args:
-        ranges: (S, B) readings, metres (NaN padding allowed).
+        ranges: (P,) readings of all scans end to end, metres.
+        widths: (S,) beams of each scan (scan ``k`` follows the beams of scans ``0..k-1``).
         message_max: (S,) ``maximum_range`` field of each message, NaN for old-format scans.
         max_range: user override for every scan, metres; None applies the rule:
             new messages: ``min(maximum_range, CARMEN_MAX_RANGE)``; old-format scans:
@@ -41,19 +42,20 @@ def no_return_thresholds(ranges: np.ndarray, message_max: np.ndarray,
     thresholds = np.minimum(message_max, CARMEN_MAX_RANGE)
     old = np.isnan(message_max)
     if old.any():
-        thresholds[old] = sentinel_threshold(ranges[old])
+        thresholds[old] = sentinel_threshold(ranges[np.repeat(old, widths)], int(old.sum()))
     return thresholds
 
 
-def sentinel_threshold(ranges: np.ndarray) -> float:
-    """Threshold for old-format scans ``ranges`` (S, B): see :func:`no_return_thresholds`."""
+def sentinel_threshold(ranges: np.ndarray, n_scans: int) -> float:
+    """Threshold for the (P,) readings ``ranges`` of ``n_scans`` old-format scans: see
+    :func:`no_return_thresholds`."""
     values = ranges[np.isfinite(ranges) & (ranges > 0)]
     if values.size == 0:
         return CARMEN_MAX_RANGE
     top = float(values.max())
     if top >= CARMEN_MAX_RANGE:
         return CARMEN_MAX_RANGE
-    need = max(SENTINEL_MIN_COUNT, math.ceil(SENTINEL_FRACTION * len(ranges)))
+    need = max(SENTINEL_MIN_COUNT, math.ceil(SENTINEL_FRACTION * n_scans))
     if int(np.count_nonzero(values == top)) >= need:
         return top
     return CARMEN_MAX_RANGE

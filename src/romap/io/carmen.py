@@ -31,7 +31,7 @@ from romap.io._carmen_messages import (
 from romap.io._carmen_ranges import no_return_thresholds
 from romap.io._compressed import log_lines
 from romap.io._planar_tf import interpolate_poses, time_span, within, wrap
-from romap.io.scan_bounds import padded_scans
+from romap.io.scan_bounds import ragged_scans
 from romap.limits import MAX_BEAMS, MAX_RANGE
 from romap.scan_log import ScanLog
 
@@ -148,7 +148,7 @@ class _Parsed:
 
 def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
               max_range: float | None) -> ScanLog:
-    """The ScanLog of the chosen laser: poses, NaN-padded ranges/angles, no-return applied."""
+    """The ScanLog of the chosen laser: poses, ragged ranges/angles, no-return applied."""
     records, odom, params, skipped = (parsed.records, parsed.odometry, parsed.params,
                                       parsed.skipped)
     family, laser = _choose(path, records, laser, skipped)
@@ -170,15 +170,18 @@ def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
         key = (len(r.ranges), r.start_angle, r.resolution)
         if key not in cache:
             cache[key] = r.start_angle + r.resolution * np.arange(len(r.ranges))
-    ranges, angles = padded_scans(path, [r.ranges for r in scans],
-                                  [cache[(len(r.ranges), r.start_angle, r.resolution)]
-                                   for r in scans])
-    thresholds = no_return_thresholds(ranges, np.array([r.max_range for r in scans]), max_range)
+    ranges, angles, offsets = ragged_scans([r.ranges for r in scans],
+                                           [cache[(len(r.ranges), r.start_angle, r.resolution)]
+                                            for r in scans])
+    widths = np.diff(offsets)
+    thresholds = no_return_thresholds(ranges, widths, np.array([r.max_range for r in scans]),
+                                      max_range)
     with np.errstate(invalid="ignore"):
-        ranges[~(np.isfinite(ranges) & (ranges > 0) & (ranges < thresholds[:, None]))] = np.nan
-    return ScanLog(times=times, laser_poses=laser_poses, robot_poses=robot, ranges=ranges,
-                   angles=angles, max_ranges=thresholds, odometry=odom, source=str(path),
-                   skipped=dict(skipped))
+        ranges[~(np.isfinite(ranges) & (ranges > 0)
+                 & (ranges < np.repeat(thresholds, widths)))] = np.nan
+    return ScanLog(times=times, laser_poses=laser_poses, robot_poses=robot, beam_ranges=ranges,
+                   beam_angles=angles, offsets=offsets, max_ranges=thresholds, odometry=odom,
+                   source=str(path), skipped=dict(skipped))
 
 
 def _within_odometry(path: Path, scans: list[LaserRecord], times: np.ndarray, odom: np.ndarray,

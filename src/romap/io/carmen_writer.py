@@ -34,16 +34,18 @@ HOST = "romap-sim"
 _FLASER_COUNTS = (180, 181, 360, 361)
 
 
-def flaser_compatible(angles: np.ndarray) -> bool:
+def flaser_compatible(log: ScanLog) -> bool:
     """True when every scan's beam angles are what a reader infers from a FLASER line of that
     many beams (CARMEN's rule for 180, 181, 360 and 361 beams)."""
-    a = np.asarray(angles, float)
-    n = a.shape[1] if a.ndim == 2 else 0
-    if n not in _FLASER_COUNTS or not np.all(np.isfinite(a)):
+    widths = log.widths
+    if not np.isin(widths, _FLASER_COUNTS).all() or not np.isfinite(log.beam_angles).all():
         return False
-    start, step = old_laser_geometry(n)
-    expected = start + step * np.arange(n)
-    return bool(np.allclose(a, expected[None, :], atol=1e-9))
+    column = np.arange(len(log.beam_angles)) - np.repeat(log.offsets[:-1], widths)
+    geometry = {n: old_laser_geometry(n) for n in _FLASER_COUNTS}
+    start = np.array([geometry[n][0] for n in widths])
+    step = np.array([geometry[n][1] for n in widths])
+    expected = np.repeat(start, widths) + np.repeat(step, widths) * column
+    return bool(np.allclose(log.beam_angles, expected, atol=1e-9))
 
 
 def format_carmen(log: ScanLog, *, header: str = "", message: str = "auto",
@@ -51,8 +53,8 @@ def format_carmen(log: ScanLog, *, header: str = "", message: str = "auto",
     """The text of a CARMEN log of ``log``; ``message`` is "auto", "FLASER" or "ROBOTLASER1";
     ``host`` fills the ipc host field."""
     if message == "auto":
-        message = "FLASER" if flaser_compatible(log.angles) else "ROBOTLASER1"
-    if message == "FLASER" and not flaser_compatible(log.angles):
+        message = "FLASER" if flaser_compatible(log) else "ROBOTLASER1"
+    if message == "FLASER" and not flaser_compatible(log):
         raise RomapError("FLASER needs 181 or 361 beams from -90 to +90 degrees (or 180, 360 "
                          "ending a step short); "
                          "use ROBOTLASER1 for other scanners")
@@ -73,14 +75,14 @@ def format_carmen(log: ScanLog, *, header: str = "", message: str = "auto",
         x, y, th = (f"{v:.6f}" for v in poses[k])
         rx, ry, rth = (f"{v:.6f}" for v in log.robot_poses[k])
         lines.append(f"ODOM {rx} {ry} {rth} {tv[k]:.6f} {rv[k]:.6f} 0.000000 {t} {host} {t}")
-        r = np.where(np.isfinite(log.ranges[k]), log.ranges[k], log.max_ranges[k])
+        r = np.where(np.isfinite(log.scan_ranges(k)), log.scan_ranges(k), log.max_ranges[k])
         r = np.minimum(r, log.max_ranges[k])
         text = " ".join(f"{v:.3f}" for v in r)
         n = len(r)
         if message == "FLASER":
             lines.append(f"FLASER {n} {text} {x} {y} {th} {rx} {ry} {rth} {t} {host} {t}")
         else:
-            a = log.angles[k]
+            a = log.scan_angles(k)
             res = (a[-1] - a[0]) / (n - 1) if n > 1 else 0.0
             fov = res * n if n > 1 and abs(res * n - 2 * np.pi) < 1e-6 else a[-1] - a[0]
             lines.append(f"ROBOTLASER1 0 {a[0]:.9f} {fov:.9f} {res:.9f} {log.max_ranges[k]:.3f} "

@@ -19,7 +19,7 @@ import numpy as np
 from romap.errors import InputError, RomapError
 from romap.io import _rosbag_source as src
 from romap.io._planar_tf import FrameTree, compose, interpolate_poses, time_span, within
-from romap.io.scan_bounds import padded_scans
+from romap.io.scan_bounds import ragged_scans
 from romap.io.trajectory import read_tum
 from romap.scan_log import ScanLog
 
@@ -149,7 +149,7 @@ def _collect(path: Path, out: _Collected, topic: str, stamp: float, msg: Any, *,
 
 
 def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> ScanLog:
-    """The ScanLog: NaN-padded scans and laser/robot poses from the chosen source."""
+    """The ScanLog: ragged scans and laser/robot poses from the chosen source."""
     odometry = None
     if not p.use_tf:
         if p.trajectory is not None:
@@ -161,7 +161,7 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
     skipped = {**skipped, **c.bad}
     c = _within_poses(path, c, p, odometry, skipped)
     times = np.array(c.times)
-    ranges, angles = padded_scans(path, c.ranges, c.angles)
+    ranges, angles, offsets = ragged_scans(c.ranges, c.angles)
     laser_frames = sorted(set(c.frames))
     frames = np.array(c.frames)
     laser = np.zeros((len(times), 3))
@@ -183,8 +183,9 @@ def _assemble(path: Path, c: _Collected, p: _Poses, skipped: dict[str, int]) -> 
                 laser[sel] = _mount(c.tree, base, frame, robot[sel], times[sel])
             except ValueError as err:
                 raise InputError(path, f"tf: {err}") from None
-    return ScanLog(times=times, laser_poses=laser, robot_poses=robot, ranges=ranges,
-                   angles=angles, max_ranges=np.array(c.max_ranges), odometry=odometry,
+    return ScanLog(times=times, laser_poses=laser, robot_poses=robot, beam_ranges=ranges,
+                   beam_angles=angles, offsets=offsets, max_ranges=np.array(c.max_ranges),
+                   odometry=odometry,
                    source=f"{path}:{c.scan_topic}", skipped=skipped)
 
 

@@ -188,11 +188,15 @@ def _split(px, py, idx, a, b, split_distance, out_a, out_b, n_out) -> int:  # no
 
 
 @numba.njit(cache=True)
-def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, gap_distance,  # noqa: PLR0917
-                 gap_range_factor, merge_angle, merge_offset, min_range, max_range,
+def _extract_all(ranges, angles, offsets, poses, split_distance, min_points, min_length,  # noqa: PLR0917
+                 gap_distance, gap_range_factor, merge_angle, merge_offset, min_range, max_range,
                  max_incidence, points_spacing):
-    n_scans, n_beams = ranges.shape
-    cap = n_scans * (n_beams // 2 + 1)
+    # Scans are ragged: scan s has the beams offsets[s]:offsets[s + 1] of ranges and angles.
+    n_scans = len(offsets) - 1
+    n_beams = 0
+    for s in range(n_scans):
+        n_beams = max(n_beams, offsets[s + 1] - offsets[s])
+    cap = len(ranges) // 2 + n_scans
     starts = np.empty((cap, 2))
     ends = np.empty((cap, 2))
     scans = np.empty(cap, np.int64)
@@ -220,14 +224,16 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
         amin = np.inf
         amax = -np.inf
         n_ang = 0
-        for j in range(n_beams):
-            a = angles[s, j]
+        lo = offsets[s]
+        width = offsets[s + 1] - lo
+        for j in range(width):
+            a = angles[lo + j]
             if not np.isfinite(a):
                 continue
             n_ang += 1
             amin = min(amin, a)
             amax = max(amax, a)
-            r = ranges[s, j]
+            r = ranges[lo + j]
             if not (np.isfinite(r) and min_range <= r <= max_range):
                 continue
             px[nv] = x + r * np.cos(th + a)
@@ -259,7 +265,7 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
         # Full circle: join the last run to the first when they are contiguous across the wrap.
         full_circle = amax - amin + 1.5 * step >= 2 * np.pi
         closed = False
-        if full_circle and beam[0] == 0 and beam[nv - 1] == n_beams - 1:
+        if full_circle and beam[0] == 0 and beam[nv - 1] == width - 1:
             gap = np.hypot(px[0] - px[nv - 1], py[0] - py[nv - 1])
             touching = gap <= gap_distance + gap_range_factor * max(rr[0], rr[nv - 1])
             closed = touching and n_runs == 1
@@ -370,14 +376,16 @@ def _extract_all(ranges, angles, poses, split_distance, min_points, min_length, 
 def extract_lines(log: ScanLog, params: ExtractParams | None = None) -> ScanLines:
     """Lines of every scan of ``log``, in the world frame (see module docstring)."""
     p = params or ExtractParams()
-    ranges = np.ascontiguousarray(log.ranges, dtype=np.float64)
-    angles = np.ascontiguousarray(log.angles, dtype=np.float64)
+    ranges = np.ascontiguousarray(log.beam_ranges, dtype=np.float64)
+    angles = np.ascontiguousarray(log.beam_angles, dtype=np.float64)
+    offsets = np.ascontiguousarray(log.offsets, dtype=np.int64)
     poses = np.ascontiguousarray(log.laser_poses, dtype=np.float64)
     if ranges.size == 0:
         empty2 = np.zeros((0, 2))
         return ScanLines(empty2, empty2.copy(), np.zeros(0, np.int64), np.zeros(0, np.int64),
                          np.zeros((0, 5)), empty2.copy(), empty2.copy())
-    out = _extract_all(ranges, angles, poses, float(p.split_distance), int(max(p.min_points, 2)),
+    out = _extract_all(ranges, angles, offsets, poses, float(p.split_distance),
+                       int(max(p.min_points, 2)),
                        float(p.min_length), float(p.gap_distance), float(p.gap_range_factor),
                        float(p.merge_angle), float(p.merge_offset), float(p.min_range),
                        float(p.max_range), float(p.max_incidence),
@@ -392,6 +400,6 @@ def extract_scan(ranges: np.ndarray, angles: np.ndarray,
     r = np.asarray(ranges, dtype=float).reshape(1, -1)
     a = np.asarray(angles, dtype=float).reshape(1, -1)
     pose_row = np.asarray(pose, dtype=float).reshape(1, 3)
-    log = ScanLog(times=np.zeros(1), laser_poses=pose_row, robot_poses=pose_row.copy(),
-                  ranges=r, angles=a, max_ranges=np.full(1, np.inf))
+    log = ScanLog.from_rows(times=np.zeros(1), laser_poses=pose_row, robot_poses=pose_row.copy(),
+                            ranges=r, angles=a, max_ranges=np.full(1, np.inf))
     return extract_lines(log, params)

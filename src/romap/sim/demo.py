@@ -57,7 +57,7 @@ def extract_with_truth(world: World, files: SimulationFiles) -> tuple[SegmentMap
     log = pipeline.load_log(files.log_path)
     seg_map = pipeline.extract_map(log)
     sim = files.simulated
-    hits = hit_counts(sim.hits, sim.log.ranges, len(sim.surfaces))
+    hits = hit_counts(sim.hits, sim.log.beam_ranges, len(sim.surfaces))
     seg_map, _ = assign_truth(seg_map, sim.surfaces, visible=hits > 0)
     in_hallway = seg_map.hallways != NO_HALLWAY
     scores: dict[str, Any] = {}
@@ -122,7 +122,7 @@ def object_detection(world: World, files: SimulationFiles,
     """:func:`~romap.sim.truth.detection_scores` of labelled segments against the world's
     visible surfaces in the hallway band."""
     sim = files.simulated
-    hits = hit_counts(sim.hits, sim.log.ranges, len(sim.surfaces))
+    hits = hit_counts(sim.hits, sim.log.beam_ranges, len(sim.surfaces))
     assoc = associate(labelled, sim.surfaces, visible=hits > 0)
     return detection_scores(labelled, sim.surfaces, assoc, hit_counts=hits,
                             only=in_hallway_band(world, sim.surfaces))

@@ -99,7 +99,7 @@ class SimulatedLog:
 
     ``hits`` (S, B) holds the index into ``surfaces`` of the surface each beam hit, or
     :data:`NO_HIT`; it is set also for beams whose return was dropped (``ranges`` NaN) so that
-    ``hits[ok]`` with ``ok = isfinite(log.ranges)`` are the hits seen in the log.
+    ``hits.ravel()[ok]`` with ``ok = isfinite(log.beam_ranges)`` are the hits seen in the log.
     """
 
     log: ScanLog
@@ -209,7 +209,7 @@ def simulate_scans(world: World, scanner: Scanner | None = None, seed: int = 0) 
     noisy[:, 2] += _smooth_noise(rng, travelled, np.deg2rad(sc.heading_sigma_deg),
                                  sc.pose_correlation)
     noisy[:, 2] = np.angle(np.exp(1j * noisy[:, 2]))
-    log = ScanLog(
+    log = ScanLog.from_rows(
         times=poses[:, 0], laser_poses=noisy, robot_poses=noisy,
         ranges=ranges.reshape(s, -1), angles=np.tile(angles, (s, 1)),
         max_ranges=np.full(s, sc.max_range),

@@ -231,8 +231,10 @@ def labelling_scores(true_labels: np.ndarray, labels: np.ndarray) -> dict[str, o
 
 
 def hit_counts(hits: np.ndarray, ranges: np.ndarray, n_surfaces: int) -> np.ndarray:
-    """(M,) number of returned beams (finite range) that hit each surface."""
-    h = np.asarray(hits)[np.isfinite(ranges) & (np.asarray(hits) >= 0)]
+    """(M,) number of returned beams (finite range) that hit each surface; ``ranges`` holds
+    the beams of ``hits`` in the same order (the log's flat ``beam_ranges``)."""
+    hits = np.asarray(hits).reshape(-1)
+    h = hits[np.isfinite(np.asarray(ranges).reshape(-1)) & (hits >= 0)]
     return np.bincount(h, minlength=n_surfaces)
 
 
