@@ -2,7 +2,10 @@
 
 Usage: ``PYTHONPATH=src python benchmarks/bench_readers.py [--repeat N] [--rosbag SCANS]
 [LOG ...]``; without LOG, every ``*.log.gz`` under ``../shared/data/radish-logs`` beside the
-repository. ``--rosbag SCANS`` also times synthetic ROS 1 and ROS 2 bags of SCANS 720-beam
+repository. Each CARMEN log is read twice in the same run, alternating: by the chunked parse of
+FLASER/RLASER/ODOM lines (``_carmen_batch``, what romap does) and line by line (the same reader
+with the chunked path switched off, the reader before it); the ratio and a check that both gave
+the same arrays bit for bit are printed. ``--rosbag SCANS`` also times synthetic ROS 1 and ROS 2 bags of SCANS 720-beam
 scans with odometry and tf at the scan rate (written with the test suite's bag writer).
 """
 
@@ -17,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from romap.io import _carmen_batch
 from romap.io.carmen import read_carmen
 from romap.scan_log import ScanLog
 
@@ -34,9 +38,29 @@ def best_time(read: Callable[[], ScanLog], repeat: int) -> tuple[ScanLog, float]
     return log, best
 
 
-def row(name: str, log: ScanLog, seconds: float) -> None:
-    print(f"{name:<34} {len(log):>6} {int(log.widths.max()) if len(log) else 0:>5} {seconds:>7.3f} "
-          f"{len(log) / seconds:>9.0f}")
+def row(name: str, log: ScanLog, seconds: float, end: str = "\n") -> None:
+    print(f"{name:<34} {len(log):>6} {int(log.widths.max()) if len(log) else 0:>5} "
+          f"{seconds:>7.3f} {len(log) / seconds:>9.0f}", end=end)
+
+
+def compare_parsers(path: Path, repeat: int,
+                    ) -> tuple[tuple[ScanLog, float], tuple[ScanLog, float]]:
+    """Best times of the chunked and the per-line parse of ``path``, runs alternating."""
+    best = [float("inf"), float("inf")]
+    logs: list[ScanLog | None] = [None, None]
+    for _ in range(repeat):
+        for k, chunked in enumerate((True, False)):
+            saved = _carmen_batch._fast
+            if not chunked:
+                _carmen_batch._fast = lambda *args: False  # every line the per-line way
+            try:
+                start = time.perf_counter()
+                logs[k] = read_carmen(path)
+                best[k] = min(best[k], time.perf_counter() - start)
+            finally:
+                _carmen_batch._fast = saved
+    assert logs[0] is not None and logs[1] is not None
+    return (logs[0], best[0]), (logs[1], best[1])
 
 
 def bench_rosbags(scans: int, repeat: int) -> None:
@@ -70,10 +94,20 @@ def main() -> None:
                         help="also time synthetic bags of this many scans (0: no)")
     args = parser.parse_args()
     logs = args.logs or sorted(LOGS_DIR.glob("*/*.log.gz"))
-    print(f"{'log':<34} {'scans':>6} {'beams':>5} {'best s':>7} {'scans/s':>9}")
+    print(f"{'log':<34} {'scans':>6} {'beams':>5} {'best s':>7} {'scans/s':>9} "
+          f"{'per-line s':>10} {'ratio':>6} same")
+    total = [0.0, 0.0]
     for path in logs:
-        log, seconds = best_time(lambda p=path: read_carmen(p), args.repeat)
-        row(path.name, log, seconds)
+        (log, seconds), (slow, per_line) = compare_parsers(path, args.repeat)
+        total[0] += seconds
+        total[1] += per_line
+        row(path.name, log, seconds, end="")
+        same = all(getattr(log, f).tobytes() == getattr(slow, f).tobytes()
+                   for f in ("beam_ranges", "beam_angles", "offsets", "laser_poses", "odometry"))
+        print(f" {per_line:>10.3f} {per_line / seconds:>5.2f}x {same}")
+    if logs:
+        print(f"{'all logs':<48} {total[0]:>7.3f} {'':>9} {total[1]:>10.3f} "
+              f"{total[1] / total[0]:>5.2f}x")
     if args.rosbag:
         bench_rosbags(args.rosbag, args.repeat)
 

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from romap.errors import InputError
+from romap.io._carmen_batch import BATCHED, LineBatches
 from romap.io._carmen_messages import (
     LASER_MESSAGES,
     LaserRecord,
@@ -71,16 +72,9 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
     odometry: list[tuple[float, float, float, float]] = []
     params: dict[str, float] = {}
     skipped: Counter[str] = Counter()
-    n_lines = 0
-    for number, raw_line in enumerate(log_lines(path, progress=progress, lenient=lenient,
-                                                   skipped=skipped), start=1):
-        tokens = raw_line.decode("ascii", "replace").split()
-        if not tokens:
-            continue
-        n_lines += 1
-        if tokens[0].startswith("#"):
-            continue
-        name = tokens[0]
+
+    def parse_line(name: str, tokens: list[str], number: int) -> None:
+        """One laser or ODOM line, strictly (or skipped and counted with ``lenient``)."""
         try:
             if name in LASER_MESSAGES:
                 if len(tokens) > MAX_BEAMS + _MAX_NON_BEAM_FIELDS:
@@ -89,18 +83,45 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
                     raise MalformedLineError(msg)
                 record = parse_laser(tokens)
                 records.setdefault(name, []).append(record)
-                continue
-            if name == "ODOM":
+            else:
                 odometry.append(parse_odom(tokens))
-                continue
         except MalformedLineError as err:
             if not lenient:
                 raise InputError(path, f"{name}: {err}", number) from None
             skipped[f"{name}:malformed"] += 1
-            continue
-        if name == "PARAM" and len(tokens) >= 3:
-            _remember_param(params, tokens[1], tokens[2])
-        skipped[name if len(name) <= 40 else name[:37] + "..."] += 1
+
+    batches = LineBatches(parse_line, records, odometry)
+    n_lines = 0
+    try:
+        for number, raw_line in enumerate(log_lines(path, progress=progress, lenient=lenient,
+                                                       skipped=skipped), start=1):
+            first = raw_line.split(b" ", 1)[0]
+            if first in BATCHED:  # parsed in chunks, with the same errors (_carmen_batch)
+                n_lines += 1
+                batches.add(first, number, raw_line)
+                continue
+            tokens = raw_line.decode("ascii", "replace").split()
+            if not tokens:
+                continue
+            n_lines += 1
+            name = tokens[0]
+            if name.startswith("#"):
+                continue
+            if name in LASER_MESSAGES or name == "ODOM":
+                batches.flush(name.encode())  # earlier lines of this message first, in order
+                parse_line(name, tokens, number)
+                continue
+            if name == "PARAM" and len(tokens) >= 3:
+                _remember_param(params, tokens[1], tokens[2])
+            skipped[name if len(name) <= 40 else name[:37] + "..."] += 1
+    except InputError as err:
+        try:
+            batches.flush_all()
+        except InputError as earlier:  # an earlier bad line is the one to report
+            if earlier.line is not None and (err.line is None or earlier.line < err.line):
+                raise earlier from None
+        raise
+    batches.flush_all()
     if n_lines == 0:
         raise InputError(path, "empty file (no non-blank line), expected a CARMEN log")
     parsed = _Parsed(records, np.array(odometry, dtype=float).reshape(-1, 4), params, skipped)
