@@ -4,6 +4,8 @@
 :data:`NIGHTLY_EXAMPLES` examples per test instead of :data:`CI_EXAMPLES` (see
 ``docs/robustness.md`` for the counts per reader). A test's ``share`` scales the profile's size
 for readers whose single example is slow (a ROS bag is written per example).
+``ROMAP_FUZZ_SCALE`` (default 1) scales every test's size once more, to fit a run of a profile
+into a CPU budget (``ROMAP_FUZZ_SCALE=0.1`` runs a tenth of it).
 """
 
 from __future__ import annotations
@@ -20,7 +22,11 @@ settings.register_profile("dev", max_examples=1000, deadline=None)  # a quick de
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
+SCALE = float(os.environ.get("ROMAP_FUZZ_SCALE", "1"))
+
+
 def fuzz(share: float = 1.0) -> settings:
-    """Settings of a fuzz test: the profile's example count times ``share`` (at least 10)."""
-    return settings(max_examples=max(10, round(settings.default.max_examples * share)),
+    """Settings of a fuzz test: the profile's example count times ``share`` and the scale
+    (at least 10)."""
+    return settings(max_examples=max(10, round(settings.default.max_examples * share * SCALE)),
                     deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])

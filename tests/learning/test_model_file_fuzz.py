@@ -52,8 +52,10 @@ def _edit(doc: dict, path: tuple, action: str, value: Any) -> None:
         del parent[last]
     elif isinstance(parent, dict):
         parent[f"extra{value!r}"[:20]] = value
-    else:
+    elif isinstance(parent, list):
         parent.append(value)
+    else:
+        raise TypeError("an earlier edit replaced the parent by a scalar")
 
 
 def _check(text: str) -> None:
