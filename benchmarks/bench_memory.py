@@ -5,7 +5,8 @@ Usage: ``PYTHONPATH=src python benchmarks/bench_memory.py [--all] [--limit-gib 6
 Each case runs ``python -m romap VERB ...`` in its own subprocess under ``resource`` limits
 (address space ``--limit-gib``, 300 s of CPU) and reads that child's peak resident set from
 ``os.wait4``. Cases: ``extract`` of the largest corrected and the largest raw shared log,
-``label`` of the paper's a.map (``--all``: ``extract`` of every shared log and ``map`` of two); and the hostile inputs of issue 15: one ``FLASER 100000`` line among 20,000 one-beam lines
+``label`` of the paper's a.map (``--all``: ``extract`` of every shared log and ``map`` of two);
+and the hostile inputs of issue 15: one ``FLASER 100000`` line among 20,000 one-beam lines
 (read, not padded), a pose at 1e9 m (refused), a ``.gz`` that expands to one 3 GB line (refused
 after at most ``MAX_LINE_CHARS`` characters), a ROS bag with a 3,000,000-beam LaserScan
 (refused). A row prints the exit status, peak RSS, seconds and the first line of stderr.
