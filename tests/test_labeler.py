@@ -105,12 +105,12 @@ def _template(doc: dict, name: str) -> dict:
     (lambda d: d["params"].update(n_sweeps="many"),
      "params.n_sweeps: expected an integer, got 'many'"),
     (lambda d: d["params"].update(n_chains=1000000),
-     "params: chains must be in 1..1000, got 1000000"),
+     "params.n_chains must be in 1..1000, got 1000000"),
     (lambda d: d["params"].update(n_sweeps=100000000),
-     "params: sweeps must be in 1..1000000, got 100000000"),
+     "params.n_sweeps must be in 1..1000000, got 100000000"),
     (lambda d: d["params"].update(n_chains=1000, n_sweeps=10000),
-     "params: chains x sweeps must be at most 2000000 (memory grows with it), got 1000 x "
-     "10000"),
+     "params.n_chains x params.n_sweeps must be at most 2000000 (memory grows with it), "
+     "got 1000 x 10000"),
     (lambda d: d["params"].update(seed=-1),
      "params.seed: expected an integer in 0..4294967295, got -1"),
     (lambda d: d["params"].update(sigma=float("inf")),

@@ -31,15 +31,19 @@ MAX_LINE_CHARS = 4_000_000
 MAX_NUMBER_CHARS = 64
 
 
-def check_sampler_sizes(n_chains: int, n_sweeps: int, burn_in: int) -> str | None:
-    """Why these sampler sizes are refused (a phrase naming the setting), or None if fine."""
+def check_sampler_sizes(n_chains: int, n_sweeps: int, burn_in: int, *,
+                        names: tuple[str, str, str] = ("chains", "sweeps", "burn-in"),
+                        ) -> str | None:
+    """Why these sampler sizes are refused (a phrase naming the setting by ``names``: flags or
+    model-file keys), or None if fine."""
+    chains, sweeps, burn = names
     if not 1 <= n_chains <= MAX_CHAINS:
-        return f"chains must be in 1..{MAX_CHAINS}, got {n_chains}"
+        return f"{chains} must be in 1..{MAX_CHAINS}, got {n_chains}"
     if not 1 <= n_sweeps <= MAX_SWEEPS:
-        return f"sweeps must be in 1..{MAX_SWEEPS}, got {n_sweeps}"
+        return f"{sweeps} must be in 1..{MAX_SWEEPS}, got {n_sweeps}"
     if not 0 <= burn_in < n_sweeps:
-        return f"burn-in must be in 0..sweeps-1 = {n_sweeps - 1}, got {burn_in}"
+        return f"{burn} must be in 0..{sweeps}-1 = {n_sweeps - 1}, got {burn_in}"
     if n_chains * n_sweeps > MAX_CHAIN_SWEEPS:
-        return (f"chains x sweeps must be at most {MAX_CHAIN_SWEEPS} (memory grows with it), "
-                f"got {n_chains} x {n_sweeps}")
+        return (f"{chains} x {sweeps} must be at most {MAX_CHAIN_SWEEPS} (memory grows with "
+                f"it), got {n_chains} x {n_sweeps}")
     return None

@@ -89,9 +89,10 @@ def check_params(path: str | Path | None, params: dict[str, Any]) -> None:
         raise InputError(path, f"params.seed: expected an integer in 0..{MAX_SEED}, got "
                          f"{_show(params['seed'])}")
     sizes = (params.get("n_chains", 4), params.get("n_sweeps", 1000), params.get("burn_in", 200))
-    problem = check_sampler_sizes(*sizes)
+    problem = check_sampler_sizes(*sizes, names=("params.n_chains", "params.n_sweeps",
+                                                 "params.burn_in"))
     if problem is not None:
-        raise InputError(path, f"params: {problem}")
+        raise InputError(path, problem)
     if "sigma" in params:
         sigma = params["sigma"]
         if not (is_number(sigma) and 0 < sigma <= MAX_SIGMA):
