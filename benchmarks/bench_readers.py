@@ -5,8 +5,9 @@ Usage: ``PYTHONPATH=src python benchmarks/bench_readers.py [--repeat N] [--rosba
 repository. Each CARMEN log is read twice in the same run, alternating: by the chunked parse of
 FLASER/RLASER/ODOM lines (``_carmen_batch``, what romap does) and line by line (the same reader
 with the chunked path switched off, the reader before it); the ratio and a check that both gave
-the same arrays bit for bit are printed. ``--rosbag SCANS`` also times synthetic ROS 1 and ROS 2 bags of SCANS 720-beam
-scans with odometry and tf at the scan rate (written with the test suite's bag writer).
+the same arrays bit for bit are printed. ``--rosbag SCANS`` also times synthetic ROS 1 and
+ROS 2 bags of SCANS 720-beam scans with odometry and tf at the scan rate (written with the test
+suite's bag writer).
 """
 
 from __future__ import annotations
