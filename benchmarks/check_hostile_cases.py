@@ -221,6 +221,27 @@ def cases(tmp: Path) -> dict[str, Callable[[], tuple[bool, Run]]]:
         return result.status == 0 and not stale.exists(), result
     out["4 a killed run's hidden .tmp file is removed by the next run"] = stale_tmp
 
+    def two_runs_one_folder() -> tuple[bool, Run]:
+        env = {**os.environ, "PYTHONPATH": str(REPO / "src")}
+        log = SHARED / "radish-logs/corrected/freiburg-101-corrected.log.gz"
+        first = subprocess.Popen([sys.executable, "-m", "romap", "map", str(log), "--out",
+                                  str(tmp / "two"), "-q", "--pictures", "none"], env=env,
+                                 stderr=subprocess.DEVNULL)
+        deadline = time.monotonic() + 120
+        while not (tmp / "two" / ".romap-lock").exists() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        second = romap("map", log, "--out", tmp / "two", "-q", "--pictures", "none")
+        first.kill()  # kill -9 mid-run: the folder must hold no half-written set
+        first.wait()
+        visible = sorted(p.name for p in (tmp / "two").iterdir() if not p.name.startswith("."))
+        third = romap("map", log, "--out", tmp / "two", "-q", "--pictures", "none")
+        after = sorted(p.name for p in (tmp / "two").iterdir() if not p.name.startswith("."))
+        ok = (second.one_line_error("another romap run") and visible in ([], ["map.json"])
+              and third.status == 0 and after == ["map.json"])
+        return ok, second
+    out["4 two map runs on one folder: the second refused; kill -9 leaves no mix"] = \
+        two_runs_one_folder
+
     # --- 6. smaller --------------------------------------------------------------------------
     error_case("6 model n_chains 0 names the file", "zero-chains.json", "label", A_MAP, "--out",
                tmp / "o.json", "--model",
