@@ -1,6 +1,6 @@
-"""The chunked FLASER/RLASER/ODOM parse (issue 17 item 7) against the per-line reader: the same
-values bit for bit, the same error (file, line, message) for the first bad line, the same lenient
-counts, whatever the lines and wherever the chunks are cut."""
+"""The chunked parse of FLASER/RLASER/ROBOTLASER/ODOM lines (issue 17 item 7) against the
+per-line reader: the same values bit for bit, the same error (file, line, message) for the first
+bad line, the same lenient counts, whatever the lines and wherever the chunks are cut."""
 
 from __future__ import annotations
 
@@ -19,13 +19,14 @@ from romap.scan_log import ScanLog
 from tests.fuzzing import fuzz
 from tests.io.test_carmen import flaser, odom, robotlaser
 
-NUMBER = st.one_of(
-    st.floats(-1e6, 1e6, allow_nan=False).map(repr),
-    st.floats(0.0, 100.0).map(lambda v: f"{v:.3f}"),
+PLAIN = st.one_of(st.floats(-1e6, 1e6, allow_nan=False).map(repr),
+                  st.floats(0.0, 100.0).map(lambda v: f"{v:.3f}"))
+NUMBER = st.one_of(  # mostly plain, so that whole chunks take the fast path too
+    *[PLAIN] * 12,
     st.sampled_from(["0", "-0", "+1", "1.", ".5", "1e3", "1E-3", "00012", "1e999", "1e-400",
                      "nan", "inf", "-infinity", "1_0", "1.2.3", "1e", "--1", "x", "", "٣",
                      "1" * 70, "0." + "5" * 70]))
-SPACE = st.sampled_from([" "] * 12 + ["  ", "\t", "\r", "\x1c", " \x0b"])
+SPACE = st.sampled_from([" "] * 60 + ["  ", "\t", "\r", "\x1c", " \x0b"])
 
 
 @st.composite
@@ -34,16 +35,25 @@ def log_text(draw) -> str:
     other lines between them."""
     lines = []
     for _ in range(draw(st.integers(1, 8))):
-        kind = draw(st.sampled_from(["FLASER", "RLASER", "ODOM", "ODOM", "other"]))
+        kind = draw(st.sampled_from(["FLASER", "RLASER", "ODOM", "ODOM", "ROBOTLASER1",
+                                     "other"]))
         if kind == "other":
             lines.append(draw(st.sampled_from(["# c", "PARAM a 1", "", robotlaser([1.0, 2.0]),
                                                "NEFF 1 2"])))
             continue
         if kind == "ODOM":
             fields = ["ODOM"] + [draw(NUMBER) for _ in range(7)]
+        elif kind == "ROBOTLASER1":
+            n, n_rem = draw(st.integers(1, 4)), draw(st.integers(0, 2))
+            ints = st.sampled_from(["0"] * 10 + ["-3", "1", "x", "1.5", "99999999999"])
+            fields = [kind, draw(ints)] + [draw(NUMBER) for _ in range(5)] + [draw(ints)]
+            fields += [draw(st.sampled_from([str(n)] * 10 + ["0", "x"]))]
+            fields += [draw(NUMBER) for _ in range(n)]
+            fields += [draw(st.sampled_from([str(n_rem)] * 10 + ["-1", "x"]))]
+            fields += [draw(NUMBER) for _ in range(n_rem + 12)]
         else:
             n = draw(st.integers(1, 5))
-            count = draw(st.sampled_from([str(n), str(n), str(n), "0", "x", str(n + 1)]))
+            count = draw(st.sampled_from([str(n)] * 10 + ["0", "x", str(n + 1)]))
             fields = [kind, count] + [draw(NUMBER) for _ in range(n + 7)]
         fields += draw(st.sampled_from([[], ["host"], ["host", "1.5"], ["h", "1", "extra"]]))
         text = fields[0]
@@ -103,6 +113,21 @@ def test_plain_lines_take_the_fast_path(tmp_path: Path, monkeypatch: pytest.Monk
     log = read_carmen(path)
     assert calls == [True, True] and len(log) == 5
     np.testing.assert_array_equal(log.scan_ranges(3), [1.0, 2.5, 6.0])
+    calls.clear()
+    path.write_text("\n".join([*lines, robotlaser([1.0, 2.0, 3.0]), robotlaser([4.0, 5.0])]))
+    robot = read_carmen(path)  # ROBOTLASER1 is preferred to FLASER for laser 1
+    assert sorted(calls) == [True, True, True] and robot.widths.tolist() == [3, 2]
+    with monkeypatch.context() as patch:
+        patch.setattr(_carmen_batch, "_fast", lambda *args: False)
+        _same(robot, read_carmen(path))
+
+
+def test_a_long_odometry_number_is_refused_as_line_by_line(tmp_path: Path) -> None:
+    """Found by the property above: the fast path once skipped ODOM's first field."""
+    path = tmp_path / "log"
+    path.write_text(flaser([1.0], t=1.0) + "\nODOM " + "1" * 70 + " 0 0 0 0 0 0\n")
+    with pytest.raises(InputError, match=r"log:2: ODOM: field 'x' is not a number '1111"):
+        read_carmen(path)
 
 
 def test_the_first_bad_line_is_reported_across_chunks(tmp_path: Path,
