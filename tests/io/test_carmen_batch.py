@@ -1,4 +1,4 @@
-"""The chunked parse of FLASER/RLASER/ROBOTLASER/ODOM lines (issue 17 item 7) against the
+"""The chunked parse of FLASER/RLASER/ODOM lines (issue 17 item 7) against the
 per-line reader: the same values bit for bit, the same error (file, line, message) for the first
 bad line, the same lenient counts, whatever the lines and wherever the chunks are cut."""
 
@@ -116,7 +116,7 @@ def test_plain_lines_take_the_fast_path(tmp_path: Path, monkeypatch: pytest.Monk
     calls.clear()
     path.write_text("\n".join([*lines, robotlaser([1.0, 2.0, 3.0]), robotlaser([4.0, 5.0])]))
     robot = read_carmen(path)  # ROBOTLASER1 is preferred to FLASER for laser 1
-    assert sorted(calls) == [True, True, True] and robot.widths.tolist() == [3, 2]
+    assert sorted(calls) == [True, True] and robot.widths.tolist() == [3, 2]
     with monkeypatch.context() as patch:
         patch.setattr(_carmen_batch, "_fast", lambda *args: False)
         _same(robot, read_carmen(path))

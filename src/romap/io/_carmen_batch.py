@@ -1,4 +1,8 @@
-"""Vectorised parsing of the common CARMEN lines (FLASER/RLASER, ROBOTLASER1/2, ODOM) in chunks.
+"""Vectorised parsing of the common CARMEN lines (``FLASER``/``RLASER`` and ``ODOM``) in chunks.
+
+ROBOTLASER lines stay with the per-line parser: chunking them (a full split per line to find
+the remission count) was measured slower than the per-line parse (4.45 s against 4.09 s on the
+raw csail log), so it was not kept.
 
 The reader hands every such line to a :class:`LineBatches`; a chunk of lines of one message
 type is parsed at once: the numbers of all its lines are joined into one text and read by one
@@ -32,13 +36,11 @@ CHUNK_LINES = 2048
 #: Messages parsed in chunks: name -> numbers after the name up to the ipc timestamp, given
 #: the first field (FLASER: ``n``, the ranges, 6 pose fields, the timestamp).
 _OLD = {b"FLASER", b"RLASER"}
-_ROBOT = {b"ROBOTLASER1", b"ROBOTLASER2"}
-BATCHED = _OLD | _ROBOT | {b"ODOM"}
+BATCHED = _OLD | {b"ODOM"}
 _NUMERIC = b"0123456789+-.eE "
 #: Whitespace other than single spaces, on which str.split() and a split at b" " disagree.
 _ODD_WHITESPACE = b"\t\r\x0b\x0c\x1c\x1d\x1e\x1f"
 _TRAILER = 2  # optional ``host logger_timestamp`` after the ipc timestamp
-_MAX_NON_BEAM_FIELDS = 64  # the reader's bound on a laser line: MAX_BEAMS + this many fields
 
 
 @dataclass
@@ -95,8 +97,6 @@ def _fast(name: bytes, lines: list[tuple[int, bytes]],
     if (len(chunk.translate(None, _ODD_WHITESPACE)) != len(chunk) or b"  " in chunk
             or b"\n " in chunk or b" \n" in chunk or b"\n\n" in chunk):
         return False
-    if name in _ROBOT:
-        return _fast_robot(name.decode(), bodies, records)
     parts, beams = [], []
     for body in bodies:  # fields are single-space separated (checked above)
         head = body.split(b" ", 2)
@@ -142,63 +142,6 @@ def _fast(name: bytes, lines: list[tuple[int, bytes]],
                                    step, np.nan, (x, y, th), (ox, oy, oth)))
     else:
         odometry.extend((t, x, y, th) for x, y, th, _tv, _rv, _acc, t in tail.tolist())
-    return True
-
-
-def _small_int(text: bytes, lo: int, hi: int) -> int | None:
-    """``int(text)`` for a plain decimal integer in ``lo..hi``, else None."""
-    digits = text[1:] if text[:1] == b"-" else text
-    if not digits.isdigit() or len(digits) > 12:
-        return None
-    value = int(text)
-    return value if lo <= value <= hi else None
-
-
-def _fast_robot(name: str, bodies: list[bytes], records: dict[str, list[LaserRecord]]) -> bool:
-    """ROBOTLASER lines of :func:`_fast`: ``type start fov res max_range accuracy mode n
-    r1..rn n_rem rem.. laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv
-    forward_safety side_safety turn_axis ipc_time [host logger_time]``."""
-    parts, layout = [], []
-    for body in bodies:
-        fields = body.split(b" ")
-        if not 10 <= len(fields) <= MAX_BEAMS + _MAX_NON_BEAM_FIELDS:  # as the line loop
-            return False
-        n = _small_int(fields[8], 1, MAX_BEAMS)
-        if (n is None or _small_int(fields[1], -(2**31), 2**31) is None
-                or _small_int(fields[7], -(2**31), 2**31) is None or len(fields) < 10 + n):
-            return False
-        n_rem = _small_int(fields[9 + n], 0, MAX_BEAMS)
-        if n_rem is None:
-            return False
-        at = 10 + n + n_rem  # the laser pose, then 11 more numbers
-        if not at + 12 <= len(fields) <= at + 12 + _TRAILER:
-            return False
-        if max(map(len, fields[2:7] + fields[at:at + 12])) > MAX_NUMBER_CHARS:
-            return False
-        parts.append(b" ".join(fields[1:at + 12]))
-        layout.append((n, at))
-    text = b" ".join(parts)
-    if text.translate(None, _NUMERIC):
-        return False
-    try:
-        values = np.fromstring(text, sep=" ")
-    except ValueError:
-        return False
-    counts = np.array([at + 11 for _, at in layout], dtype=np.int64)
-    if len(values) != int(counts.sum()):
-        return False
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    header = values[starts[:, None] + np.arange(1, 6)]  # start fov res max_range accuracy
-    tail = values[(starts + counts - 12)[:, None] + np.arange(12)]
-    if not (np.isfinite(header).all() and np.isfinite(tail).all() and (header[:, 3] > 0).all()):
-        return False
-    out = records.setdefault(name, [])
-    for k, (n, _) in enumerate(layout):
-        start, _fov, res, max_range, _acc = header[k].tolist()
-        lx, ly, lth, rx, ry, rth = tail[k, :6].tolist()
-        ranges = values[starts[k] + 8:starts[k] + 8 + n]
-        out.append(LaserRecord(name, float(tail[k, 11]), ranges, start, res, max_range,
-                               (lx, ly, lth), (rx, ry, rth)))
     return True
 
 
