@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from romap.errors import InputError
+from romap.io._carmen_batch import BATCHED, LineBatches
 from romap.io._carmen_messages import (
     LASER_MESSAGES,
     LaserRecord,
@@ -31,7 +32,7 @@ from romap.io._carmen_messages import (
 from romap.io._carmen_ranges import no_return_thresholds
 from romap.io._compressed import log_lines
 from romap.io._planar_tf import interpolate_poses, time_span, within, wrap
-from romap.io.scan_bounds import padded_scans
+from romap.io.scan_bounds import ragged_scans
 from romap.limits import MAX_BEAMS, MAX_RANGE
 from romap.scan_log import ScanLog
 
@@ -71,16 +72,9 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
     odometry: list[tuple[float, float, float, float]] = []
     params: dict[str, float] = {}
     skipped: Counter[str] = Counter()
-    n_lines = 0
-    for number, raw_line in enumerate(log_lines(path, progress=progress, lenient=lenient,
-                                                   skipped=skipped), start=1):
-        tokens = raw_line.decode("ascii", "replace").split()
-        if not tokens:
-            continue
-        n_lines += 1
-        if tokens[0].startswith("#"):
-            continue
-        name = tokens[0]
+
+    def parse_line(name: str, tokens: list[str], number: int) -> None:
+        """One laser or ODOM line, strictly (or skipped and counted with ``lenient``)."""
         try:
             if name in LASER_MESSAGES:
                 if len(tokens) > MAX_BEAMS + _MAX_NON_BEAM_FIELDS:
@@ -89,18 +83,45 @@ def read_carmen(path: str | Path, *, lenient: bool = False, progress: bool = Fal
                     raise MalformedLineError(msg)
                 record = parse_laser(tokens)
                 records.setdefault(name, []).append(record)
-                continue
-            if name == "ODOM":
+            else:
                 odometry.append(parse_odom(tokens))
-                continue
         except MalformedLineError as err:
             if not lenient:
                 raise InputError(path, f"{name}: {err}", number) from None
             skipped[f"{name}:malformed"] += 1
-            continue
-        if name == "PARAM" and len(tokens) >= 3:
-            _remember_param(params, tokens[1], tokens[2])
-        skipped[name if len(name) <= 40 else name[:37] + "..."] += 1
+
+    batches = LineBatches(parse_line, records, odometry)
+    n_lines = 0
+    try:
+        for number, raw_line in enumerate(log_lines(path, progress=progress, lenient=lenient,
+                                                       skipped=skipped), start=1):
+            first = raw_line.split(b" ", 1)[0]
+            if first in BATCHED:  # parsed in chunks, with the same errors (_carmen_batch)
+                n_lines += 1
+                batches.add(first, number, raw_line)
+                continue
+            tokens = raw_line.decode("ascii", "replace").split()
+            if not tokens:
+                continue
+            n_lines += 1
+            name = tokens[0]
+            if name.startswith("#"):
+                continue
+            if name in LASER_MESSAGES or name == "ODOM":
+                batches.flush(name.encode())  # earlier lines of this message first, in order
+                parse_line(name, tokens, number)
+                continue
+            if name == "PARAM" and len(tokens) >= 3:
+                _remember_param(params, tokens[1], tokens[2])
+            skipped[name if len(name) <= 40 else name[:37] + "..."] += 1
+    except InputError as err:
+        try:
+            batches.flush_all()
+        except InputError as earlier:  # an earlier bad line is the one to report
+            if earlier.line is not None and (err.line is None or earlier.line < err.line):
+                raise earlier from None
+        raise
+    batches.flush_all()
     if n_lines == 0:
         raise InputError(path, "empty file (no non-blank line), expected a CARMEN log")
     parsed = _Parsed(records, np.array(odometry, dtype=float).reshape(-1, 4), params, skipped)
@@ -148,7 +169,7 @@ class _Parsed:
 
 def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
               max_range: float | None) -> ScanLog:
-    """The ScanLog of the chosen laser: poses, NaN-padded ranges/angles, no-return applied."""
+    """The ScanLog of the chosen laser: poses, ragged ranges/angles, no-return applied."""
     records, odom, params, skipped = (parsed.records, parsed.odometry, parsed.params,
                                       parsed.skipped)
     family, laser = _choose(path, records, laser, skipped)
@@ -170,15 +191,18 @@ def _assemble(path: Path, parsed: _Parsed, *, laser: int | None,
         key = (len(r.ranges), r.start_angle, r.resolution)
         if key not in cache:
             cache[key] = r.start_angle + r.resolution * np.arange(len(r.ranges))
-    ranges, angles = padded_scans(path, [r.ranges for r in scans],
-                                  [cache[(len(r.ranges), r.start_angle, r.resolution)]
-                                   for r in scans])
-    thresholds = no_return_thresholds(ranges, np.array([r.max_range for r in scans]), max_range)
+    ranges, angles, offsets = ragged_scans([r.ranges for r in scans],
+                                           [cache[(len(r.ranges), r.start_angle, r.resolution)]
+                                            for r in scans])
+    widths = np.diff(offsets)
+    thresholds = no_return_thresholds(ranges, widths, np.array([r.max_range for r in scans]),
+                                      max_range)
     with np.errstate(invalid="ignore"):
-        ranges[~(np.isfinite(ranges) & (ranges > 0) & (ranges < thresholds[:, None]))] = np.nan
-    return ScanLog(times=times, laser_poses=laser_poses, robot_poses=robot, ranges=ranges,
-                   angles=angles, max_ranges=thresholds, odometry=odom, source=str(path),
-                   skipped=dict(skipped))
+        ranges[~(np.isfinite(ranges) & (ranges > 0)
+                 & (ranges < np.repeat(thresholds, widths)))] = np.nan
+    return ScanLog(times=times, laser_poses=laser_poses, robot_poses=robot, beam_ranges=ranges,
+                   beam_angles=angles, offsets=offsets, max_ranges=thresholds, odometry=odom,
+                   source=str(path), skipped=dict(skipped))
 
 
 def _within_odometry(path: Path, scans: list[LaserRecord], times: np.ndarray, odom: np.ndarray,
