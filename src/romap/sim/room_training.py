@@ -43,7 +43,7 @@ def simulate_building_map(seed: int) -> SegmentMap:
     world = generate_world("building", seed=seed)
     sim = simulate_scans(world, seed=seed)
     found = pipeline.extract_regions(sim.log)
-    hits = hit_counts(sim.hits, sim.log.ranges, len(sim.surfaces))
+    hits = hit_counts(sim.hits, sim.log.beam_ranges, len(sim.surfaces))
     seg_map, _ = assign_truth(found.seg_map, sim.surfaces, visible=hits > 0)
     return seg_map
 
