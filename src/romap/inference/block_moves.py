@@ -4,7 +4,8 @@ Single-site Gibbs cannot leave a labelling in which a side's Wall object is buil
 wrong pieces when the better labelling gives the side a different Wall set (or none): changing
 one piece alone moves the Wall line through a worse state than either end, so chains stay where
 they started and the marginals depend on the seed. Two moves, each leaving ``p(y | x)``
-invariant (Metropolis-Hastings, ``E = w · f`` from :meth:`RomapModel.energy`):
+invariant (Metropolis-Hastings, ``E = w · f``: numba's :class:`~.kernel_energy.KernelEnergy`
+for the built-in templates, microseconds a proposal, else :meth:`RomapModel.energy`):
 
 * **clear / restore a side** (:meth:`BlockMover.side_move`): with probability 1/2 *clear*: if the
   side has Walls, all become Other; otherwise nothing. With probability 1/2 *restore*: if the
@@ -73,6 +74,11 @@ class BlockMover:
         self.sides = [inst.members(s) for s in (0, 1) if len(inst.members(s))]
         self.pi = restore_probabilities(model, inst)
         self.tried = self.accepted = 0
+        self._energy = None
+        if model.kernel_supported and self.active:
+            from romap.inference.kernel_energy import KernelEnergy  # noqa: PLC0415 (numba)
+
+            self._energy = KernelEnergy(model, inst)
 
     @property
     def active(self) -> bool:
@@ -81,6 +87,8 @@ class BlockMover:
 
     def energy(self, labels: np.ndarray) -> float:
         """``w · f`` of the hallway under ``labels``."""
+        if self._energy is not None:
+            return self._energy(labels)
         return self.model.energy(LabelView.create(self.inst, labels))
 
     def _accept(self, labels: np.ndarray, proposal: np.ndarray, energy: float,
