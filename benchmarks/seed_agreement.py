@@ -5,7 +5,8 @@ does not depend on the seed) and its hallways are labelled as ``romap map`` labe
 (:func:`romap.pipeline.label_hallways`, the default model unless ``--model``) with seeds 0 and 1.
 Per log it prints the labelled segments, the share whose labels agree, the largest and the
 number of marginal differences above 0.05, and how many hallways failed the R-hat check
-(seed 0). ``--before-src PATH`` first runs the same comparison in a subprocess on another
+(seed 0). ``--maps DIR`` adds the paper's labelled ``.map`` files (their hallways; no labels
+are used). ``--before-src PATH`` first runs the same comparison in a subprocess on another
 source tree (e.g. ``/work/main/src``, the sampler before this change), so before and after
 come from the same run. Times are CPU seconds per labelling of the whole log (the machine may
 be shared), after one untimed warm-up labelling (numba compilation). ``--compare DIR0 DIR1``
@@ -31,7 +32,9 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402
 
-LOGS = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "radish-logs" / "corrected"
+SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "data"
+LOGS = SHARED / "radish-logs" / "corrected"
+MAPS = SHARED / "radish-segments"
 TOLERANCE = 0.05
 
 
@@ -109,10 +112,15 @@ def warm_up(args: argparse.Namespace) -> None:
 
 
 def run_logs(args: argparse.Namespace) -> dict:
+    from romap.io.paper_format import read_paper_map  # noqa: PLC0415
+
     warm_up(args)
     rows = {}
     for log in sorted(Path(args.logs).glob("*.log*")):
         rows[log.name.split(".")[0]] = label_twice(extracted(log, args.cache), args)
+    if args.maps is not None:
+        for path in sorted(Path(args.maps).glob("*.map")):
+            rows[f"map {path.stem}"] = label_twice(read_paper_map(path), args)
     return rows
 
 
@@ -139,7 +147,10 @@ def compare_dirs(dir0: Path, dir1: Path) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--logs", type=Path, default=LOGS)
-    ap.add_argument("--cache", type=Path, default=Path("/tmp/romap-seeds"))
+    ap.add_argument("--cache", type=Path, default=Path("/tmp/romap-seeds-v2"),
+                    help="extracted maps (with regions); delete it when extraction changes")
+    ap.add_argument("--maps", type=Path, default=None, nargs="?", const=MAPS,
+                    help=f"also the labelled .map files of this folder (default {MAPS})")
     ap.add_argument("--model", default=None)
     ap.add_argument("--before-src", type=Path, default=None,
                     help="also run on this source tree (its defaults) in a subprocess first")
@@ -159,6 +170,7 @@ def main() -> None:
         env = dict(os.environ, PYTHONPATH=str(args.before_src.resolve()))
         cmd = [sys.executable, __file__, "--json", "--logs", str(args.logs), "--cache",
                str(args.cache)] + (["--model", args.model] if args.model else [])
+        cmd += ["--maps", str(args.maps)] if args.maps is not None else []
         before = json.loads(subprocess.run(cmd, env=env, check=True, capture_output=True,
                                            text=True).stdout.strip().splitlines()[-1])
         print_table(f"before ({args.before_src}, its default sampler)", before)
