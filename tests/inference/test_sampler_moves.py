@@ -143,3 +143,26 @@ def test_labeler_warns_when_chains_disagree(model) -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("error", SamplerConvergenceWarning)
         mixing.predict(synthetic_map(np.random.default_rng(9), 5))
+
+
+def room_map(wall_groups: list[int]) -> SegmentMap:
+    """A small room: three wall lines (groups 0, 1, 2; -1 none) as a region's view hands them."""
+    starts = [[0, 0], [2.1, 0.02], [4, 0], [4, 2.5], [0, 3], [2.0, 3.0]]
+    ends = [[2, 0], [3.9, 0.0], [4, 2.4], [4, 3.0], [1.8, 3.0], [2.9, 3.0]]
+    seg_map = SegmentMap.from_arrays(starts, ends, sides=[-1] * 6)
+    seg_map.hallways[:] = 0
+    seg_map.wall_groups = np.asarray(wall_groups)
+    return seg_map
+
+
+@pytest.mark.parametrize("groups", [[0, 0, 1, 1, 2, 2], [0, 0, 0, 0, 0, -1]])
+def test_block_moves_on_wall_groups_other_than_two_sides(model, groups: list[int]) -> None:
+    """Rooms have any number of Wall-object groups (and a unit may have one): the moves run
+    over every group, find runs along each group's own wall, and keep the exact marginals."""
+    seg_map = room_map(groups)
+    (inst,) = build_instances(seg_map)
+    mover = BlockMover(model, inst)
+    assert len(mover.sides) == inst.n_groups == len(set(groups) - {-1})
+    if groups[0] == groups[1] == 0 and groups[4] == 2:
+        assert [0, 1] in [g.tolist() for g in wall_run_groups(inst)]
+    assert max_error(model, seg_map, block_every=2) < TOL

@@ -7,16 +7,17 @@ they started and the marginals depend on the seed. Two moves, each leaving ``p(y
 invariant (Metropolis-Hastings, ``E = w · f``: numba's :class:`~.kernel_energy.KernelEnergy`
 for the built-in templates, microseconds a proposal, else :meth:`RomapModel.energy`):
 
-* **clear / restore a side** (:meth:`BlockMover.side_move`): with probability 1/2 *clear*: if the
-  side has Walls, all become Other; otherwise nothing. With probability 1/2 *restore*: if the
-  side has no Wall, each of its Others becomes Wall independently with probability ``π_k``
+* **clear / restore a side** (any Wall-object group: a side, a run, a room's wall line;
+  :meth:`BlockMover.side_move`): with probability 1/2 *clear*: if the side has Walls, all
+  become Other; otherwise nothing. With probability 1/2 *restore*: if the side has no Wall,
+  each of its Others becomes Wall independently with probability ``π_k``
   (:func:`restore_probabilities`: the model's own local classifier, W against O, clipped to
   [0.05, 0.95]); otherwise nothing. A clear from ``y`` and the restore that gives ``y`` back are
   each other's reverse, so the acceptance is ``min(1, exp(E' - E) q(y | y') / q(y' | y))`` with
   ``q`` the product of the ``π_k`` (or ``1 - π_k``) of the side's Others.
 * **relabel a wall run** (:meth:`BlockMover.run_move`): groups depending on geometry only
-  (:func:`wall_run_groups`: on each side, the segments at least :data:`MIN_LENGTH` long within
-  :data:`MAX_ANGLE_DEG` of the axis, clustered by depth with gaps over :data:`DEPTH_GAP`); a
+  (:func:`wall_run_groups`: in each group, the segments at least :data:`MIN_LENGTH` long within
+  :data:`MAX_ANGLE_DEG` of the group's wall, clustered by depth with gaps over :data:`DEPTH_GAP`); a
   group whose segments share one label gets one of the two other labels for all (a symmetric
   proposal), accepted with ``min(1, exp(E' - E))``; groups with mixed labels are left alone.
 """
@@ -32,6 +33,7 @@ from romap.labels import N_LABELS, Label
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
 from romap.model.view import LabelView
+from romap.model.walls import line_from_moments
 
 #: Shortest segment in a wall-run group (metres).
 MIN_LENGTH = 1.0
@@ -45,17 +47,31 @@ _W, _O = int(Label.WALL), int(Label.OTHER)
 
 
 def wall_run_groups(inst: HallwayInstance) -> list[np.ndarray]:
-    """Clusters (sorted arrays, two or more segments) of long axis-parallel pieces per side."""
-    parallel = np.abs(inst.dirs[:, 1]) <= math.sin(math.radians(MAX_ANGLE_DEG))
-    depth = 0.5 * (inst.a[:, 1] + inst.b[:, 1])
+    """Clusters (sorted arrays, two or more segments) of long pieces parallel to their
+    Wall-object group's wall (a hallway side, a room's wall line: :func:`group_normal`), by
+    depth along its normal."""
+    sin_max = math.sin(math.radians(MAX_ANGLE_DEG))
+    mid = 0.5 * (inst.a + inst.b)
     groups = []
-    for s in (0, 1):
-        members = inst.members(s)
-        members = members[(inst.lengths[members] >= MIN_LENGTH) & parallel[members]]
-        members = members[np.argsort(depth[members], kind="stable")]
-        breaks = np.flatnonzero(np.diff(depth[members]) > DEPTH_GAP) + 1
+    for g in range(inst.n_groups):
+        members = inst.members(g)
+        normal = group_normal(inst, members)
+        parallel = np.abs(inst.dirs[members] @ normal) <= sin_max
+        members = members[(inst.lengths[members] >= MIN_LENGTH) & parallel]
+        depth = mid[members] @ normal
+        order = np.argsort(depth, kind="stable")
+        members, depth = members[order], depth[order]
+        breaks = np.flatnonzero(np.diff(depth) > DEPTH_GAP) + 1
         groups.extend(np.sort(c) for c in np.split(members, breaks) if len(c) >= 2)
     return groups
+
+
+def group_normal(inst: HallwayInstance, members: np.ndarray) -> np.ndarray:
+    """Unit normal of the total-least-squares line through all of a group's segments (labels
+    ignored): the direction of its wall, whatever the unit's frame."""
+    m = inst.moments[members].sum(axis=0)
+    nx, ny, _ = line_from_moments(*m, 0.0, 1.0)
+    return np.array([nx, ny])
 
 
 def restore_probabilities(model: RomapModel, inst: HallwayInstance) -> np.ndarray:
@@ -71,7 +87,7 @@ class BlockMover:
     def __init__(self, model: RomapModel, inst: HallwayInstance) -> None:
         self.model, self.inst = model, inst
         self.groups = wall_run_groups(inst)
-        self.sides = [inst.members(s) for s in (0, 1) if len(inst.members(s))]
+        self.sides = [m for g in range(inst.n_groups) if len(m := inst.members(g))]
         self.pi = restore_probabilities(model, inst)
         self.tried = self.accepted = 0
         self._energy = None
