@@ -87,11 +87,14 @@ def test_group_without_wall_is_defined() -> None:
     assert f["no_wall:O"] == inst.n - 1 - in_walled_group
 
 
-@pytest.mark.parametrize(("seed", "features"), [(0, "all"), (1, "all"), (4, "rows")])
-def test_kernel_matches_reference_on_runs_and_rooms(seed: int, features: str,
+@pytest.mark.parametrize(("seed", "features", "scale"),
+                         [(0, "all", 1.0), (1, "all", 1.0), (4, "rows", 1.0), (0, "all_u", 0.3)])
+def test_kernel_matches_reference_on_runs_and_rooms(seed: int, features: str, scale: float,
                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    """(``all_u`` at scale 1 labels the whole room Wall within 6 sweeps: a weaker model keeps
+    the chains moving, so the comparison sees label changes.)"""
     rng = np.random.default_rng(seed)
-    model = fitted_model(features, seed=seed, scale=1.0)
+    model = fitted_model(features, seed=seed, scale=scale)
     (room,) = build_instances(_room(rng))
     trace = assert_kernel_matches_reference_on(model, room, rng, 6)
     assert len({tuple(t) for t in trace}) > 1
@@ -102,7 +105,7 @@ def test_kernel_matches_reference_on_runs_and_rooms(seed: int, features: str,
     assert len({tuple(t) for t in trace}) > 1
 
 
-@pytest.mark.parametrize("features", ["all", "rows"])
+@pytest.mark.parametrize("features", ["all", "rows", "all_u"])
 def test_conditionals_match_enumeration_with_groups(features: str) -> None:
     """p(y_k | y_-k) from the local features equals the ratio of enumerated joint scores."""
     rng = np.random.default_rng(4)

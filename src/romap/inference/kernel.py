@@ -147,9 +147,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                     for lab in range(3):
                         e[lab] += w[6 + _PAIR[lab, yj]]
                 alt_has = False
-                if use_walls and s < 0:
-                    e[1] += p[13]
-                    e[2] += p[14]
+                if use_walls and s < 0:  # no group: the no-wall weights alone
+                    e[1] += w[18]
+                    e[2] += w[19]
                 elif use_walls and reuse and seen[k] == version[s]:
                     for lab in range(3):
                         for q in range(4):
@@ -348,6 +348,7 @@ class KernelSweeper:
         row_ind_std, row_width_std = 0.05, 0.1
         ind_nu, ind_const = 0.0, -math.log(ind_std) - 0.5 * math.log(2 * math.pi)
         dlo, dwidth, alo, awidth = -2.0, 0.1, 0.0, 0.2
+        empty_d = empty_a = 0.0  # distance/angle terms of a Door/Other in a group without Walls
         self.dlogp, self.alogp = np.zeros((2, 1)), np.zeros((2, 1))
         for t in model.templates:
             if isinstance(t, SegmentLength):
@@ -365,6 +366,8 @@ class KernelSweeper:
             elif isinstance(t, DoorRows):
                 row_ind_std, row_width_std = t.indentation_std, t.width_std
             elif isinstance(t, WallRelation):
+                if getattr(t, "empty_uniform", False):  # templates_empty: -log(bins)
+                    empty_d, empty_a = t.uniform_logp()
                 dlo, dwidth = t.distance[0].lo, t.distance[0].width
                 alo, awidth = t.angle[0].lo, t.angle[0].width
                 self.dlogp = np.stack([h.logp for h in t.distance])
@@ -374,8 +377,10 @@ class KernelSweeper:
                   1.0 / float(ind_std), float(ind_const), float(dlo),
                   1.0 / float(dwidth), float(self.dlogp.shape[1]), float(alo),
                   1.0 / float(awidth),
-                  float(self.alogp.shape[1]), float(w[12]), float(w[13]), float(w[18]),
-                  float(w[19]), float(ind_nu), float(row_ind_std), float(row_width_std))
+                  float(self.alogp.shape[1]), float(w[12]), float(w[13]),
+                  float(w[18] + w[14] * empty_d + w[15] * empty_a),
+                  float(w[19] + w[16] * empty_d + w[17] * empty_a), float(ind_nu),
+                  float(row_ind_std), float(row_width_std), float(empty_d), float(empty_a))
         width = max(self.dlogp.shape[1], self.alogp.shape[1])
         ew = np.zeros((4, width))
         for j in range(2):

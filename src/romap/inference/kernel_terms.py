@@ -69,8 +69,10 @@ def seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
 
     ``p`` = (align std, align const, ind mean, 1 / ind std, ind const, dist lo,
     1 / dist width, dist bins, angle lo, 1 / angle width, angle bins, then the four weights read
-    by :func:`energy`, then the indentation's Student-t dof or 0 for a Gaussian, then the door
-    rows' within-row stds of indentation and log-length).
+    by :func:`energy` (its no-wall D/O weights include the group-without-Walls baseline), then
+    the indentation's Student-t dof or 0 for a Gaussian, then the door rows' within-row stds of
+    indentation and log-length, then the distance and angle terms of a Door/Other in a group
+    without Walls, 0 or ``-log(bins)``).
     """
     if lab == 0:
         if not has:
@@ -234,8 +236,10 @@ def sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlog
             e += energy(li, al, il, dbin, look, p)
             if li == 0:
                 out[12] += al
-            elif dbin == NO_WALL:
+            elif dbin == NO_WALL:  # a group without Walls
                 out[17 + li] += 1.0
+                out[12 + 2 * li] += p[18]  # its distance and angle baseline (0 unless
+                out[13 + 2 * li] += p[19]  # templates_empty's uniform one)
             else:
                 out[12 + 2 * li] += dlogp[li - 1, dbin]
                 out[13 + 2 * li] += alogp[li - 1, abin]

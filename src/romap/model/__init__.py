@@ -4,6 +4,7 @@ Importing this package registers the built-in templates (see :data:`FEATURE_SETS
 """
 
 from romap.model import (  # noqa: F401  (register templates)
+    templates_empty,
     templates_local,
     templates_rows,
     templates_wall,

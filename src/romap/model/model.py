@@ -32,6 +32,11 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     # (templates_rows; docs/model.md, "Door rows")
     "rows": ("bias", "length", "neighbors", "wall_alignment", "door_indentation",
              "wall_relation", "no_wall", "door_rows"),
+    # not in the paper: ``all`` whose Doors and Others in a Wall-object group without Walls
+    # score a uniform baseline for distance and angle instead of nothing (templates_empty;
+    # docs/model.md, "Groups without Walls")
+    "all_u": ("bias", "length", "neighbors", "wall_alignment", "door_indentation",
+              "wall_relation_u", "no_wall", "indentation_variance"),
 }
 
 
