@@ -47,10 +47,17 @@ from romap.pipeline import label_hallways  # noqa: E402
 SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "radish-segments"
 
 
-def learners(sim_maps, sigma: float) -> dict:
-    return {"paper": lambda: RomapLearner("all", sigma=sigma),
-            "paper+sim": lambda: SimMixedLearner(sim_maps, nested=SIM_WEIGHT_CANDIDATES,
-                                                 features="all", sigma=sigma)}
+def learners(sim_maps, sigma: float, features: list[str], recipes: list[str]) -> dict:
+    """``recipe[features]`` -> factory (the plain name for the ``all`` features)."""
+    out = {}
+    for f in features:
+        suffix = "" if f == "all" else f"[{f}]"
+        if "paper" in recipes:
+            out[f"paper{suffix}"] = lambda f=f: RomapLearner(f, sigma=sigma)
+        if "paper+sim" in recipes:
+            out[f"paper+sim{suffix}"] = lambda f=f: SimMixedLearner(
+                sim_maps, nested=SIM_WEIGHT_CANDIDATES, features=f, sigma=sigma)
+    return out
 
 
 def score(out, totals: dict) -> None:
@@ -83,7 +90,7 @@ def loeo(maps: dict, make: dict, stretch: float) -> None:
               flush=True)
 
 
-def university(maps: dict, make: dict, seeds: range) -> None:
+def university(maps: dict, make: dict, seeds: range, save: Path | None = None) -> None:
     from romap.sim import generate_world  # noqa: PLC0415
     from romap.sim.demo import extract_with_truth, object_detection  # noqa: PLC0415
     from romap.sim.run import simulate_to_dir  # noqa: PLC0415
@@ -96,6 +103,9 @@ def university(maps: dict, make: dict, seeds: range) -> None:
             worlds.append((world, files, extract_with_truth(world, files)[0]))
         for name, factory in make.items():
             learner = factory().fit(list(maps.values()))
+            if save is not None:  # the model trained on all four maps, for seed_agreement.py
+                save.mkdir(parents=True, exist_ok=True)
+                learner.save(save / f"{name}.json")
             totals = dict.fromkeys(("right", "total", "doors", "doors_found"), 0)
             found = visible = 0
             for world, files, seg_map in worlds:
@@ -117,6 +127,11 @@ def main() -> None:
     ap.add_argument("--stretch", type=float, default=1.8)
     ap.add_argument("--segments", type=Path, default=SHARED)
     ap.add_argument("--skip", nargs="*", default=[], choices=("loeo", "university"))
+    ap.add_argument("--features", nargs="+", default=["all"], help="feature sets to compare")
+    ap.add_argument("--recipes", nargs="+", default=["paper", "paper+sim"],
+                    choices=("paper", "paper+sim"))
+    ap.add_argument("--save-models", type=Path, default=None,
+                    help="write each learner trained on all maps (the university step) here")
     args = ap.parse_args()
     warnings.simplefilter("ignore", SamplerConvergenceWarning)  # accuracy runs, seeded
     t0 = time.perf_counter()
@@ -124,11 +139,11 @@ def main() -> None:
     sim_maps = simulated_training_maps(args.sim, cache_dir=args.sim_cache)
     print(f"{len(sim_maps)} simulated hallways, {sum(len(m) for m in sim_maps)} segments; "
           f"real {sum(len(m) for m in maps.values())} segments", flush=True)
-    make = learners(sim_maps, args.sigma)
+    make = learners(sim_maps, args.sigma, args.features, args.recipes)
     if "loeo" not in args.skip:
         loeo(maps, make, args.stretch)
     if "university" not in args.skip:
-        university(maps, make, range(4))
+        university(maps, make, range(4), args.save_models)
     print(f"total {time.perf_counter() - t0:.0f} s")
 
 

@@ -5,6 +5,7 @@ Importing this package registers the built-in templates (see :data:`FEATURE_SETS
 
 from romap.model import (  # noqa: F401  (register templates)
     templates_empty,
+    templates_length,
     templates_local,
     templates_rows,
     templates_wall,

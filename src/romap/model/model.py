@@ -37,6 +37,10 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     # docs/model.md, "Groups without Walls")
     "all_u": ("bias", "length", "neighbors", "wall_alignment", "door_indentation",
               "wall_relation_u", "no_wall", "indentation_variance"),
+    # not in the paper: ``all_u`` whose Door length admits double-width doors (a fixed-share
+    # single/double mixture; templates_length; docs/model.md, "Double doors")
+    "all_ud": ("bias", "length_d", "neighbors", "wall_alignment", "door_indentation",
+               "wall_relation_u", "no_wall", "indentation_variance"),
 }
 
 
