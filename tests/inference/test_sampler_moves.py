@@ -166,3 +166,23 @@ def test_block_moves_on_wall_groups_other_than_two_sides(model, groups: list[int
     if groups[0] == groups[1] == 0 and groups[4] == 2:
         assert [0, 1] in [g.tolist() for g in wall_run_groups(inst)]
     assert max_error(model, seg_map, block_every=2) < TOL
+
+
+def test_swap_moves_alone_keep_the_exact_marginals(model, monkeypatch: pytest.MonkeyPatch
+                                                   ) -> None:
+    """The Wall/Other swap is a valid Metropolis move on its own (the others switched off).
+    Weak weights, so that Gibbs mixes and often-accepted swaps would show any bias."""
+    monkeypatch.setattr(BlockMover, "side_move", lambda self, labels, m, e, rng: e)
+    monkeypatch.setattr(BlockMover, "run_move", lambda self, labels, g, e, rng: e)
+    weak = scaled_model(model, 0.3)
+    seg_map = wall_runs_map()
+    (inst,) = build_instances(seg_map)
+    mover = BlockMover(weak, inst)
+    labels = np.array([0, 2, 2, 0, 2, 1], dtype=np.int64)
+    energy = mover.energy(labels)
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        energy = mover.sweep(labels, energy, rng)
+        assert np.sum(labels == 0) == 2 and np.sum(labels == 1) == 1  # counts kept
+    assert mover.accepted > 10
+    assert max_error(weak, seg_map, block_every=1) < TOL

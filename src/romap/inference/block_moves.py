@@ -3,7 +3,7 @@
 Single-site Gibbs cannot leave a labelling in which a side's Wall object is built from the
 wrong pieces when the better labelling gives the side a different Wall set (or none): changing
 one piece alone moves the Wall line through a worse state than either end, so chains stay where
-they started and the marginals depend on the seed. Two moves, each leaving ``p(y | x)``
+they started and the marginals depend on the seed. Three moves, each leaving ``p(y | x)``
 invariant (Metropolis-Hastings, ``E = w · f``: numba's :class:`~.kernel_energy.KernelEnergy`
 for the built-in templates, microseconds a proposal, else :meth:`RomapModel.energy`):
 
@@ -15,6 +15,10 @@ for the built-in templates, microseconds a proposal, else :meth:`RomapModel.ener
   [0.05, 0.95]); otherwise nothing. A clear from ``y`` and the restore that gives ``y`` back are
   each other's reverse, so the acceptance is ``min(1, exp(E' - E) q(y | y') / q(y' | y))`` with
   ``q`` the product of the ``π_k`` (or ``1 - π_k``) of the side's Others.
+* **swap a Wall and an Other of a side** (:meth:`BlockMover.swap_move`): one uniformly chosen
+  Wall and one uniformly chosen Other exchange labels (a symmetric proposal: the counts stay),
+  accepted with ``min(1, exp(E' - E))``; it changes which pieces make a side's Wall without
+  emptying the side.
 * **relabel a wall run** (:meth:`BlockMover.run_move`): groups depending on geometry only
   (:func:`wall_run_groups`: in each group, the segments at least :data:`MIN_LENGTH` long within
   :data:`MAX_ANGLE_DEG` of the group's wall, clustered by depth with gaps over :data:`DEPTH_GAP`); a
@@ -154,11 +158,29 @@ class BlockMover:
         proposal[group] = (current + 1 + int(pick * (N_LABELS - 1))) % N_LABELS
         return self._accept(labels, proposal, energy, 0.0, u)
 
+    def swap_move(self, labels: np.ndarray, members: np.ndarray, energy: float,
+                  rng: np.random.Generator) -> float:
+        """Swap the labels of one Wall and one Other of a side, both uniformly chosen: the same
+        counts of Walls and Others before and after, so the proposal is symmetric. It moves
+        between two Wall sets of a side ("this long piece is the Wall" against "that one")
+        without passing through the worse states in between, or through an empty side."""
+        walls = members[labels[members] == _W]
+        others = members[labels[members] == _O]
+        i, j, u = rng.random(), rng.random(), rng.random()
+        if len(walls) == 0 or len(others) == 0:
+            return energy
+        proposal = labels.copy()
+        proposal[walls[int(i * len(walls))]] = _O
+        proposal[others[int(j * len(others))]] = _W
+        return self._accept(labels, proposal, energy, 0.0, u)
+
     def sweep(self, labels: np.ndarray, energy: float, rng: np.random.Generator) -> float:
-        """One side move per side and one run move per group; ``labels`` updated in place.
-        ``energy`` is that of the given labels; returns that of the final ones."""
+        """One side move and one swap move per side, one run move per group; ``labels``
+        updated in place. ``energy`` is that of the given labels; returns that of the final
+        ones."""
         for members in self.sides:
             energy = self.side_move(labels, members, energy, rng)
+            energy = self.swap_move(labels, members, energy, rng)
         for group in self.groups:
             energy = self.run_move(labels, group, energy, rng)
         return energy
