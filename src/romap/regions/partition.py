@@ -7,9 +7,10 @@ openings narrower than ``door_width``: cells farther than half a door width from
 free are *cores*, each connected core (at least ``min_core_area``) seeds a room, and rooms grow
 back over the free cells next to the walls, each cell to the seed it is reached from first (a
 geodesic growth, so it never crosses a wall). Free pieces no seed reaches are rooms of their
-own when at least ``min_room_area``, else they join the region of the nearest cell: door
-recesses join their hallway this way, while a room grows through its open door up to the
-corridor's wall line.
+own when at least ``min_room_area``; smaller ones join the neighbouring region they share the
+most boundary with (4-neighbour contacts), so the pocket behind an open door leaf joins the room
+it opens into, not the hallway behind the wall it is nearest to. Pieces touching no region (cut
+off by walls) take the region of the nearest cell.
 """
 
 from __future__ import annotations
@@ -98,6 +99,31 @@ def fill_nearest(labels: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return out
 
 
+def join_by_boundary(cells: np.ndarray, pieces: np.ndarray, n_pieces: int) -> np.ndarray:
+    """Each piece (``pieces`` 1..n, 0 for none) takes the region (>= 0 in ``cells``) it has the
+    most 4-neighbour contacts with; pieces touching no region keep their cells unlabelled."""
+    keys = []
+    for a, b in ((slice(1, None), slice(None, -1)), (slice(None, -1), slice(1, None))):
+        for axis in (0, 1):
+            sa = (a, slice(None)) if axis == 0 else (slice(None), a)
+            sb = (b, slice(None)) if axis == 0 else (slice(None), b)
+            piece, region = pieces[sa], cells[sb]
+            touch = (piece > 0) & (region != NO_CELL_REGION)
+            keys.append(np.stack([piece[touch], region[touch]], axis=1))
+    pairs = np.concatenate(keys)
+    if not len(pairs):
+        return cells
+    combos, counts = np.unique(pairs, axis=0, return_counts=True)
+    # per piece the region with most contacts (ties: the smaller region id, for determinism)
+    order = np.lexsort((combos[:, 1], -counts, combos[:, 0]))
+    combos = combos[order]
+    first = np.concatenate([[True], combos[1:, 0] != combos[:-1, 0]])
+    target = np.full(n_pieces + 1, NO_CELL_REGION, dtype=np.int64)
+    target[combos[first, 0]] = combos[first, 1]
+    joined = target[pieces]
+    return np.where((pieces > 0) & (joined != NO_CELL_REGION), joined, cells)
+
+
 def partition_cells(free: OccupancyGrid, hallways: list[Hallway],
                     p: RegionParams) -> np.ndarray:
     """(H, W) region index of every free cell: hallways 0..H-1, then rooms (module docstring).
@@ -133,4 +159,6 @@ def partition_cells(free: OccupancyGrid, hallways: list[Hallway],
         remap[big] = next_id + np.arange(len(big))
         own = remap[pieces]
         cells = np.where(own != NO_CELL_REGION, own, cells)
+        pieces[own != NO_CELL_REGION] = 0
+        cells = join_by_boundary(cells, pieces, n_pieces)
     return fill_nearest(cells, mask)
