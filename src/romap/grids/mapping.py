@@ -22,6 +22,7 @@ import numpy as np
 from romap.errors import InputError, RomapError
 from romap.grids.clean import CleanParams, clean_grid
 from romap.grids.coarse import WORKING_RESOLUTION, coarsen, coarsening_factor, refine_labels
+from romap.grids.door_lines import DoorLineParams, close_lines, door_lines, reopen
 from romap.grids.free_space import ClutterParams, without_clutter
 from romap.grids.occupancy import OccupancyGrid
 from romap.grids.read import read_grid
@@ -36,6 +37,7 @@ class GridParams:
     clean: CleanParams = field(default_factory=CleanParams)
     segments: GridSegmentParams = field(default_factory=GridSegmentParams)
     clutter: ClutterParams = field(default_factory=ClutterParams)
+    doors: DoorLineParams = field(default_factory=DoorLineParams)
     regions: Any = None  #: :class:`romap.regions.RegionParams`; None for its defaults
     #: cells of finer grids are merged for region finding up to this size (m); see coarse.py
     working_resolution: float = WORKING_RESOLUTION
@@ -64,14 +66,18 @@ def regions_of(grid: OccupancyGrid, seg_map: SegmentMap,
                params: GridParams | None = None) -> GridMap:
     """Regions and doorways of a tidied grid and its segments (no robot path)."""
     from romap.regions import find_regions  # noqa: PLC0415  (region finding on demand)
+    from romap.regions.doorways import find_doorways  # noqa: PLC0415
 
     p = params or GridParams()
     factor = coarsening_factor(grid.resolution, p.working_resolution)
-    free = coarsen(without_clutter(grid, p.clutter), factor)
-    found = find_regions(free, seg_map, None, p.regions)
-    cells = refine_labels(found.cells, grid, factor)
+    open_space = without_clutter(grid, p.clutter)
+    free = coarsen(open_space, factor)
+    closed_free, closed = close_lines(free, door_lines(open_space, seg_map, p.doors))
+    found = find_regions(closed_free, seg_map, None, p.regions)
+    coarse_cells = reopen(found.cells, closed)
+    cells = refine_labels(coarse_cells, grid, factor)
     notes = [n for n in found.notes if not n.startswith("no robot path")]
-    return GridMap(found.seg_map, grid, cells, list(found.doorways), notes)
+    return GridMap(found.seg_map, grid, cells, find_doorways(free, coarse_cells), notes)
 
 
 def extract_grid_map(path: str | Path, resolution: float | None = None,
