@@ -1,7 +1,8 @@
 """Every free cell of the grid in one region: hallway boxes first, then rooms cut at doors.
 
 Free cells between a hallway's walls (and those up to ``corridor_cell_margin`` beyond them
-reached from inside) belong to that hallway; where boxes overlap at a junction, to the hallway
+reached from inside), in the largest piece of them connected inside the box, belong to that
+hallway; where boxes overlap at a junction, to the hallway
 whose centre line is nearest relative to its half-width. The remaining free cells are split at
 openings narrower than ``door_width``: cells farther than half a door width from anything not
 free are *cores*, each connected core (at least ``min_core_area``) seeds a room, and rooms grow
@@ -59,7 +60,8 @@ def hallway_cells(free: OccupancyGrid, hallways: list[Hallway], margin: float) -
         seed = np.zeros_like(box)
         box[r - r0, c - c0] = True
         seed[rows[inner] - r0, cols[inner] - c0] = True
-        reached = ndimage.binary_dilation(seed, structure=_CROSS, iterations=steps, mask=box)
+        reached = _main_piece(
+            ndimage.binary_dilation(seed, structure=_CROSS, iterations=steps, mask=box))
         inside = np.zeros(len(rows), dtype=bool)
         inside[np.flatnonzero(outer)] = reached[r - r0, c - c0]
         depth = np.abs(uv[:, 1]) / half
@@ -68,6 +70,17 @@ def hallway_cells(free: OccupancyGrid, hallways: list[Hallway], margin: float) -
         best[better] = depth[better]
     out[rows, cols] = owner
     return out
+
+
+def _main_piece(mask: np.ndarray) -> np.ndarray:
+    """The largest 4-connected piece of ``mask``: a hallway box that reaches through an opening
+    (a hall beyond the corridor's end, a room behind a closed door line) keeps only the
+    corridor's own free space."""
+    pieces, n = ndimage.label(mask, structure=_CROSS)
+    if n <= 1:
+        return mask
+    sizes = np.bincount(pieces.ravel())[1:]
+    return pieces == int(np.argmax(sizes)) + 1
 
 
 def grow(labels: np.ndarray, mask: np.ndarray, steps: int) -> np.ndarray:
