@@ -5,9 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from romap.grids.occupancy import OCCUPIED, OccupancyGrid
+from romap.hallways.detect import Hallway
+from romap.hallways.trajectory import make_run
 from romap.regions import find_regions
-from romap.regions.partition import NO_CELL_REGION, join_by_boundary
-from romap.segment_map import SegmentMap
+from romap.regions.partition import NO_CELL_REGION, hallway_cells, join_by_boundary
+from romap.segment_map import HallwayFrame, SegmentMap
 from tests.regions.world import grid_of
 
 
@@ -65,3 +67,17 @@ def test_pocket_behind_a_door_leaf_joins_the_room_and_the_door_has_one_doorway()
     between = [d for d in result.doorways if set(d.regions) == {int(room), int(corridor)}]
     assert len(between) == 1
     assert abs(between[0].centre[0] - 8.95) < 0.3
+
+
+def test_a_hallway_keeps_the_largest_piece_of_its_box() -> None:
+    # a corridor whose box reaches past a closed line at x = 15 into a second piece
+    grid = grid_of([(0.0, 0.0, 20.0, 2.0)], (21.0, 3.0))
+    cells = grid.cells.copy()
+    xy = grid.centre_of(np.argwhere(np.ones(grid.shape, bool))).reshape(*grid.shape, 2)
+    cells[(np.abs(xy[..., 0] - 15.0) < 0.06) & grid.free] = OCCUPIED
+    free = OccupancyGrid(cells, grid.resolution, grid.origin)
+    pts = np.stack([np.linspace(0.0, 20.0, 50), np.full(50, 1.0)], axis=1)
+    hallway = Hallway(HallwayFrame((0.0, 1.0), (1.0, 0.0), 2.0), (0.0, 20.0), make_run(pts))
+    out = hallway_cells(free, [hallway], 0.0)
+    assert np.all(out[free.free & (xy[..., 0] < 14.9)] == 0)
+    assert np.all(out[free.free & (xy[..., 0] > 15.1)] == NO_CELL_REGION)

@@ -24,6 +24,9 @@ import numpy as np
 from romap.grids.occupancy import OCCUPIED, OccupancyGrid
 from romap.segment_map import SegmentMap
 
+#: How far either side of a door line a wall crossing it still blocks (m).
+CROSS_REACH = 0.3
+
 
 @dataclass(frozen=True)
 class DoorLineParams:
@@ -36,8 +39,7 @@ class DoorLineParams:
             first. Default 0.15.
         max_angle: the two faces are at most this far from parallel. Default 10 degrees.
         min_face: faces shorter than this take no part (jambs, leaf edges). Default 0.2.
-        min_free: share of the gap's cells that must be free (and no two non-free cells in a
-            row: the gap crosses no wall). Default 0.9.
+        min_free: share of the gap that must be free (and no wall may cross it). Default 0.9.
         max_thickness: a door line counts only with a partner on the wall's other face at most
             this far away (the wall's thickness), running the other way. Default 0.5.
     """
@@ -51,25 +53,33 @@ class DoorLineParams:
     max_thickness: float = 0.5
 
 
-def _is_open(grid: OccupancyGrid, a: np.ndarray, b: np.ndarray, min_free: float) -> bool:
-    """Whether the gap a-b is open: of the cells it passes (two cells in from each end, where a
-    door leaf meets its hinge) at least ``min_free`` are free and no two cells in a row are not
-    (it crosses no wall)."""
-    length = float(np.hypot(*(b - a)))
-    n = max(int(length / (0.25 * grid.resolution)), 2)
-    t = np.linspace(0.0, 1.0, n + 1)
-    end = 2.0 * grid.resolution
-    inner = (t * length > end) & ((1.0 - t) * length > end)
-    rc = grid.cell_of(a + t[inner, None] * (b - a))
-    if len(rc) == 0:
-        return False
-    keep = np.concatenate([[True], np.any(rc[1:] != rc[:-1], axis=1)])
-    rc = rc[keep]  # the cells passed, in order
+def _free_at(grid: OccupancyGrid, pts: np.ndarray) -> np.ndarray:
+    """Whether each point lies in a free cell (outside the grid: not free)."""
+    rc = grid.cell_of(pts)
     ok = grid.inside(rc)
     free = np.zeros(len(rc), dtype=bool)
     free[ok] = grid.free[rc[ok, 0], rc[ok, 1]]
-    blocked_pair = bool(np.any(~free[1:] & ~free[:-1]))
-    return float(free.mean()) >= min_free and not blocked_pair
+    return free
+
+
+def _is_open(grid: OccupancyGrid, a: np.ndarray, b: np.ndarray, min_free: float) -> bool:
+    """Whether the gap a-b is open: at least ``min_free`` of it is free (two cells in from each
+    end, where a door leaf meets its hinge), and no wall crosses it anywhere: no point of it is
+    blocked together with the points ``CROSS_REACH`` either side of it. (A door leaf touches the
+    line at its hinge from one side only; a wall across blocks both sides.)"""
+    length = float(np.hypot(*(b - a)))
+    n = max(int(length / (0.25 * grid.resolution)), 2)
+    t = np.linspace(0.0, 1.0, n + 1)
+    pts = a + t[:, None] * (b - a)
+    free = _free_at(grid, pts)
+    end = 2.0 * grid.resolution
+    inner = (t * length > end) & ((1.0 - t) * length > end)
+    if not inner.any() or free[inner].mean() < min_free:
+        return False
+    normal = np.array([a[1] - b[1], b[0] - a[0]]) / length
+    blocked = (~free & ~_free_at(grid, pts + CROSS_REACH * normal)
+               & ~_free_at(grid, pts - CROSS_REACH * normal))
+    return not blocked.any()
 
 
 def door_lines(grid: OccupancyGrid, seg_map: SegmentMap,

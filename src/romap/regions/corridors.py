@@ -17,6 +17,7 @@ from romap.grids.occupancy import OccupancyGrid
 from romap.hallways.detect import Hallway, _hallway_of_run, _merge_duplicates
 from romap.hallways.trajectory import StraightRun, straight_runs
 from romap.regions.bands import band_runs
+from romap.regions.open_band import is_open_band
 from romap.regions.params import RegionParams
 from romap.segment_map import SegmentMap
 
@@ -50,12 +51,14 @@ def find_hallways(seg_map: SegmentMap, free: OccupancyGrid, path: np.ndarray | N
     """The hallways of the map, longest first (see the module docstring).
 
     The robot's path is the stronger evidence: hallways from the grid's free bands are added
-    only where less than a third of their centre line runs inside a hallway of the path.
+    only where less than a third of their centre line runs inside a hallway of the path, and
+    only when no walls cross them (:func:`~romap.regions.open_band.is_open_band`: a row of
+    rooms joined by doors is no corridor).
     """
     runs = [] if path is None or len(path) < 2 else straight_runs(path, p.trajectory)
     from_path = _checked(seg_map, runs, p)
     from_bands = [h for h in _checked(seg_map, band_runs(free, seg_map, p), p)
-                  if inside_share(h, from_path) < 1.0 / 3.0]
+                  if inside_share(h, from_path) < 1.0 / 3.0 and is_open_band(h, free)]
     return sorted(from_path + from_bands, key=lambda h: h.extent[1] - h.extent[0],
                   reverse=True)
 
