@@ -1,21 +1,34 @@
 """Benchmark: occupancy grids -> regions and doorways, scored with ipa's room-segmentation metric.
 
-Usage: ``python benchmarks/bench_grids.py [--seeds 200 201] [--resolution 0.05]`` (about 100 s)
+Usage::
+
+    python benchmarks/bench_grids.py [--seeds 200 201] [--no-noise] [--ref-src DIR]
+    python benchmarks/bench_grids.py --logs intel freiburg-079 [--ref-src DIR]
 
 Floor plans of every style (:mod:`romap.grids.floorplan`) are rendered to grids, once clean and
 once with SLAM-like noise (specks, ragged wall faces; cleaned by :func:`romap.grids.clean`), and
 written to and read back from map_server files, the way a user's map arrives. For each the
 regions and doorways found (:func:`romap.grids.mapping.extract_grid_map`) are scored against the
-plan's truth (:mod:`romap.evaluation.rooms`). Seeds 0-2 were used while developing the grid path
-and seeds 100-102 once before the working resolution was added (see docs/grids.md); seeds
-200-202 were first run with every parameter fixed (the default runs 200 and 201). Last, one grid
-of about 1,000 x 1,000 cells is timed (a labs plan turned by 45 degrees at 0.04 m per cell), read
-to regions.
+plan's truth (:mod:`romap.evaluation.rooms`). Which seeds were used for which choice is in
+docs/grids.md (development 0-2 and 100-119; held out 200 and up). Last, one grid of about
+1,000 x 1,000 cells is timed (a labs plan turned by 45 degrees at 0.04 m per cell).
+
+``--logs`` ray-casts shared corrected logs at 0.05 m and scores them against the rooms drawn by
+hand in ``benchmarks/truth/NAME-rooms.json`` (:mod:`romap.grids.truth`; scored on the drawn area
+only).
+
+``--ref-src DIR`` also runs the region finding of another source tree (e.g. an exported older
+commit's ``src``) on the very same map_server files, in a child process, and prints its scores
+beside this tree's: before and after in the same run.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -23,60 +36,159 @@ from pathlib import Path
 import numpy as np
 
 from romap.evaluation.rooms import doorway_scores, room_scores
-from romap.grids.floorplan import PLAN_STYLES, FloorPlan, generate_floorplan
+from romap.grids.floorplan import PLAN_STYLES, generate_floorplan
 from romap.grids.mapping import extract_grid_map
 from romap.grids.render import add_noise, render_floorplan, truth_labels
 from romap.grids.write import write_map_server
 
+LOGS = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "radish-logs" / "corrected"
+TRUTH = Path(__file__).resolve().parent / "truth"
 
-def score(plan: FloorPlan, resolution: float, noise: bool, folder: Path) -> dict[str, float]:
-    """Render, write, read back, find regions, score; seconds of the grid path."""
-    grid = render_floorplan(plan, resolution)
-    truth = truth_labels(plan, grid)
-    if noise:
-        grid = add_noise(grid, seed=int(plan.world.seed or 0))
-    path = write_map_server(grid, folder / f"{plan.world.name}-{int(noise)}.yaml")
-    t = time.perf_counter()
-    found = extract_grid_map(path)
-    seconds = time.perf_counter() - t
-    rooms = room_scores(truth, found.cells, resolution ** 2)
-    doors = doorway_scores([d.centre for d in plan.doorways], [d.centre for d in found.doorways])
+_CHILD = """
+import json, sys, time
+import numpy as np
+from romap.grids.mapping import extract_grid_map
+t = time.perf_counter()
+found = extract_grid_map(sys.argv[1])
+seconds = time.perf_counter() - t
+np.save(sys.argv[2], found.cells)
+json.dump({"doorways": [list(d.centre) for d in found.doorways], "seconds": seconds,
+           "segments": len(found.seg_map)}, open(sys.argv[3], "w"))
+"""
+
+
+def extract(path: Path, ref_src: str | None) -> tuple[np.ndarray, np.ndarray, float, int]:
+    """Region ids per cell, doorway centres, seconds and segment count of one grid file, found
+    by this tree or (``ref_src``) by the tree at that path in a child process."""
+    if ref_src is None:
+        t = time.perf_counter()
+        found = extract_grid_map(path)
+        seconds = time.perf_counter() - t
+        doors = np.array([d.centre for d in found.doorways], dtype=float).reshape(-1, 2)
+        return found.cells, doors, seconds, len(found.seg_map)
+    cells_path, info_path = path.with_suffix(".cells.npy"), path.with_suffix(".info.json")
+    env = {**os.environ, "PYTHONPATH": ref_src}
+    subprocess.run([sys.executable, "-c", _CHILD, str(path), str(cells_path), str(info_path)],
+                   check=True, env=env)
+    info = json.loads(info_path.read_text())
+    doors = np.array(info["doorways"], dtype=float).reshape(-1, 2)
+    return np.load(cells_path), doors, info["seconds"], info["segments"]
+
+
+def scores(truth: np.ndarray, true_doors: np.ndarray, cells: np.ndarray, doors: np.ndarray,
+           cell_area: float) -> dict[str, float]:
+    rooms = room_scores(truth, cells, cell_area)
+    d = doorway_scores(true_doors, doors)
     return {"recall": rooms.recall, "precision": rooms.precision, "n_true": rooms.n_true,
-            "n_found": rooms.n_found, "door_recall": doors.recall,
-            "door_precision": doors.precision, "cells": grid.cells.size, "seconds": seconds,
-            "segments": len(found.seg_map)}
+            "n_found": rooms.n_found, "door_recall": d.recall, "door_precision": d.precision}
+
+
+def _line(name: str, tree: str, r: dict[str, float], seconds: float) -> str:
+    return (f"{name:<14} {tree:<5} {r['n_true']:>3}/{r['n_found']:<3} {r['recall']:>7.3f} "
+            f"{r['precision']:>7.3f} {r['door_recall']:>7.3f} {r['door_precision']:>7.3f} "
+            f"{seconds:>6.2f}")
+
+
+def _header() -> str:
+    return (f"{'grid':<14} {'tree':<5} {'rooms':>7} {'recall':>7} {'precis.':>7} "
+            f"{'doors R':>7} {'doors P':>7} {'s':>6}")
+
+
+def _mean(rows: list[dict[str, float]], tree: str) -> None:
+    sel = [r for r in rows if r["tree"] == tree]
+    if not sel:
+        return
+    m = {k: float(np.mean([r[k] for r in sel])) for k in
+         ("recall", "precision", "door_recall", "door_precision")}
+    print(f"{tree}: mean over {len(sel)} grids: room recall {m['recall']:.3f}, precision "
+          f"{m['precision']:.3f}; doorway recall {m['door_recall']:.3f}, precision "
+          f"{m['door_precision']:.3f}")
+
+
+def run_plans(args: argparse.Namespace, folder: Path) -> list[dict[str, float]]:
+    rows = []
+    for style in PLAN_STYLES:
+        for seed in args.seeds:
+            plan = generate_floorplan(style, seed, rotation=float(seed % 7) * 5.0)
+            for noise in (False,) if args.no_noise else (False, True):
+                grid = render_floorplan(plan, args.resolution)
+                truth = truth_labels(plan, grid)
+                if noise:
+                    grid = add_noise(grid, seed=int(plan.world.seed or 0))
+                path = write_map_server(grid, folder / f"{plan.world.name}-{int(noise)}.yaml")
+                true_doors = np.array([d.centre for d in plan.doorways])
+                for tree, src in _trees(args):
+                    cells, doors, seconds, _ = extract(path, src)
+                    r = scores(truth, true_doors, cells, doors, args.resolution ** 2)
+                    rows.append({**r, "tree": tree})
+                    name = f"{plan.world.name}{'+n' if noise else ''}"
+                    print(_line(name, tree, r, seconds), flush=True)
+    return rows
+
+
+def run_logs(args: argparse.Namespace, folder: Path) -> list[dict[str, float]]:
+    from romap.grids.clean import clean_grid  # noqa: PLC0415
+    from romap.grids.from_scans import RasterParams, rasterise_scans  # noqa: PLC0415
+    from romap.grids.read import read_grid  # noqa: PLC0415
+    from romap.grids.truth import (  # noqa: PLC0415
+        grown_truth,
+        read_room_truth,
+        truth_cells,
+        truth_doorways,
+    )
+    from romap.io.carmen import read_carmen  # noqa: PLC0415
+
+    rows = []
+    for name in args.logs:
+        log = read_carmen(LOGS / f"{name}-corrected.log.gz")
+        path = write_map_server(rasterise_scans(log, RasterParams(resolution=0.05)),
+                                folder / f"{name}.yaml")
+        grid = clean_grid(read_grid(path))  # as the grid path sees it
+        labels = truth_cells(read_room_truth(TRUTH / f"{name}-rooms.json"), grid)
+        drawn = grown_truth(labels, grid) >= 0
+        true_doors = np.array(truth_doorways(labels, grid)).reshape(-1, 2)
+        for tree, src in _trees(args):
+            cells, doors, seconds, _ = extract(path, src)
+            cells = np.where(drawn, cells, -1)
+            rc = grid.cell_of(doors) if len(doors) else np.zeros((0, 2), dtype=int)
+            inside = grid.inside(rc)
+            keep = np.zeros(len(doors), dtype=bool)
+            keep[inside] = drawn[rc[inside, 0], rc[inside, 1]]
+            r = scores(labels, true_doors, cells, doors[keep], grid.resolution ** 2)
+            rows.append({**r, "tree": tree})
+            print(_line(name, tree, r, seconds) + f"  ({len(true_doors)} true doorways)",
+                  flush=True)
+    return rows
+
+
+def _trees(args: argparse.Namespace) -> list[tuple[str, str | None]]:
+    return ([("ref", args.ref_src)] if args.ref_src else []) + [("this", None)]
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=[200, 201])
     parser.add_argument("--resolution", type=float, default=0.05)
+    parser.add_argument("--no-noise", action="store_true", help="clean grids only")
+    parser.add_argument("--logs", nargs="+", help="score ray-cast logs against hand truth")
+    parser.add_argument("--ref-src", help="also run the region finding of this source tree")
+    parser.add_argument("--no-timing", action="store_true", help="skip the 1,000 x 1,000 grid")
     args = parser.parse_args()
-    rows = []
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        print(f"{'plan':<14} {'noise':>5} {'cells':>8} {'rooms':>7} {'recall':>7} "
-              f"{'precis.':>7} {'doors R':>7} {'doors P':>7} {'s':>6}")
-        for style in PLAN_STYLES:
-            for seed in args.seeds:
-                plan = generate_floorplan(style, seed, rotation=float(seed % 7) * 5.0)
-                for noise in (False, True):
-                    r = score(plan, args.resolution, noise, folder)
-                    rows.append(r)
-                    print(f"{plan.world.name:<14} {'yes' if noise else 'no':>5} "
-                          f"{r['cells']:>8} {r['n_true']:>3}/{r['n_found']:<3} "
-                          f"{r['recall']:>7.3f} {r['precision']:>7.3f} {r['door_recall']:>7.3f} "
-                          f"{r['door_precision']:>7.3f} {r['seconds']:>6.2f}", flush=True)
-        mean = {k: float(np.mean([r[k] for r in rows])) for k in
-                ("recall", "precision", "door_recall", "door_precision")}
-        print(f"mean over {len(rows)} grids: room recall {mean['recall']:.3f}, precision "
-              f"{mean['precision']:.3f}; doorway recall {mean['door_recall']:.3f}, precision "
-              f"{mean['door_precision']:.3f}")
+        print(_header())
+        rows = run_logs(args, folder) if args.logs else run_plans(args, folder)
+        for tree, _ in _trees(args):
+            _mean(rows, tree)
+        if args.logs or args.no_timing:
+            return
         big = generate_floorplan("labs", 7, rotation=45.0)
-        r = score(big, 0.04, False, folder)
-        side = round(float(np.sqrt(r["cells"])))
-        print(f"timing: {r['cells']:,} cells (about {side} x {side}), {r['segments']} segments: "
-              f"{r['seconds']:.2f} s from map_server file to regions and doorways")
+        path = write_map_server(render_floorplan(big, 0.04), folder / "big.yaml")
+        for tree, src in _trees(args):
+            cells, _, seconds, segments = extract(path, src)
+            side = round(float(np.sqrt(cells.size)))
+            print(f"{tree}: timing: {cells.size:,} cells (about {side} x {side}), {segments} "
+                  f"segments: {seconds:.2f} s from map_server file to regions and doorways")
 
 
 if __name__ == "__main__":
