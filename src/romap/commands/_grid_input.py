@@ -70,7 +70,7 @@ def run_map(args: argparse.Namespace) -> int:
         kinds = [r.kind for r in seg_map.region_table.values()]
         print(f"{len(seg_map)} segments, {len(seg_map.hallway_ids)} hallways, "
               f"{kinds.count('room')} rooms, {kinds.count('hall')} halls, "
-              f"{len(found.doorways)} doorways, labels: {counts} -> {result.map_path.parent}/")
+              f"{len(found.doorways)} doorways, labels: {counts} -> {args.out}/")
     return 0
 
 

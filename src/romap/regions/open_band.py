@@ -28,8 +28,10 @@ from romap.hallways.detect import Hallway
 MIN_OPEN = 0.8
 #: Share of a hallway's length each side must have a wall along.
 MIN_WALL = 0.5
-#: How far beyond a hallway's side its wall is looked for (m).
-WALL_DEPTHS = (0.05, 0.1, 0.2)
+#: Where across a hallway's side line its wall is looked for (m, positive outwards): the side
+#: line is the wall's face to within a cell, and a wall one 0.1 m cell thick may lie on either
+#: side of it.
+WALL_DEPTHS = (-0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2)
 #: Offsets of the sampled lines from the centre line, in hallway widths.
 LINE_OFFSETS = (-0.25, 0.0, 0.25)
 
@@ -65,7 +67,7 @@ def open_share(hallway: Hallway, free: OccupancyGrid) -> float:
 
 def wall_share(hallway: Hallway, free: OccupancyGrid) -> float:
     """The smaller over the two sides of the share of the hallway's length with a wall (a cell
-    that is not free just beyond the side, at any of ``WALL_DEPTHS``)."""
+    that is not free at any of ``WALL_DEPTHS`` across the side line)."""
     f = hallway.frame
     u0, u1 = hallway.extent
     u = np.arange(u0, u1 + 0.25 * free.resolution, 0.5 * free.resolution)
