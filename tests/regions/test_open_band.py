@@ -39,10 +39,10 @@ def test_a_corridor_is_an_open_band() -> None:
 
 
 def test_walls_one_cell_thick_count_when_the_width_overshoots_them() -> None:
-    # walls of one 0.1 m cell; the hallway's width measured 0.1 m wider than the free band
+    # walls of one 0.1 m cell; the hallway's width measured 0.16 m wider than the free band
     grid = grid_of([(0.0, 0.0, 20.0, 2.0), (0.0, 2.1, 20.0, 4.0), (0.0, -2.0, 20.0, -0.1)],
                    (21.0, 5.0))
-    assert wall_share(_band(-0.05, 2.05), grid) > 0.95
+    assert wall_share(_band(-0.08, 2.08), grid) > 0.95
 
 
 def test_a_row_of_rooms_joined_by_doors_is_not() -> None:
