@@ -2,10 +2,12 @@
 segment map with regions and doorways, and on to a labelled map with pictures.
 
 ``extract_grid_map`` runs: read (:mod:`romap.grids.read`) -> tidy (:mod:`romap.grids.clean`) ->
-segments along the walls (:mod:`romap.grids.segments`) -> regions and doorways by
+segments along the walls (:mod:`romap.grids.segments`) -> regions by
 :func:`romap.regions.find_regions` on the free space without free-standing clutter
 (:mod:`romap.grids.free_space`) at a working resolution of at most 0.1 m
-(:mod:`romap.grids.coarse`), with no robot path. ``map_grid`` adds labelling with the
+(:mod:`romap.grids.coarse`), with every door opening closed by its door line
+(:mod:`romap.grids.door_lines`) and no robot path -> the door lines' cells back to the regions
+beside them, and the doorways between regions. ``map_grid`` adds labelling with the
 RO-Map model and writes ``map.json``, ``regions.json``, ``overview.EXT`` (the grid with regions,
 doorways and labelled segments) and ``hallway_H.EXT``.
 """
