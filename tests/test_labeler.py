@@ -321,3 +321,16 @@ def test_cli_label_leaves_segments_in_no_hallway_unlabelled(segments_dir: Path, 
     doc = json.loads(out.read_text())
     assert [s["label"] for s in doc["segments"][:5]] == [None] * 5
     assert all(s["label"] in {"W", "D", "O"} for s in doc["segments"][5:])
+
+
+def test_warnings_name_a_room_by_its_region_not_by_its_view_hallway() -> None:
+    """A room's labelling unit is hallway 0 of its view: warnings must say ``room R7``."""
+    from romap.labeler import _where  # noqa: PLC0415
+    from romap.segment_map import Region  # noqa: PLC0415
+
+    seg = synthetic_map(np.random.default_rng(0), 6)
+    assert _where(seg) == "hallway L0"
+    room = Region(id=7, kind="room", outline=np.zeros((0, 2)), wall_lines=(), hallway=-1)
+    seg.regions = np.full(len(seg), 7)
+    seg.region_table = {7: room}
+    assert _where(seg) == "room R7"

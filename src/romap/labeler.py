@@ -217,10 +217,16 @@ def _check_params(params: dict[str, Any]) -> None:
 
 
 def _where(seg_map: SegmentMap) -> str:
-    """``hallway H`` (or ``hallways H1, H2``) of a map, for warnings; the source otherwise."""
+    """Where a warning applies, named as in the pictures: ``room R7`` / ``hall R3`` for one
+    room or hall (a room's labelling unit is hallway 0 of its view, so hallway numbers would
+    mislead), ``hallway L2`` (or ``hallways L1, L2``) otherwise; the source when neither."""
+    if seg_map.regions is not None and seg_map.region_table:
+        rids = [int(r) for r in np.unique(seg_map.regions) if r in seg_map.region_table]
+        if len(rids) == 1 and seg_map.region_table[rids[0]].kind != "hallway":
+            return f"{seg_map.region_table[rids[0]].kind} R{rids[0]}"
     ids = [int(h) for h in np.unique(seg_map.hallways) if h >= 0]
     if len(ids) == 1:
-        return f"hallway {ids[0]}"
+        return f"hallway L{ids[0]}"
     if ids:
-        return "hallways " + ", ".join(map(str, ids))
+        return "hallways " + ", ".join(f"L{h}" for h in ids)
     return str(seg_map.source or "map")
