@@ -15,7 +15,7 @@ from typing import Any, Protocol
 
 from romap.errors import InputError
 from romap.io.json_lines import LocatedDict
-from romap.io.json_regions import MAX_COORDINATE
+from romap.io.json_regions import MAX_COORDINATE, located_items
 from romap.segment_map import Region
 
 DOORWAY_KEYS = ("centre", "width", "regions")
@@ -50,22 +50,8 @@ def _is_id(value: object) -> bool:
 def read_doorways(path: str | Path | None, doc: LocatedDict,
                   table: dict[int, Region]) -> list[dict[str, Any]]:
     """The validated ``doorways`` of a version-3 document as plain dicts (``[]`` without)."""
-    items = doc.get("doorways", [])
-    if not isinstance(items, list):
-        raise InputError(path, "\"doorways\" must be a list", doc.line)
     out = []
-    for k, item in enumerate(items):
-        where = f"doorways[{k}]"
-        line = item.line if isinstance(item, LocatedDict) else doc.line
-        if not isinstance(item, LocatedDict):
-            raise InputError(path, f"{where} must be an object", line)
-        for key in item:
-            if key not in DOORWAY_KEYS:
-                raise InputError(path, f"unknown key {key!r} in {where}, expected "
-                                 f"{', '.join(DOORWAY_KEYS)}", line)
-        for key in DOORWAY_KEYS:
-            if key not in item:
-                raise InputError(path, f"missing key {key!r} in {where}", line)
+    for where, item, line in located_items(path, doc, "doorways", DOORWAY_KEYS, DOORWAY_KEYS):
         centre = item["centre"]
         if not (isinstance(centre, list) and len(centre) == 2 and all(map(_is_coordinate, centre))):
             raise InputError(path, f"{where}.centre must be [x, y], two finite numbers (m), got "

@@ -9,6 +9,7 @@ hallway id of a hallway region, else null. Each segment gives its ``region`` (id
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -57,25 +58,37 @@ def check_points(path: str | Path | None, value: object, where: str, line: int,
     return arr
 
 
-def read_regions(path: str | Path | None, doc: LocatedDict,
-                 hallway_ids: set[int]) -> dict[int, Region]:
-    """The validated region table of a version-2 document (``{}`` without ``regions``)."""
-    items = doc.get("regions", [])
+def located_items(path: str | Path | None, doc: LocatedDict, name: str,
+                  keys: tuple[str, ...], required: tuple[str, ...],
+                  ) -> Iterator[tuple[str, LocatedDict, int]]:
+    """``(where, item, line)`` of each object of the list ``doc[name]`` (none when absent),
+    after the checks every such list needs: a list of objects, no key outside ``keys``, every
+    key of ``required`` present; errors name the file, line and item (``regions[3]``)."""
+    items = doc.get(name, [])
     if not isinstance(items, list):
-        raise InputError(path, "\"regions\" must be a list", doc.line)
-    table: dict[int, Region] = {}
+        raise InputError(path, f"\"{name}\" must be a list", doc.line)
+    expected = "" if required == keys else "some of "
     for k, item in enumerate(items):
-        where = f"regions[{k}]"
+        where = f"{name}[{k}]"
         line = item.line if isinstance(item, LocatedDict) else doc.line
         if not isinstance(item, LocatedDict):
             raise InputError(path, f"{where} must be an object", line)
         for key in item:
-            if key not in REGION_KEYS:
-                raise InputError(path, f"unknown key {key!r} in {where}, expected some of "
-                                 f"{', '.join(REGION_KEYS)}", line)
-        for key in ("id", "kind", "outline"):
+            if key not in keys:
+                raise InputError(path, f"unknown key {key!r} in {where}, expected {expected}"
+                                 f"{', '.join(keys)}", line)
+        for key in required:
             if key not in item:
                 raise InputError(path, f"missing key {key!r} in {where}", line)
+        yield where, item, line
+
+
+def read_regions(path: str | Path | None, doc: LocatedDict,
+                 hallway_ids: set[int]) -> dict[int, Region]:
+    """The validated region table of a version-2 document (``{}`` without ``regions``)."""
+    table: dict[int, Region] = {}
+    for where, item, line in located_items(path, doc, "regions", REGION_KEYS,
+                                           ("id", "kind", "outline")):
         rid, kind, hallway = item["id"], item["kind"], item.get("hallway")
         if not (isinstance(rid, int) and not isinstance(rid, bool) and rid >= 0):
             raise InputError(path, f"{where}.id must be an integer >= 0, got {rid!r}", line)
