@@ -47,3 +47,28 @@ def test_constant_chains() -> None:
 
 def test_too_few_draws_compare_nothing() -> None:
     assert split_rhat(np.zeros((2, 3, 3)), 1).tolist() == [1.0, 1.0, 1.0]
+
+
+def test_many_failed_checks_print_one_line_few_print_one_each(capsys) -> None:
+    """Up to MAX_CONVERGENCE_LINES units get a line each; more are summed up in one line."""
+    from romap.inference.convergence import (  # noqa: PLC0415
+        MAX_CONVERGENCE_LINES,
+        convergence_notes,
+        warn_if_unconverged,
+    )
+
+    bad = np.array([1.0, np.inf, 2.0])  # 2 of 3 segments fail
+    with convergence_notes("map"):
+        for r in range(MAX_CONVERGENCE_LINES):
+            warn_if_unconverged(bad, f"room R{r}")
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == MAX_CONVERGENCE_LINES
+    assert lines[0].startswith("romap map: warning: room R0: Gibbs chains disagree on 2 of 3")
+    with convergence_notes("map"):
+        for r in range(8):
+            warn_if_unconverged(bad[: 2 + (r == 5)], f"room R{r}")
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith("romap map: warning: Gibbs chains disagree in 8 labelling units on "
+                           "9 of 17 of their segments")
+    assert "room R5 (2 of 3)" in line.split("most: ")[1].split(",")[0]
+    assert "and 3 more" in line

@@ -29,8 +29,19 @@ import numpy as np
 RHAT_THRESHOLD = 1.05
 
 
+#: At most this many convergence warnings of one run are printed one per line; more are
+#: summed up in one line (a building of 50 rooms must not bury its summary).
+MAX_CONVERGENCE_LINES = 3
+
+
 class SamplerConvergenceWarning(UserWarning):
-    """The chains of a labelling disagree (R-hat above :data:`RHAT_THRESHOLD`)."""
+    """The chains of a labelling disagree (R-hat above :data:`RHAT_THRESHOLD`); ``where``
+    names the unit, ``n_bad`` of ``n_segments`` segments failed."""
+
+    def __init__(self, message: str, where: str = "", n_bad: int = 0,
+                 n_segments: int = 0) -> None:
+        super().__init__(message)
+        self.where, self.n_bad, self.n_segments = where, n_bad, n_segments
 
 
 def split_rhat(half_counts: np.ndarray, n_per_half: int) -> np.ndarray:
@@ -73,18 +84,36 @@ def warn_if_unconverged(rhat: np.ndarray, where: str = "") -> None:
     """Issue a :class:`SamplerConvergenceWarning` when the check fails."""
     message = convergence_message(rhat, where)
     if message is not None:
-        warnings.warn(message, SamplerConvergenceWarning, stacklevel=3)
+        n_bad = int(np.count_nonzero(~(rhat <= RHAT_THRESHOLD)))
+        warnings.warn(SamplerConvergenceWarning(message, where, n_bad, len(rhat)),
+                      stacklevel=3)
+
+
+def convergence_summary(notes: list[SamplerConvergenceWarning]) -> str:
+    """One line for many failed checks: how many units and segments, the worst units first."""
+    worst = sorted(notes, key=lambda w: -w.n_bad)
+    names = ", ".join(f"{w.where or 'map'} ({w.n_bad} of {w.n_segments})" for w in worst[:5])
+    more = f" and {len(notes) - 5} more" if len(notes) > 5 else ""
+    return (f"Gibbs chains disagree in {len(notes)} labelling units on "
+            f"{sum(w.n_bad for w in notes)} of {sum(w.n_segments for w in notes)} of their "
+            f"segments (R-hat > {RHAT_THRESHOLD}; most: {names}{more}); their labels and "
+            "marginals depend on the seed: add chains or block moves (--chains, --block-every)")
 
 
 @contextmanager
 def convergence_notes(verb: str) -> Iterator[None]:
-    """Print every :class:`SamplerConvergenceWarning` raised inside as one stderr line
-    ``romap VERB: warning: ...`` (the CLI's form); other warnings are shown as usual."""
+    """Print the :class:`SamplerConvergenceWarning` raised inside as stderr lines
+    ``romap VERB: warning: ...`` (the CLI's form): one per unit up to
+    :data:`MAX_CONVERGENCE_LINES`, else one line for all (:func:`convergence_summary`); other
+    warnings are shown as usual."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SamplerConvergenceWarning)
         yield
+    notes = [w.message for w in caught if issubclass(w.category, SamplerConvergenceWarning)]
     for w in caught:
-        if issubclass(w.category, SamplerConvergenceWarning):
-            print(f"romap {verb}: warning: {w.message}", file=sys.stderr)
-        else:
+        if not issubclass(w.category, SamplerConvergenceWarning):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    lines = ([str(n) for n in notes] if len(notes) <= MAX_CONVERGENCE_LINES
+             else [convergence_summary(notes)])
+    for line in lines:
+        print(f"romap {verb}: warning: {line}", file=sys.stderr)
