@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from romap import numba_cache
 from romap.inference.kernel import KernelSweeper
 from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import local_features as _local_features
@@ -25,6 +26,8 @@ from romap.inference.kernel_terms import variance as _variance
 from romap.model import layout
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
+
+numba_cache.configure()  # before any cache=True kernel is defined
 
 
 @njit(cache=True, error_model="numpy")
