@@ -8,9 +8,10 @@ number of marginal differences above 0.05, and how many hallways failed the R-ha
 (seed 0). ``--maps DIR`` adds the paper's labelled ``.map`` files (their hallways; no labels
 are used). ``--before-src PATH`` first runs the same comparison in a subprocess on another
 source tree (e.g. ``/work/main/src``, the sampler before this change), so before and after
-come from the same run. Times are CPU seconds per labelling of the whole log (the machine may
-be shared), after one untimed warm-up labelling (numba compilation). ``--compare DIR0 DIR1``
-compares two ``romap map`` output folders.
+come from the same run; ``--same-settings`` gives that run this command's sampler flags
+(to time a driver change under the same sampler). Times are CPU seconds per labelling of the
+whole log (the machine may be shared), after one untimed warm-up labelling (numba
+compilation). ``--compare DIR0 DIR1`` compares two ``romap map`` output folders.
 
 Run: ``PYTHONPATH=src python benchmarks/seed_agreement.py --before-src ../main/src``
 """
@@ -144,6 +145,28 @@ def compare_dirs(dir0: Path, dir1: Path) -> dict:
     return agreement(a.labels, a.marginals, b.labels, b.marginals)
 
 
+#: Sampler flags of this script and their types (``--blocks`` is ``block_every``).
+SAMPLER_FLAGS = (("chains", int), ("sweeps", int), ("burn-in", int), ("anneal", int),
+                 ("temps", int), ("min-beta", float), ("start", str), ("blocks", int),
+                 ("decision", str))
+
+
+def flag_dest(flag: str) -> str:
+    """The Labeler attribute a sampler flag sets."""
+    return {"chains": "n_chains", "sweeps": "n_sweeps", "temps": "n_temps",
+            "blocks": "block_every"}.get(flag, flag.replace("-", "_"))
+
+
+def sampler_flags(args: argparse.Namespace) -> list[str]:
+    """The sampler flags given on this command line, to repeat them in the before run."""
+    out = []
+    for flag, _ in SAMPLER_FLAGS:
+        value = getattr(args, flag_dest(flag))
+        if value is not None:
+            out += [f"--{flag}", str(value)]
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--logs", type=Path, default=LOGS)
@@ -154,14 +177,12 @@ def main() -> None:
     ap.add_argument("--model", default=None)
     ap.add_argument("--before-src", type=Path, default=None,
                     help="also run on this source tree (its defaults) in a subprocess first")
+    ap.add_argument("--same-settings", action="store_true",
+                    help="give the --before-src run this run's sampler flags (default: its own)")
     ap.add_argument("--json", action="store_true", help="print one JSON object only")
     ap.add_argument("--compare", nargs=2, type=Path, metavar="DIR")
-    for flag, kind in (("chains", int), ("sweeps", int), ("burn-in", int), ("anneal", int),
-                       ("temps", int), ("min-beta", float), ("start", str), ("blocks", int),
-                       ("decision", str)):
-        dest = {"chains": "n_chains", "sweeps": "n_sweeps", "temps": "n_temps",
-                "blocks": "block_every"}.get(flag, flag.replace("-", "_"))
-        ap.add_argument(f"--{flag}", dest=dest, type=kind, default=None)
+    for flag, kind in SAMPLER_FLAGS:
+        ap.add_argument(f"--{flag}", dest=flag_dest(flag), type=kind, default=None)
     args = ap.parse_args()
     if args.compare:
         print(json.dumps(compare_dirs(*args.compare)))
@@ -171,9 +192,12 @@ def main() -> None:
         cmd = [sys.executable, __file__, "--json", "--logs", str(args.logs), "--cache",
                str(args.cache)] + (["--model", args.model] if args.model else [])
         cmd += ["--maps", str(args.maps)] if args.maps is not None else []
+        if args.same_settings:
+            cmd += sampler_flags(args)
         before = json.loads(subprocess.run(cmd, env=env, check=True, capture_output=True,
                                            text=True).stdout.strip().splitlines()[-1])
-        print_table(f"before ({args.before_src}, its default sampler)", before)
+        which = "the same settings" if args.same_settings else "its default sampler"
+        print_table(f"before ({args.before_src}, {which})", before)
     rows = run_logs(args)
     if args.json:
         print(json.dumps(rows))
