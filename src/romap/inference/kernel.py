@@ -420,10 +420,22 @@ def _notice_wanted() -> bool:
     return bool(getattr(sys.stderr, "isatty", lambda: False)())
 
 
+#: The dispatcher known to hold a compiled signature (by identity: a test may replace it).
+_compiled_dispatcher: object = None
+
+
 def ensure_compiled(args: tuple) -> None:
     """Compile or load :func:`run_sweeps` for these argument types with zero sweeps, printing
-    one line to stderr if that takes longer than :data:`NOTICE_AFTER_S` (a cold cache)."""
+    one line to stderr if that takes longer than :data:`NOTICE_AFTER_S` (a cold cache).
+
+    Every sweeper passes the same argument types, so one compiled signature serves all calls;
+    after the first it is remembered in a flag (asking the dispatcher for its signatures costs
+    more than a short chunk of sweeps)."""
+    global _compiled_dispatcher  # noqa: PLW0603  (a process-wide fact about the dispatcher)
+    if _compiled_dispatcher is run_sweeps:
+        return
     if run_sweeps.signatures:
+        _compiled_dispatcher = run_sweeps
         return
     timer = None
     if _notice_wanted():
@@ -436,6 +448,7 @@ def ensure_compiled(args: tuple) -> None:
         empty[0] = args[0].copy()
         empty[1], empty[-2], empty[-1] = args[1][:0], args[-2][:0], args[-1][:0]
         run_sweeps(*empty)
+        _compiled_dispatcher = run_sweeps
     finally:
         if timer is not None:
             timer.cancel()

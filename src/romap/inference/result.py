@@ -46,6 +46,16 @@ class GibbsResult:
         return bool(np.all(self.rhat <= RHAT_THRESHOLD))
 
 
+def label_counts(trace: np.ndarray) -> np.ndarray:
+    """(n, 3) how often each segment (column of the (sweeps, n) ``trace``) holds each label:
+    one ``bincount`` over ``label + 3 * column`` instead of a comparison per label."""
+    n = trace.shape[1]
+    if len(trace) == 0:
+        return np.zeros((n, N_LABELS), dtype=np.int64)
+    codes = trace.astype(np.int64) + N_LABELS * np.arange(n)
+    return np.bincount(codes.ravel(), minlength=N_LABELS * n).reshape(n, N_LABELS)
+
+
 class SampleAccumulator:
     """Counts, per-half counts (for R-hat), energies, features and best states of the β = 1
     replicas, over all hallways."""
@@ -76,13 +86,12 @@ class SampleAccumulator:
         kept = trace[first:]
         lo = at + first - self.burn_in  # kept-sample index of kept[0]
         n_kept = self.sample_feats.shape[1]
-        pos = lo + np.arange(len(kept))
-        for lab in range(N_LABELS):
-            hit = kept == lab
-            self.counts[inst.index, lab] += hit.sum(axis=0)
-            self.half_counts[2 * c, inst.index, lab] += hit[pos < self.half].sum(axis=0)
-            self.half_counts[2 * c + 1, inst.index, lab] += hit[pos >= n_kept - self.half].sum(
-                axis=0)
+        # kept samples lo.. in order: the first half is a leading slice, the second a trailing
+        first_half = kept[: max(min(self.half - lo, len(kept)), 0)]
+        second_half = kept[max(n_kept - self.half - lo, 0) :]
+        self.counts[inst.index] += label_counts(kept)
+        self.half_counts[2 * c, inst.index] += label_counts(first_half)
+        self.half_counts[2 * c + 1, inst.index] += label_counts(second_half)
         self.sample_feats[c, lo : lo + len(kept)] += feats[first:]
         j = int(np.argmax(e[first:]))
         if e[first + j] > self.best_energy:
