@@ -12,18 +12,25 @@ here. Scored: the room and hall segments of the held-out buildings. Candidates:
 * ``room s=S``: a room model trained (pseudo-likelihood, ``all`` features, prior std S) on the
   room units of the other folds' buildings, with and without the rules.
 
+``--wall-lines NAME`` recomputes every room's and hall's wall lines and wall groups on the
+cached maps with one of :data:`WALL_LINE_SETTINGS` before cutting the units (the room model of
+each fold is then trained on those groups too).
+
 Prints, per candidate, the cross-validated accuracy and confusion matrix (rows true W D O).
 """
 
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 
 import numpy as np
 
 from romap.learning.training import RomapLearner
 from romap.pipeline import resolve_labeler
+from romap.regions.params import RegionParams
 from romap.regions.room_rules import apply_room_rules
+from romap.regions.segments import room_wall_lines
 from romap.segment_map import Region, SegmentMap
 from romap.sim.room_training import building_maps, room_units
 
@@ -34,6 +41,29 @@ CANDIDATES = (("default", None, False), ("default+rules", None, True),
               ("room s=3 +rules", 3.0, True), ("room s=1", 1.0, False))
 
 Unit = tuple[SegmentMap, Region]
+
+#: Wall-line finders compared with ``--wall-lines``: name -> RegionParams changes.
+WALL_LINE_SETTINGS = {
+    "two": {},
+    "all": {"wall_lines_per_direction": None},
+    "two+dirs": {"extra_wall_directions": True},
+    "all+dirs": {"wall_lines_per_direction": None, "extra_wall_directions": True},
+    "two+short": {"min_wall_length": 0.5},
+}
+
+
+def with_wall_lines(seg_map: SegmentMap, params: RegionParams) -> SegmentMap:
+    """``seg_map`` with every room's and hall's wall lines and wall groups found again."""
+    groups = np.array(seg_map.wall_groups, copy=True)
+    table = dict(seg_map.region_table)
+    for rid, region in table.items():
+        if region.kind == "hallway":
+            continue
+        idx = np.flatnonzero(seg_map.regions == rid)
+        lines, g = room_wall_lines(seg_map, idx, params)
+        groups[idx] = g
+        table[rid] = replace(region, wall_lines=tuple(lines))
+    return replace(seg_map, wall_groups=groups, region_table=table)
 
 
 def _label(labeler, units: list[Unit], rules: bool, confusion: np.ndarray) -> None:
@@ -66,8 +96,14 @@ def main() -> None:
     parser.add_argument("--seeds", nargs="*", type=int, default=list(range(100, 108)))
     parser.add_argument("--cache", default=None, help="cache folder of the building maps")
     parser.add_argument("--only", nargs="*", default=None, help="candidate names to run")
+    parser.add_argument("--wall-lines", choices=sorted(WALL_LINE_SETTINGS), default=None,
+                        help="find the rooms' wall lines again with this setting")
     args = parser.parse_args()
     maps = building_maps(args.seeds, args.cache)
+    if args.wall_lines is not None:
+        params = RegionParams(**WALL_LINE_SETTINGS[args.wall_lines])
+        maps = [with_wall_lines(m, params) for m in maps]
+        print(f"wall lines: {args.wall_lines} {WALL_LINE_SETTINGS[args.wall_lines]}")
     units = {s: room_units(m) for s, m in zip(args.seeds, maps, strict=True)}
     folds = [args.seeds[i:i + 2] for i in range(0, len(args.seeds), 2)]
     n = sum(len(u) for us in units.values() for u, _ in us)

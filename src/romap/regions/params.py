@@ -47,6 +47,10 @@ class RegionParams:
         wall_offset: segments within this distance of a wall line belong to it (door recesses)
             (m). Default 0.6.
         min_wall_length: a room's wall line holds at least this much segment length (m). 1.0.
+        wall_lines_per_direction: at most this many wall lines per direction of a room, the
+            ones holding most length (None: all). Default 2.
+        extra_wall_directions: also look for wall lines along long segments off the room's
+            two dominant directions (bent or slanted walls). Default False.
     """
 
     hallways: HallwayParams = field(default_factory=_wide_hallways)
@@ -62,3 +66,5 @@ class RegionParams:
     wall_gap: float = 0.25
     wall_offset: float = 0.6
     min_wall_length: float = 1.0
+    wall_lines_per_direction: int | None = 2
+    extra_wall_directions: bool = False

@@ -8,7 +8,9 @@ length), by majority, when they lie within ``segment_reach``; otherwise to no re
 A room's wall lines are found per dominant direction (the region's wall direction and its
 perpendicular): the offsets of the segments parallel to it are split where they leave a gap of
 more than ``wall_gap``, and the two clusters holding most length (at least ``min_wall_length``)
-are wall lines. A segment's wall group is the nearest parallel wall line within ``wall_offset``.
+are wall lines (``wall_lines_per_direction``; ``extra_wall_directions`` adds the directions of
+long segments off both). A segment's wall group is the nearest parallel wall line within
+``wall_offset``.
 """
 
 from __future__ import annotations
@@ -93,9 +95,31 @@ def _clusters(offsets: np.ndarray, weights: np.ndarray, gap: float) -> list[np.n
     return [g for g in np.split(order, cuts) if weights[g].sum() > 0]
 
 
+def _line_directions(dirs: np.ndarray, lengths: np.ndarray, axis: np.ndarray,
+                     p: RegionParams) -> list[np.ndarray]:
+    """Directions to look for wall lines along: the room's axis and its perpendicular, then
+    (``p.extra_wall_directions``) the direction of each segment of at least
+    ``min_wall_length`` more than a third of ``wall_angle`` off every one already taken,
+    longest first (a bent or slanted wall)."""
+    out = [axis, np.array([-axis[1], axis[0]])]
+    if not p.extra_wall_directions:
+        return out
+    cos = np.cos(p.wall_angle / 3.0)
+    for k in np.argsort(-lengths):
+        if lengths[k] < p.min_wall_length:
+            break
+        if all(abs(float(dirs[k] @ d)) < cos for d in out):
+            out.append(dirs[k] / max(float(np.hypot(*dirs[k])), 1e-12))
+    return out
+
+
 def room_wall_lines(seg_map: SegmentMap, index: np.ndarray,
                     p: RegionParams) -> tuple[list[Line], np.ndarray]:
-    """Wall lines of the room holding segments ``index``, and each one's group (or -1)."""
+    """Wall lines of the room holding segments ``index``, and each one's group (or -1).
+
+    Per direction (:func:`_line_directions`; a segment counts for the one nearest its own),
+    the ``p.wall_lines_per_direction`` clusters holding most length (None: every cluster) of at
+    least ``min_wall_length`` are lines."""
     groups = np.full(len(index), NO_WALL_GROUP, dtype=np.int64)
     lines: list[Line] = []
     if len(index) == 0:
@@ -106,16 +130,18 @@ def room_wall_lines(seg_map: SegmentMap, index: np.ndarray,
     dirs = seg_map.directions[index]
     axis = dominant_direction(starts, ends)
     best_dist = np.full(len(index), np.inf)
-    for direction in (axis, np.array([-axis[1], axis[0]])):
+    directions = _line_directions(dirs, lengths, axis, p)
+    closest = np.argmax(np.abs(dirs @ np.array(directions).T), axis=1)
+    for k, direction in enumerate(directions):
         normal = np.array([-direction[1], direction[0]])
-        parallel = np.abs(dirs @ direction) >= np.cos(p.wall_angle)
+        parallel = (np.abs(dirs @ direction) >= np.cos(p.wall_angle)) & (closest == k)
         idx = np.flatnonzero(parallel)
         if len(idx) == 0:
             continue
         offsets = mids[idx] @ normal
         clusters = _clusters(offsets, lengths[idx], p.wall_gap)
         clusters.sort(key=lambda g: -lengths[idx[g]].sum())
-        for g in clusters[:2]:
+        for g in clusters[:p.wall_lines_per_direction]:
             members = idx[g]
             if lengths[members].sum() < p.min_wall_length:
                 continue
