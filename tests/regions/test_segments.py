@@ -32,12 +32,20 @@ def test_two_lines_per_direction_by_default() -> None:
 
 def test_every_long_enough_cluster_with_no_limit() -> None:
     seg_map = _room([((1, 2), (3, 2)), ((4, 1), (4.5, 1))])  # 2 m line; 0.5 m piece: too short
-    lines, groups = _lines(seg_map, wall_lines_per_direction=None)
+    lines, groups = _lines(seg_map, wall_lines_per_direction=None, min_wall_length=1.0)
     assert len(lines) == 5
     assert groups[4] not in groups[:4]
     assert groups[5] == NO_WALL_GROUP
     (x0, y0), (x1, y1) = lines[groups[4]]
     assert np.allclose(sorted([x0, x1]), [1, 3]) and np.allclose([y0, y1], 2)
+
+
+def test_a_short_wall_piece_is_a_line_from_half_a_metre() -> None:
+    seg_map = _room([((6.0, 1.0), (6.0, 1.6))])  # 0.6 m back-wall piece, nothing beside it
+    seg_map = seg_map.subset(np.array([0, 2, 4]))  # a glimpse: two long walls and the piece
+    lines, groups = _lines(seg_map)
+    assert len(lines) == 3 and groups[2] == 2
+    assert _lines(seg_map, min_wall_length=1.0)[1][2] == NO_WALL_GROUP
 
 
 def test_a_slanted_wall_gets_its_own_direction() -> None:

@@ -10,7 +10,7 @@ from romap.learning.model_file import read_training_record
 from romap.regions import find_regions
 from romap.regions.room_model import ROOM_SIGMA, TRAINING_SEEDS, room_model_path
 from romap.sim import room_training
-from romap.sim.room_training import building_maps, room_units
+from romap.sim.room_training import building_map_path, building_maps, room_units
 from tests.regions.world import corridor_and_room
 
 
@@ -45,7 +45,7 @@ def test_building_maps_are_simulated_once_then_read(tmp_path, monkeypatch) -> No
     again = building_maps([5], tmp_path)
     assert calls == [5]
     np.testing.assert_array_equal(first[0].regions, again[0].regions)
-    assert (tmp_path / "building-v1-seed5.json").is_file()
+    assert building_map_path(tmp_path, 5).is_file()
 
 
 def test_shipped_room_model_records_its_training() -> None:

@@ -46,7 +46,8 @@ class RegionParams:
         wall_gap: gap along the offset axis that separates two wall lines of a room (m). 0.25.
         wall_offset: segments within this distance of a wall line belong to it (door recesses)
             (m). Default 0.6.
-        min_wall_length: a room's wall line holds at least this much segment length (m). 1.0.
+        min_wall_length: a room's wall line holds at least this much segment length (m). 0.5
+            (chosen on simulated buildings 100-115, docs/extraction.md).
         wall_lines_per_direction: at most this many wall lines per direction of a room, the
             ones holding most length (None: all). Default 2.
         extra_wall_directions: also look for wall lines along long segments off the room's
@@ -65,6 +66,6 @@ class RegionParams:
     wall_angle: float = float(np.deg2rad(15.0))
     wall_gap: float = 0.25
     wall_offset: float = 0.6
-    min_wall_length: float = 1.0
+    min_wall_length: float = 0.5
     wall_lines_per_direction: int | None = 2
     extra_wall_directions: bool = False

@@ -26,7 +26,7 @@ from romap.regions.units import unit_view
 from romap.segment_map import Region, SegmentMap
 
 #: Bump when the simulator or the pipeline change what a cached building map holds.
-ROOM_DATA_VERSION = 1
+ROOM_DATA_VERSION = 2
 #: Default cache folder of simulated building maps.
 DEFAULT_BUILDING_CACHE = Path.home() / ".cache" / "romap" / "sim-buildings"
 #: First seed of the training / validation buildings (seeds below are for reporting only).
