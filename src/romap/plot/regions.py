@@ -99,12 +99,15 @@ def region_figure(seg_map: SegmentMap, region_id: int, *,
         if mistakes is not None:
             head += f", {int(mistakes.sum())} mistake{'s' * (int(mistakes.sum()) != 1)}"
         panels.append((head, pred, mistakes))
-    panel_w = max(scale * span[0], 2.5)
+    margin_l, gap = S.LEFT_MARGIN, 0.6
+    # panels share the figure's minimum width (the title and legend need it) rather than
+    # leaving it empty beside them
+    fill = (MIN_WIDTH - margin_l - S.RIGHT_MARGIN - (len(panels) - 1) * gap) / len(panels)
+    panel_w = max(scale * span[0], 2.5, fill)
     panel_h = max(scale * span[1], 1.5)
     # a panel widened to its minimum shows more of the map around the region, same scale
     centre, half = 0.5 * (lo + hi), 0.5 * np.array([panel_w, panel_h]) / scale
     lo, hi = centre - half, centre + half
-    margin_l, gap = S.LEFT_MARGIN, 0.6
     width = margin_l + len(panels) * panel_w + (len(panels) - 1) * gap + S.RIGHT_MARGIN
     height = S.HEADER_HEIGHT + 0.3 + panel_h + S.PANEL_OVERHEAD
     width = max(width, MIN_WIDTH)
