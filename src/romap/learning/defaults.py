@@ -20,18 +20,29 @@ from romap.learning.model_file import read_training_record
 DEFAULT_MODEL_FILE = "default_model.json"
 
 
+def packaged_model_path(file_name: str) -> Path:
+    """Where a model file packaged in ``romap/data`` lives."""
+    return Path(str(resources.files("romap") / "data" / file_name))
+
+
+def load_packaged_model(file_name: str, what: str) -> Labeler:
+    """The labeller of a packaged model file, ready to ``predict``; ``what`` names it in the
+    error when the installation lacks it."""
+    path = packaged_model_path(file_name)
+    if not path.is_file():
+        msg = f"the {what} {path} is missing from this romap installation"
+        raise RomapError(msg)
+    return Labeler.load(path)
+
+
 def default_model_path() -> Path:
     """Where the packaged default model lives."""
-    return Path(str(resources.files("romap") / "data" / DEFAULT_MODEL_FILE))
+    return packaged_model_path(DEFAULT_MODEL_FILE)
 
 
 def default_model() -> Labeler:
     """The packaged default labeller, ready to ``predict``."""
-    path = default_model_path()
-    if not path.is_file():
-        msg = f"the default model {path} is missing from this romap installation"
-        raise RomapError(msg)
-    return Labeler.load(path)
+    return load_packaged_model(DEFAULT_MODEL_FILE, "default model")
 
 
 def default_model_info() -> dict[str, Any]:

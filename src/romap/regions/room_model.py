@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Sequence
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -33,18 +32,16 @@ REBUILD_COMMAND = "python -m romap.regions.room_model --out src/romap/data/room_
 
 def room_model_path() -> Path:
     """Where the packaged room model lives."""
-    return Path(str(resources.files("romap") / "data" / ROOM_MODEL_FILE))
+    from romap.learning.defaults import packaged_model_path  # noqa: PLC0415  (imports the model)
+
+    return packaged_model_path(ROOM_MODEL_FILE)
 
 
 def default_room_model() -> Any:
     """The packaged room labeller (a :class:`romap.labeler.Labeler`), ready to ``predict``."""
-    from romap.labeler import Labeler  # noqa: PLC0415  (the model is heavy)
+    from romap.learning.defaults import load_packaged_model  # noqa: PLC0415  (the model is heavy)
 
-    path = room_model_path()
-    if not path.is_file():
-        msg = f"the room model {path} is missing from this romap installation"
-        raise RomapError(msg)
-    return Labeler.load(path)
+    return load_packaged_model(ROOM_MODEL_FILE, "room model")
 
 
 def train_room_model(seeds: Sequence[int] = TRAINING_SEEDS, cache_dir: str | Path | None = None,
