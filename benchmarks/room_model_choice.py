@@ -14,7 +14,8 @@ here. Scored: the room and hall segments of the held-out buildings. Candidates:
 
 ``--wall-lines NAME`` recomputes every room's and hall's wall lines and wall groups on the
 cached maps with one of :data:`WALL_LINE_SETTINGS` before cutting the units (the room model of
-each fold is then trained on those groups too).
+each fold is then trained on those groups too); ``--features NAME`` trains the room models
+with another feature set of :data:`romap.model.FEATURE_SETS` (default ``all``).
 
 Prints, per candidate, the cross-validated accuracy and confusion matrix (rows true W D O).
 """
@@ -76,7 +77,7 @@ def _label(labeler, units: list[Unit], rules: bool, confusion: np.ndarray) -> No
 
 
 def cross_validate(units: dict[int, list[Unit]], folds: list[list[int]], sigma: float | None,
-                   rules: bool) -> np.ndarray:
+                   rules: bool, features: str = "all") -> np.ndarray:
     """Confusion matrix of one candidate over the held-out folds."""
     confusion = np.zeros((3, 3), dtype=int)
     default = resolve_labeler(None)
@@ -86,7 +87,7 @@ def cross_validate(units: dict[int, list[Unit]], folds: list[list[int]], sigma: 
             labeler = default
         else:
             train = [view for s in units if s not in fold for view, _ in units[s]]
-            labeler = RomapLearner("all", method="pl", sigma=sigma).fit(train)
+            labeler = RomapLearner(features, method="pl", sigma=sigma).fit(train)
         _label(labeler, held, rules, confusion)
     return confusion
 
@@ -98,6 +99,8 @@ def main() -> None:
     parser.add_argument("--only", nargs="*", default=None, help="candidate names to run")
     parser.add_argument("--wall-lines", choices=sorted(WALL_LINE_SETTINGS), default=None,
                         help="find the rooms' wall lines again with this setting")
+    parser.add_argument("--features", default="all",
+                        help="feature set of the room models (romap.model.FEATURE_SETS)")
     args = parser.parse_args()
     maps = building_maps(args.seeds, args.cache)
     if args.wall_lines is not None:
@@ -107,12 +110,12 @@ def main() -> None:
     units = {s: room_units(m) for s, m in zip(args.seeds, maps, strict=True)}
     folds = [args.seeds[i:i + 2] for i in range(0, len(args.seeds), 2)]
     n = sum(len(u) for us in units.values() for u, _ in us)
-    print(f"{len(folds)}-fold cross-validation over buildings {args.seeds}: "
+    print(f"features {args.features}; {len(folds)}-fold cross-validation over buildings {args.seeds}: "
           f"{sum(map(len, units.values()))} room/hall units, {n} segments")
     for name, sigma, rules in CANDIDATES:
         if args.only is not None and name not in args.only:
             continue
-        c = cross_validate(units, folds, sigma, rules)
+        c = cross_validate(units, folds, sigma, rules, args.features)
         rows = " | ".join(" ".join(f"{v:3d}" for v in row) for row in c)
         print(f"{name:20s} accuracy {np.trace(c) / c.sum():6.1%}  confusion (true W D O) {rows}",
               flush=True)
