@@ -25,6 +25,9 @@ from romap.errors import RomapError
 ROOM_MODEL_FILE = "room_model.json"
 #: Prior std of the room model's weights (chosen by cross-validation, module docstring).
 ROOM_SIGMA = 0.5
+#: Feature set of the room model (:data:`romap.model.FEATURE_SETS`; chosen by the same
+#: cross-validation, docs/extraction.md).
+ROOM_FEATURES = "all"
 #: Simulated buildings the shipped room model is trained on.
 TRAINING_SEEDS = tuple(range(100, 116))
 REBUILD_COMMAND = "python -m romap.regions.room_model --out src/romap/data/room_model.json"
@@ -45,7 +48,8 @@ def default_room_model() -> Any:
 
 
 def train_room_model(seeds: Sequence[int] = TRAINING_SEEDS, cache_dir: str | Path | None = None,
-                     sigma: float = ROOM_SIGMA) -> tuple[Any, int]:
+                     sigma: float = ROOM_SIGMA,
+                     features: str = ROOM_FEATURES) -> tuple[Any, int]:
     """A room labeller trained on the room units of buildings ``seeds``, and the unit count."""
     from romap.learning.training import RomapLearner  # noqa: PLC0415
     from romap.sim.room_training import building_maps, room_units  # noqa: PLC0415
@@ -54,7 +58,7 @@ def train_room_model(seeds: Sequence[int] = TRAINING_SEEDS, cache_dir: str | Pat
     if not units:
         msg = "the simulated buildings hold no room or hall with true labels"
         raise RomapError(msg)
-    return RomapLearner("all", method="pl", sigma=sigma).fit(units), len(units)
+    return RomapLearner(features, method="pl", sigma=sigma).fit(units), len(units)
 
 
 def main(argv: Sequence[str] | None = None) -> None:
