@@ -15,7 +15,8 @@ here. Scored: the room and hall segments of the held-out buildings. Candidates:
 ``--wall-lines NAME`` recomputes every room's and hall's wall lines and wall groups on the
 cached maps with one of :data:`WALL_LINE_SETTINGS` before cutting the units (the room model of
 each fold is then trained on those groups too); ``--features NAME`` trains the room models
-with another feature set of :data:`romap.model.FEATURE_SETS` (default ``all``).
+with another feature set of :data:`romap.model.FEATURE_SETS` (default ``all``); ``--jitter``
+trains on each unit and a jittered copy (:func:`romap.sim.room_training.with_jittered`).
 
 Prints, per candidate, the cross-validated accuracy and confusion matrix (rows true W D O).
 """
@@ -33,7 +34,7 @@ from romap.regions.params import RegionParams
 from romap.regions.room_rules import apply_room_rules
 from romap.regions.segments import room_wall_lines
 from romap.segment_map import Region, SegmentMap
-from romap.sim.room_training import building_maps, room_units
+from romap.sim.room_training import building_maps, room_units, with_jittered
 
 #: Candidates: name, prior std of the room model (None: the default model), rules on.
 CANDIDATES = (("default", None, False), ("default+rules", None, True),
@@ -77,7 +78,7 @@ def _label(labeler, units: list[Unit], rules: bool, confusion: np.ndarray) -> No
 
 
 def cross_validate(units: dict[int, list[Unit]], folds: list[list[int]], sigma: float | None,
-                   rules: bool, features: str = "all") -> np.ndarray:
+                   rules: bool, *, features: str = "all", jitter: bool = False) -> np.ndarray:
     """Confusion matrix of one candidate over the held-out folds."""
     confusion = np.zeros((3, 3), dtype=int)
     default = resolve_labeler(None)
@@ -87,6 +88,8 @@ def cross_validate(units: dict[int, list[Unit]], folds: list[list[int]], sigma: 
             labeler = default
         else:
             train = [view for s in units if s not in fold for view, _ in units[s]]
+            if jitter:
+                train = with_jittered(train)
             labeler = RomapLearner(features, method="pl", sigma=sigma).fit(train)
         _label(labeler, held, rules, confusion)
     return confusion
@@ -101,6 +104,8 @@ def main() -> None:
                         help="find the rooms' wall lines again with this setting")
     parser.add_argument("--features", default="all",
                         help="feature set of the room models (romap.model.FEATURE_SETS)")
+    parser.add_argument("--jitter", action="store_true",
+                        help="train on the units and a jittered copy of each (room_training)")
     args = parser.parse_args()
     maps = building_maps(args.seeds, args.cache)
     if args.wall_lines is not None:
@@ -110,12 +115,14 @@ def main() -> None:
     units = {s: room_units(m) for s, m in zip(args.seeds, maps, strict=True)}
     folds = [args.seeds[i:i + 2] for i in range(0, len(args.seeds), 2)]
     n = sum(len(u) for us in units.values() for u, _ in us)
-    print(f"features {args.features}; {len(folds)}-fold cross-validation over buildings {args.seeds}: "
+    print(f"features {args.features}, jitter {args.jitter}; {len(folds)}-fold "
+          f"cross-validation over buildings {args.seeds}: "
           f"{sum(map(len, units.values()))} room/hall units, {n} segments")
     for name, sigma, rules in CANDIDATES:
         if args.only is not None and name not in args.only:
             continue
-        c = cross_validate(units, folds, sigma, rules, args.features)
+        c = cross_validate(units, folds, sigma, rules, features=args.features,
+                           jitter=args.jitter)
         rows = " | ".join(" ".join(f"{v:3d}" for v in row) for row in c)
         print(f"{name:20s} accuracy {np.trace(c) / c.sum():6.1%}  confusion (true W D O) {rows}",
               flush=True)

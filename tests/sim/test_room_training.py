@@ -54,3 +54,32 @@ def test_shipped_room_model_records_its_training() -> None:
     assert min(TRAINING_SEEDS) >= room_training.FIRST_TRAINING_SEED  # never the report seeds
     assert record["sigma"] == ROOM_SIGMA and record["features"] == "all"
     assert "romap.regions.room_model" in record["command"]
+
+
+def test_jittered_keeps_lengths_labels_and_groups_and_moves_by_the_given_amounts() -> None:
+    m = _map_with_truth()
+    rng = np.random.default_rng(3)
+    j = room_training.jittered(m, rng, angle=np.deg2rad(2.0), offset=0.03)
+    np.testing.assert_allclose(j.lengths, m.lengths, rtol=1e-12)
+    assert np.array_equal(j.true_labels, m.true_labels)
+    assert np.array_equal(j.wall_groups, m.wall_groups)
+    cos = np.abs(np.sum(j.directions * m.directions, axis=1))
+    turn = np.arccos(np.clip(cos, -1.0, 1.0))
+    assert np.all(turn < np.deg2rad(2.0) * 6) and np.any(turn > 0)
+    # the midpoint moves along the (turned) segment's normal only
+    move = j.midpoints - m.midpoints
+    along = np.abs(np.sum(move * j.directions, axis=1))
+    np.testing.assert_allclose(along, 0.0, atol=1e-9 * max(1.0, float(np.abs(m.starts).max())))
+    assert np.all(np.hypot(*move.T) < 0.03 * 6)
+
+
+def test_jittered_with_zero_sizes_is_the_unit_and_with_jittered_doubles_the_units() -> None:
+    m = _map_with_truth()
+    same = room_training.jittered(m, np.random.default_rng(0), angle=0.0, offset=0.0)
+    np.testing.assert_allclose(same.starts, m.starts, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(same.ends, m.ends, rtol=0, atol=1e-12)
+    units = room_training.with_jittered([m, m], seed=5)
+    again = room_training.with_jittered([m, m], seed=5)
+    assert len(units) == 4 and units[0] is m
+    assert np.array_equal(units[3].starts, again[3].starts)
+    assert not np.allclose(units[2].starts, units[3].starts)

@@ -17,6 +17,7 @@ up; seeds 0-2 (the benchmark's) are never used for a choice (``docs/extraction.m
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +32,9 @@ ROOM_DATA_VERSION = 2
 DEFAULT_BUILDING_CACHE = Path.home() / ".cache" / "romap" / "sim-buildings"
 #: First seed of the training / validation buildings (seeds below are for reporting only).
 FIRST_TRAINING_SEED = 100
+#: Jitter of :func:`jittered`: std of the turn (rad) and of the shift along the normal (m).
+JITTER_ANGLE = float(np.deg2rad(2.0))
+JITTER_OFFSET = 0.03
 
 
 def simulate_building_map(seed: int) -> SegmentMap:
@@ -78,3 +82,25 @@ def room_units(seg_map: SegmentMap) -> list[tuple[SegmentMap, Region]]:
         if len(keep):
             units.append((view.subset(keep), region))
     return units
+
+
+def jittered(unit: SegmentMap, rng: np.random.Generator, angle: float = JITTER_ANGLE,
+             offset: float = JITTER_OFFSET) -> SegmentMap:
+    """A copy of ``unit`` whose segments are turned about their midpoints by N(0, ``angle``)
+    and shifted along their normals by N(0, ``offset``): simulated walls are straight, real
+    ones come in pieces a few degrees and centimetres apart. Labels and groups are kept."""
+    n = len(unit)
+    mids, half = unit.midpoints, 0.5 * (unit.ends - unit.starts)
+    turn = rng.normal(0.0, angle, n)
+    c, s = np.cos(turn), np.sin(turn)
+    half = np.stack([c * half[:, 0] - s * half[:, 1], s * half[:, 0] + c * half[:, 1]], axis=1)
+    length = np.maximum(np.hypot(half[:, 0], half[:, 1]), 1e-12)
+    normal = np.stack([-half[:, 1], half[:, 0]], axis=1) / length[:, None]
+    mids = mids + rng.normal(0.0, offset, n)[:, None] * normal
+    return replace(unit, starts=mids - half, ends=mids + half)
+
+
+def with_jittered(units: Sequence[SegmentMap], seed: int = 0) -> list[SegmentMap]:
+    """``units`` followed by one :func:`jittered` copy of each (one seeded stream)."""
+    rng = np.random.default_rng(seed)
+    return [*units, *(jittered(u, rng) for u in units)]
