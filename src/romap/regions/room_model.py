@@ -28,6 +28,8 @@ ROOM_SIGMA = 0.5
 #: Feature set of the room model (:data:`romap.model.FEATURE_SETS`; chosen by the same
 #: cross-validation, docs/extraction.md).
 ROOM_FEATURES = "all"
+#: Train on each unit and a jittered copy (:func:`romap.sim.room_training.with_jittered`).
+ROOM_JITTER = False
 #: Simulated buildings the shipped room model is trained on.
 TRAINING_SEEDS = tuple(range(100, 116))
 REBUILD_COMMAND = "python -m romap.regions.room_model --out src/romap/data/room_model.json"
@@ -49,12 +51,15 @@ def default_room_model() -> Any:
 
 def train_room_model(seeds: Sequence[int] = TRAINING_SEEDS, cache_dir: str | Path | None = None,
                      sigma: float = ROOM_SIGMA,
-                     features: str = ROOM_FEATURES) -> tuple[Any, int]:
+                     features: str = ROOM_FEATURES,
+                     jitter: bool = ROOM_JITTER) -> tuple[Any, int]:
     """A room labeller trained on the room units of buildings ``seeds``, and the unit count."""
     from romap.learning.training import RomapLearner  # noqa: PLC0415
-    from romap.sim.room_training import building_maps, room_units  # noqa: PLC0415
+    from romap.sim.room_training import building_maps, room_units, with_jittered  # noqa: PLC0415
 
     units = [view for m in building_maps(seeds, cache_dir) for view, _ in room_units(m)]
+    if jitter:
+        units = with_jittered(units)
     if not units:
         msg = "the simulated buildings hold no room or hall with true labels"
         raise RomapError(msg)
@@ -69,10 +74,15 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description="Train romap's room model.")
     parser.add_argument("--out", required=True, help="model file to write")
     parser.add_argument("--cache", default=None, help="cache folder of the building maps")
+    parser.add_argument("--features", default=ROOM_FEATURES, help="feature set")
+    parser.add_argument("--jitter", action=argparse.BooleanOptionalAction, default=ROOM_JITTER,
+                        help="also train on a jittered copy of each unit")
     args = parser.parse_args(argv)
-    learner, n_units = train_room_model(cache_dir=args.cache)
+    learner, n_units = train_room_model(cache_dir=args.cache, features=args.features,
+                                        jitter=args.jitter)
     simulated = {"style": "building", "seeds": list(TRAINING_SEEDS),
                  "data_version": ROOM_DATA_VERSION, "units": n_units,
+                 "features": args.features, "jittered_copies": bool(args.jitter),
                  "chosen_by": "8-fold cross-validation over buildings 100-115 "
                               "(benchmarks/room_model_choice.py --seeds 100 ... 115)"}
     save_trained(learner, args.out, files=[], command=REBUILD_COMMAND, simulated=simulated)
