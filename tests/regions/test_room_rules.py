@@ -50,7 +50,8 @@ def test_free_standing_needs_inside_and_margin() -> None:
 def test_rules_condition_the_marginals() -> None:
     view = _view()
     marginals = np.array([[0.7, 0.2, 0.1], [0.5, 0.4, 0.1], [0.6, 0.3, 0.1], [0.5, 0.1, 0.4]])
-    out = apply_room_rules(view, _room(), _labelled(view, marginals), margin=0.5)
+    out = apply_room_rules(view, _room(), _labelled(view, marginals), margin=0.5,
+                           long_wall=None)
     # on a wall line: untouched
     np.testing.assert_array_equal(out.marginals[0], marginals[0])
     assert out.labels[0] == Label.WALL
@@ -69,7 +70,7 @@ def test_rules_keep_allowed_labels_and_split_evenly_when_nothing_is_left() -> No
     view = _view()
     certain = np.tile([1.0, 0.0, 0.0], (4, 1))
     labelled = replace(_labelled(view, certain), labels=np.array([0, 0, 1, 0], dtype=np.int8))
-    out = apply_room_rules(view, _room(), labelled, margin=0.5)
+    out = apply_room_rules(view, _room(), labelled, margin=0.5, long_wall=None)
     assert out.labels.tolist() == [Label.WALL, Label.OTHER, Label.DOOR, Label.OTHER]
     np.testing.assert_allclose(out.marginals[1], [0.0, 0.0, 1.0])
     np.testing.assert_allclose(out.marginals[2], [0.0, 0.5, 0.5])
@@ -82,6 +83,30 @@ def test_rules_without_marginals_and_without_free_rule() -> None:
     out = apply_room_rules(view, _room("hall"), labelled, margin=None)
     assert out.labels.tolist() == [Label.WALL, Label.OTHER, Label.OTHER, Label.OTHER]
     assert out.marginals is None
+
+
+def test_long_wall_rule_makes_long_pieces_of_a_wall_line_wall_only() -> None:
+    view = _view()  # segment 0: 3 m on wall line 0; segment 1: 0.8 m box, free-standing
+    marginals = np.array([[0.1, 0.3, 0.6], [0.5, 0.4, 0.1], [0.6, 0.3, 0.1], [0.5, 0.1, 0.4]])
+    out = apply_room_rules(view, _room(), _labelled(view, marginals), margin=0.5, long_wall=2.0)
+    np.testing.assert_allclose(out.marginals[0], [1.0, 0.0, 0.0])
+    assert out.labels[0] == Label.WALL
+    # a segment shorter than the threshold keeps its Door/Other: 3 m is not >= 3.5 m
+    kept = apply_room_rules(view, _room(), _labelled(view, marginals), margin=0.5,
+                            long_wall=3.5)
+    np.testing.assert_array_equal(kept.marginals[0], marginals[0])
+    assert kept.labels[0] == Label.OTHER
+
+
+def test_long_wall_rule_needs_a_wall_group_and_yields_to_free_standing() -> None:
+    starts = np.array([[0.5, 0.0], [0.8, 2.0], [0.05, 0.5]])
+    ends = np.array([[3.5, 0.0], [3.2, 2.0], [0.05, 3.5]])
+    view = SegmentMap.from_arrays(starts, ends, hallways=np.zeros(3, dtype=np.int64),
+                                  wall_groups=np.array([0, 1, -1]))
+    labelled = replace(view, labels=np.full(3, Label.OTHER, dtype=np.int8), marginals=None)
+    out = apply_room_rules(view, _room(), labelled, margin=0.5, long_wall=2.0)
+    # on a line: Wall; 2.4 m but free-standing in the room's middle: Other; on no line: Other
+    assert out.labels.tolist() == [Label.WALL, Label.OTHER, Label.OTHER]
 
 
 @pytest.mark.parametrize("kind", ["hallway"])

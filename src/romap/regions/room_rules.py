@@ -5,9 +5,12 @@ of the region's wall lines" (:func:`romap.regions.segments.room_wall_lines`), an
 in the region's boundary, never in the middle of its free space. So:
 
 * a segment in no wall group (``NO_WALL_GROUP``) cannot be Wall;
+* a segment at least ``long_wall`` (2 m) long in a wall group is Wall: in the paper's four
+  hand-labelled maps 97 of the 101 segments of 2 m or more are Walls, and a room model
+  trained on the short glimpses of simulated rooms would call real rooms' long walls Other;
 * a *free-standing* segment (its midpoint inside the region's outline and farther than
   ``margin`` from it: furniture and clutter standing in the room, seen from the free space
-  around it) cannot be Wall or Door: it is Other.
+  around it) cannot be Wall or Door: it is Other (whatever its length).
 
 The model cannot clamp a label, so the rules condition each segment's marginal, not the joint
 labelling: the excluded labels' marginals are set to 0 and the rest renormalised (evenly when
@@ -27,6 +30,8 @@ from romap.segment_map import NO_WALL_GROUP, Region, SegmentMap
 
 #: A segment whose midpoint lies this far (m) inside its region's outline stands free.
 FREE_STANDING_MARGIN = 0.5
+#: A segment in a wall group at least this long (m) is Wall (module docstring).
+LONG_WALL = 2.0
 
 
 def distance_to_outline(points: np.ndarray, outline: np.ndarray) -> np.ndarray:
@@ -79,16 +84,20 @@ def _exclude(labels: np.ndarray, marginals: np.ndarray | None, rows: np.ndarray,
 
 
 def apply_room_rules(view: SegmentMap, region: Region, labelled: SegmentMap, *,
-                     margin: float | None = FREE_STANDING_MARGIN) -> SegmentMap:
+                     margin: float | None = FREE_STANDING_MARGIN,
+                     long_wall: float | None = LONG_WALL) -> SegmentMap:
     """``labelled`` (the model's labelling of room or hall unit ``view``) with the labels the
     region's geometry rules out removed (module docstring); ``margin`` None: no free-standing
-    rule. Hallway units are returned as they are."""
+    rule; ``long_wall`` None: no long-wall rule. Hallway units are returned as they are."""
     if region.kind == "hallway" or len(view) == 0:
         return labelled
     labels = labelled.labels.copy()
     marginals = None if labelled.marginals is None else labelled.marginals.copy()
     if view.wall_groups is not None:
         _exclude(labels, marginals, view.wall_groups == NO_WALL_GROUP, [Label.WALL])
+        if long_wall is not None:
+            long = (view.wall_groups != NO_WALL_GROUP) & (view.lengths >= long_wall)
+            _exclude(labels, marginals, long, [Label.DOOR, Label.OTHER])
     if margin is not None:
         _exclude(labels, marginals, free_standing(view, region.outline, margin),
                  [Label.WALL, Label.DOOR])
