@@ -6,7 +6,8 @@ Usage: ``python benchmarks/room_errors.py [--seeds SEED ...] [--cache DIR] [--ro
 Default: development buildings 120-135 (never the benchmark's 0-3, nor the shipped room
 model's training set 100-115). Each building's map comes from the cache of
 :mod:`romap.sim.room_training` (simulated once through the real pipeline) and is labelled as
-``romap map`` labels it (:func:`romap.labelling.label_hallways`, default ``--seed 0``): the
+``romap map`` labels it (``--wall-lines NAME``: the rooms' wall lines found again first, as
+in ``room_model_choice.py``) (:func:`romap.labelling.label_hallways`, default ``--seed 0``): the
 shipped hallway model in hallways, the room model (default: the shipped one) and the room
 rules in rooms and halls. Nothing here chooses anything; it prints counts to read.
 """
@@ -18,8 +19,10 @@ import warnings
 from collections import Counter
 
 import numpy as np
+from room_model_choice import WALL_LINE_SETTINGS, with_wall_lines
 
 from romap.labelling import label_hallways, resolve_labeler
+from romap.regions.params import RegionParams
 from romap.regions.room_rules import FREE_STANDING_MARGIN, free_standing
 from romap.segment_map import NO_WALL_GROUP, SegmentMap
 from romap.sim.generate import generate_world
@@ -52,6 +55,8 @@ def main() -> None:
     parser.add_argument("--seeds", nargs="*", type=int, default=list(range(120, 136)))
     parser.add_argument("--cache", default=None)
     parser.add_argument("--room-model", default=None, help="room model file (default shipped)")
+    parser.add_argument("--wall-lines", choices=sorted(WALL_LINE_SETTINGS), default=None,
+                        help="find the rooms' wall lines again with this setting")
     args = parser.parse_args()
     warnings.simplefilter("ignore")  # sampler notes per unit: counts are what is read here
     labeler = resolve_labeler(None)
@@ -59,7 +64,9 @@ def main() -> None:
     by_size = {b: [0, 0, 0] for b in SIZE_BINS}  # rooms, segments, right
     stats: Counter[str] = Counter()
     lengths = {lab: np.zeros((len(LENGTH_BINS) - 1, 2), int) for lab in range(3)}
-    for seed, seg_map in zip(args.seeds, building_maps(args.seeds, args.cache), strict=True):
+    for seed, cached in zip(args.seeds, building_maps(args.seeds, args.cache), strict=True):
+        seg_map = cached if args.wall_lines is None else with_wall_lines(
+            cached, RegionParams(**WALL_LINE_SETTINGS[args.wall_lines]))
         out = label_hallways(seg_map, labeler, room_model=args.room_model)
         path = generate_world("building", seed=seed).trajectory[:, 1:3]
         truth, pred = out.true_labels, out.labels
