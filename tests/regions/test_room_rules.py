@@ -8,7 +8,12 @@ import numpy as np
 import pytest
 
 from romap.labels import Label
-from romap.regions.room_rules import apply_room_rules, distance_to_outline, free_standing
+from romap.regions.room_rules import (
+    apply_room_rules,
+    distance_to_outline,
+    free_standing,
+    line_distance,
+)
 from romap.segment_map import NO_REGION, Region, SegmentMap
 
 SQUARE = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]])
@@ -98,15 +103,21 @@ def test_long_wall_rule_makes_long_pieces_of_a_wall_line_wall_only() -> None:
     assert kept.labels[0] == Label.OTHER
 
 
-def test_long_wall_rule_needs_a_wall_group_and_yields_to_free_standing() -> None:
-    starts = np.array([[0.5, 0.0], [0.8, 2.0], [0.05, 0.5]])
-    ends = np.array([[3.5, 0.0], [3.2, 2.0], [0.05, 3.5]])
-    view = SegmentMap.from_arrays(starts, ends, hallways=np.zeros(3, dtype=np.int64),
-                                  wall_groups=np.array([0, 1, -1]))
-    labelled = replace(view, labels=np.full(3, Label.OTHER, dtype=np.int8), marginals=None)
-    out = apply_room_rules(view, _room(), labelled, margin=0.5, long_wall=2.0)
-    # on a line: Wall; 2.4 m but free-standing in the room's middle: Other; on no line: Other
-    assert out.labels.tolist() == [Label.WALL, Label.OTHER, Label.OTHER]
+def test_long_wall_rule_needs_the_segment_on_its_line_and_yields_to_free_standing() -> None:
+    starts = np.array([[0.5, 0.0], [0.8, 2.0], [0.05, 0.5], [0.5, 0.4], [0.5, 0.2]])
+    ends = np.array([[3.5, 0.0], [3.2, 2.0], [0.05, 3.5], [3.5, 0.4], [3.5, 0.2]])
+    view = SegmentMap.from_arrays(starts, ends, hallways=np.zeros(5, dtype=np.int64),
+                                  wall_groups=np.array([0, 1, -1, 0, 0]))
+    room = Region(3, "room", SQUARE, (((0.0, 0.0), (4.0, 0.0)), ((0.0, 2.0), (4.0, 2.0))),
+                  NO_REGION)
+    np.testing.assert_allclose(line_distance(view, room), [0.0, 0.0, np.inf, 0.4, 0.2],
+                               atol=1e-12)
+    labelled = replace(view, labels=np.full(5, Label.OTHER, dtype=np.int8), marginals=None)
+    out = apply_room_rules(view, room, labelled, margin=0.5, long_wall=2.0, on_line=0.25)
+    # on its line: Wall; 2.4 m but free-standing in the room's middle: Other; on no line:
+    # Other; 0.4 m in front of its line (furniture): Other; 0.2 m off it: Wall
+    assert out.labels.tolist() == [Label.WALL, Label.OTHER, Label.OTHER, Label.OTHER,
+                                   Label.WALL]
 
 
 @pytest.mark.parametrize("kind", ["hallway"])

@@ -5,7 +5,8 @@ of the region's wall lines" (:func:`romap.regions.segments.room_wall_lines`), an
 in the region's boundary, never in the middle of its free space. So:
 
 * a segment in no wall group (``NO_WALL_GROUP``) cannot be Wall;
-* a segment at least ``long_wall`` (2 m) long in a wall group is Wall: in the paper's four
+* a segment at least ``long_wall`` (2 m) long whose midpoint lies within ``on_line`` (0.25 m)
+  of its wall group's line is Wall: in the paper's four
   hand-labelled maps 97 of the 101 segments of 2 m or more are Walls, and a room model
   trained on the short glimpses of simulated rooms would call real rooms' long walls Other;
 * a *free-standing* segment (its midpoint inside the region's outline and farther than
@@ -30,8 +31,10 @@ from romap.segment_map import NO_WALL_GROUP, Region, SegmentMap
 
 #: A segment whose midpoint lies this far (m) inside its region's outline stands free.
 FREE_STANDING_MARGIN = 0.5
-#: A segment in a wall group at least this long (m) is Wall (module docstring).
+#: A segment at least this long (m) on its wall line is Wall (module docstring).
 LONG_WALL = 2.0
+#: ... when its midpoint is this close (m) to the line (``RegionParams.wall_gap``).
+ON_LINE = 0.25
 
 
 def distance_to_outline(points: np.ndarray, outline: np.ndarray) -> np.ndarray:
@@ -57,6 +60,23 @@ def free_standing(view: SegmentMap, outline: np.ndarray, margin: float) -> np.nd
     mids = view.midpoints
     inside = PolygonPath(outline).contains_points(mids)
     return inside & (distance_to_outline(mids, outline) > margin)
+
+
+def line_distance(view: SegmentMap, region: Region) -> np.ndarray:
+    """(N,) distance (m) from each segment's midpoint to the infinite line of its wall group
+    (``region.wall_lines``); inf for a segment in no group."""
+    out = np.full(len(view), np.inf)
+    groups = view.wall_groups
+    if groups is None or not region.wall_lines:
+        return out
+    lines = np.asarray(region.wall_lines, dtype=float).reshape(-1, 2, 2)
+    ok = np.flatnonzero((groups >= 0) & (groups < len(lines)))
+    a, b = lines[groups[ok], 0], lines[groups[ok], 1]
+    d = b - a
+    norm = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-12)
+    rel = view.midpoints[ok] - a
+    out[ok] = np.abs(d[:, 0] * rel[:, 1] - d[:, 1] * rel[:, 0]) / norm
+    return out
 
 
 def _exclude(labels: np.ndarray, marginals: np.ndarray | None, rows: np.ndarray,
@@ -85,7 +105,8 @@ def _exclude(labels: np.ndarray, marginals: np.ndarray | None, rows: np.ndarray,
 
 def apply_room_rules(view: SegmentMap, region: Region, labelled: SegmentMap, *,
                      margin: float | None = FREE_STANDING_MARGIN,
-                     long_wall: float | None = LONG_WALL) -> SegmentMap:
+                     long_wall: float | None = LONG_WALL,
+                     on_line: float = ON_LINE) -> SegmentMap:
     """``labelled`` (the model's labelling of room or hall unit ``view``) with the labels the
     region's geometry rules out removed (module docstring); ``margin`` None: no free-standing
     rule; ``long_wall`` None: no long-wall rule. Hallway units are returned as they are."""
@@ -96,7 +117,7 @@ def apply_room_rules(view: SegmentMap, region: Region, labelled: SegmentMap, *,
     if view.wall_groups is not None:
         _exclude(labels, marginals, view.wall_groups == NO_WALL_GROUP, [Label.WALL])
         if long_wall is not None:
-            long = (view.wall_groups != NO_WALL_GROUP) & (view.lengths >= long_wall)
+            long = (view.lengths >= long_wall) & (line_distance(view, region) <= on_line)
             _exclude(labels, marginals, long, [Label.DOOR, Label.OTHER])
     if margin is not None:
         _exclude(labels, marginals, free_standing(view, region.outline, margin),
