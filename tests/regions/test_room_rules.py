@@ -125,3 +125,12 @@ def test_hallways_are_left_alone(kind: str) -> None:
     view = _view()
     labelled = _labelled(view, np.tile([1.0, 0.0, 0.0], (4, 1)))
     assert apply_room_rules(view, _room(kind), labelled) is labelled
+
+
+def test_long_wall_rule_holds_in_rooms_only() -> None:
+    view = _view()
+    labelled = replace(view, labels=np.full(4, Label.OTHER, dtype=np.int8), marginals=None)
+    room = apply_room_rules(view, _room("room"), labelled, margin=0.5, long_wall=2.0)
+    hall = apply_room_rules(view, _room("hall"), labelled, margin=0.5, long_wall=2.0)
+    assert room.labels[0] == Label.WALL
+    assert hall.labels[0] == Label.OTHER

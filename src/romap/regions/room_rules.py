@@ -5,8 +5,9 @@ of the region's wall lines" (:func:`romap.regions.segments.room_wall_lines`), an
 in the region's boundary, never in the middle of its free space. So:
 
 * a segment in no wall group (``NO_WALL_GROUP``) cannot be Wall;
-* a segment at least ``long_wall`` (2 m) long whose midpoint lies within ``on_line`` (0.25 m)
-  of its wall group's line is Wall: in the paper's four
+* in a room (not a hall: rows of furniture there make wall lines of their own), a segment
+  at least ``long_wall`` (2 m) long whose midpoint lies within ``on_line`` (0.25 m) of its
+  wall group's line is Wall: in the paper's four
   hand-labelled maps 97 of the 101 segments of 2 m or more are Walls, and a room model
   trained on the short glimpses of simulated rooms would call real rooms' long walls Other;
 * a *free-standing* segment (its midpoint inside the region's outline and farther than
@@ -116,7 +117,7 @@ def apply_room_rules(view: SegmentMap, region: Region, labelled: SegmentMap, *,
     marginals = None if labelled.marginals is None else labelled.marginals.copy()
     if view.wall_groups is not None:
         _exclude(labels, marginals, view.wall_groups == NO_WALL_GROUP, [Label.WALL])
-        if long_wall is not None:
+        if long_wall is not None and region.kind == "room":
             long = (view.lengths >= long_wall) & (line_distance(view, region) <= on_line)
             _exclude(labels, marginals, long, [Label.DOOR, Label.OTHER])
     if margin is not None:
