@@ -35,6 +35,7 @@ from numba import njit
 
 from romap import numba_cache
 from romap.inference.draw import draw_from_cdf, label_cdf
+from romap.inference.kernel_load import load_cached
 from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import energy as _energy
 from romap.inference.kernel_terms import fbin as _fbin
@@ -428,13 +429,20 @@ def ensure_compiled(args: tuple) -> None:
     """Compile or load :func:`run_sweeps` for these argument types with zero sweeps, printing
     one line to stderr if that takes longer than :data:`NOTICE_AFTER_S` (a cold cache).
 
-    Every sweeper passes the same argument types, so one compiled signature serves all calls;
-    after the first it is remembered in a flag (asking the dispatcher for its signatures costs
-    more than a short chunk of sweeps)."""
+    A warm cache is loaded by :func:`~romap.inference.kernel_load.load_cached` (without
+    numba's registry refresh). Every sweeper passes the same argument types, so one compiled
+    signature serves all calls; after the first it is remembered in a flag (asking the
+    dispatcher for its signatures costs more than a short chunk of sweeps)."""
     global _compiled_dispatcher  # noqa: PLW0603  (a process-wide fact about the dispatcher)
     if _compiled_dispatcher is run_sweeps:
         return
     if run_sweeps.signatures:
+        _compiled_dispatcher = run_sweeps
+        return
+    empty = list(args)
+    empty[0] = args[0].copy()
+    empty[1], empty[-2], empty[-1] = args[1][:0], args[-2][:0], args[-1][:0]
+    if load_cached(run_sweeps, tuple(empty)):  # warm: numba's compiler is not initialised
         _compiled_dispatcher = run_sweeps
         return
     timer = None
@@ -444,9 +452,6 @@ def ensure_compiled(args: tuple) -> None:
         timer.daemon = True
         timer.start()
     try:
-        empty = list(args)
-        empty[0] = args[0].copy()
-        empty[1], empty[-2], empty[-1] = args[1][:0], args[-2][:0], args[-1][:0]
         run_sweeps(*empty)
         _compiled_dispatcher = run_sweeps
     finally:
