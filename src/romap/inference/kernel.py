@@ -63,15 +63,15 @@ from romap.model.templates_wall import (
 )
 from romap.model.view import LabelView
 
-numba_cache.configure()  # before any cache=True kernel is defined (kernel_terms does too)
+numba_cache.configure()  # before any cache=True kernel is defined
 
 #: Seconds of compiling (or loading) before the one-line notice appears.
 NOTICE_AFTER_S = 1.0
 COMPILE_NOTICE = ("romap: compiling the labelling kernel (first run after installing, "
                   "cached for later runs) ...")
 
-_cdf = njit(cache=True)(label_cdf)
-_pick = njit(cache=True)(draw_from_cdf)
+_cdf = njit(label_cdf)  # compiled into run_sweeps (its cache holds them), not cached alone
+_pick = njit(draw_from_cdf)
 _PAIR = layout.PAIR_INDEX
 
 

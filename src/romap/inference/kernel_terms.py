@@ -4,6 +4,11 @@ Per-segment wall-dependent terms (:func:`seg`, :func:`energy`), histogram bins a
 with the numpy model's bits (:func:`bin_of`, :func:`fbin`, :func:`fold`), the per-group lists of
 Doors and Others, and :func:`sync`, the from-scratch rebuild of the group statistics, lines,
 lists and energy caches that also writes the state's wall-dependent features.
+
+These helpers are compiled only as parts of the cached kernels that call them
+(:func:`~romap.inference.kernel.run_sweeps`, :func:`~romap.inference.kernel_energy.state_features`),
+whose cache files hold their machine code, so they are not cached themselves: a first run does
+not look each one up on disk and write a cache file for it.
 """
 
 # numba kernels take flat positional arrays by design.
@@ -16,12 +21,10 @@ import math
 import numpy as np
 from numba import njit
 
-from romap import numba_cache
 from romap.model import layout
 from romap.model.walls import line_from_moments
 
-numba_cache.configure()  # before any cache=True kernel is defined
-line = njit(cache=True)(line_from_moments)
+line = njit(line_from_moments)
 PAIR = layout.PAIR_INDEX
 #: Returned as the distance bin of a Door/Other whose group has no Wall object.
 NO_WALL = -2
@@ -30,13 +33,13 @@ NO_WALL = -2
 N_STATS = 12
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def bin_of(x, lo, inv_width, nb):
     """Histogram bin ``floor((x - lo) * inv_width)`` clamped to ``0..nb-1``."""
     return int(fbin(x, lo, inv_width, nb - 1.0))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def fbin(x, lo, inv_width, top):
     """:func:`bin_of` as a float (``top`` = bins - 1): floored and clamped in floating point,
     branch-free so that loops over many segments vectorise; the same integer as flooring to
@@ -44,7 +47,7 @@ def fbin(x, lo, inv_width, top):
     return min(max(np.floor((x - lo) * inv_width), 0.0), top)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def fold(x):
     """As :func:`romap.model.view.fold_angle`: ``d = x mod pi``, then ``pi - d`` if
     ``d > pi/2``, written as ``min(d, pi - d)`` (identical bits: ``pi - d`` is exact by
@@ -53,7 +56,7 @@ def fold(x):
     return min(d, math.pi - d)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def ind_loglik(z, nu):
     """Door indentation log density at standard score ``z`` without its constant: Gaussian
     (``nu`` 0) or Student-t with ``nu`` degrees of freedom."""
@@ -62,7 +65,7 @@ def ind_loglik(z, nu):
     return -0.5 * z * z
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     """Wall-dependent terms of one segment: (alignment, indentation log-lik, indentation,
     distance bin, angle bin); distance bin -1 for Walls, ``NO_WALL`` without a Wall line.
@@ -94,7 +97,7 @@ def seg(lab, has, ax, ay, bx, by, phi, nx, ny, c, psi, p):
     return 0.0, 0.0, 0.0, dbin, abin
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def energy(li, al, il, dbin, look, p):
     """Weighted wall-dependent energy of one segment's terms (weights in ``p[11:15]``:
     alignment, indentation, no-wall D, no-wall O)."""
@@ -107,14 +110,14 @@ def energy(li, al, il, dbin, look, p):
     return look
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def variance(n, s1, s2, std):
     if n < 0.5:
         return 0.0
     return -0.5 * max(0.0, s2 - s1 * s1 / n) / (std * std)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def rows_energy(lab, cur, x, nc, wst, w, p):
     """Door-rows energy of a group with segment ``k`` (log-length ``x``, label ``cur``) set to
     ``lab``: ``nc`` the group's (energy, doors with a wall, Σ ind, Σ ind²) under ``lab``,
@@ -125,14 +128,14 @@ def rows_energy(lab, cur, x, nc, wst, w, p):
     return e + w[22] * variance(wst[0] + dn, wst[1] + dn * x, wst[2] + dn * x * x, p[17])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def line_psi(st, ox, oy, out):
     """Line of a statistics row into ``out = [nx, ny, c, psi]`` (psi: direction angle)."""
     nx, ny, c = line(st[1], st[2], st[3], st[4], st[5], st[6], ox, oy)
     out[0], out[1], out[2], out[3] = nx, ny, c, math.atan2(nx, -ny)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def moved_line(stats, s, moments, k, sign, outward, alt, aline):
     """Group ``s``'s statistics with segment ``k`` added (``sign`` 1) or removed (-1) into ``alt``,
     and that group's line into ``aline``; returns whether the group still has a Wall object."""
@@ -145,7 +148,7 @@ def moved_line(stats, s, moments, k, sign, outward, alt, aline):
     return has
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def local_features(labels, len_table, pairs, group, out):
     """Set ``out`` to the features that do not read Wall lines (bias, length, pairs, no-wall of
     segments in no Wall-object group); :func:`sync` adds the rest."""
@@ -160,7 +163,7 @@ def local_features(labels, len_table, pairs, group, out):
         out[6 + PAIR[labels[pairs[q, 0]], labels[pairs[q, 1]]]] += 1.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def list_add(s, j, i, base, a, b, phi, lists, counts, pos, lgeo):
     """Append segment ``i`` to group ``s``'s list of kind ``j`` (0 Doors, 1 Others), stored from
     ``base`` (the group's first member slot); the list carries the geometry in columns
@@ -176,7 +179,7 @@ def list_add(s, j, i, base, a, b, phi, lists, counts, pos, lgeo):
     counts[s, j] = t + 1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def list_remove(s, j, i, base, lists, counts, pos, lgeo):
     """Remove segment ``i`` from its list (the last entry takes its place)."""
     t = pos[i]
@@ -190,7 +193,7 @@ def list_remove(s, j, i, base, lists, counts, pos, lgeo):
     counts[s, j] = last
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp, alogp,
           stats, lines, has, cache, tot, wstats, lists, counts, pos, lgeo, out):
     """Rebuild statistics, lines, non-Wall lists and energy caches from the labels, and add the
@@ -256,7 +259,7 @@ def sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlog
         out[22] += variance(wstats[s, 0], wstats[s, 1], wstats[s, 2], p[17])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def walls_energy(cnt, qx, qy, qxx, qxy, qyy, nx, ny, c, p):
     """Alignment energy of ``cnt`` Wall segments with 1/L-weighted moment sums under a line:
     ``Σ msd = n^T Q n - 2 c n·q + c² cnt``."""
