@@ -78,7 +78,7 @@ _PAIR = layout.PAIR_INDEX
 @njit(cache=True, error_model="numpy")
 def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward, moments,
                pairs, nbr_ptr, nbr_idx, gptr, members, p, dlogp, alogp, ew, sv, use_walls,
-               reuse, trace, feats):
+               reuse, rows, student_t, trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
     ``w`` kernel-layout weights; ``p`` scalar parameters (see
@@ -131,7 +131,6 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
             for q in range(na):
                 ewj[j, d * na + q] = ew[2 * j, d] + ew[2 * j + 1, q]
     wv = w[20]
-    use_rows = w[21] != 0.0 or w[22] != 0.0  # door rows in the model (feature set ``rows``)
     scratch = np.zeros(layout.N_KERNEL)
     if use_walls:
         _sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp, alogp,
@@ -162,7 +161,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                             new_cache[lab, 1] + (tot[1] - cache[s, 1]),
                             new_cache[lab, 2] + (tot[2] - cache[s, 2]),
                             new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
-                        if use_rows:
+                        if rows is not None:
                             e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab],
                                                    wstats[s], w, p)
                 elif use_walls:
@@ -198,7 +197,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                             ind = min(abs(da), abs(db))
                             fb[0, 1, t] = ind
                             fb[0, 2, t] = (ind - imu) * iinv
-                        if inu > 0.0:  # Student-t indentation (the switch once, not per Door)
+                        if student_t is not None:  # Student-t (the switch once, not per Door)
                             for t in range(counts[s, 0]):
                                 z = fb[0, 2, t]
                                 fb[0, 2, t] = iw * (-0.5 * (inu + 1.0) * math.log1p(z * z / inu)
@@ -269,7 +268,7 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                             new_cache[lab, 1] + (tot[1] - cache[s, 1]),
                             new_cache[lab, 2] + (tot[2] - cache[s, 2]),
                             new_cache[lab, 3] + (tot[3] - cache[s, 3]), sv)
-                        if use_rows:
+                        if rows is not None:
                             e[lab] += _rows_energy(lab, cur, loglen[k], new_cache[lab],
                                                    wstats[s], w, p)
                     seen[k] = version[s]
@@ -347,6 +346,9 @@ class KernelSweeper:
             w[self.index[sl]] = model.weights[sl]
         self.w = w
         self.use_walls = model.wall_dependent
+        #: None when the model has no door rows / a Gaussian indentation: that code is left out
+        #: of the compiled kernel (numba prunes branches on arguments typed None)
+        self.rows = True if w[21] != 0.0 or w[22] != 0.0 else None
         self.len_table = np.zeros((inst.n, 3))
         align_std, ind_mean, ind_std, self.sv = 0.03, 0.1, 0.1, 0.05
         row_ind_std, row_width_std = 0.05, 0.1
@@ -377,6 +379,7 @@ class KernelSweeper:
                 self.dlogp = np.stack([h.logp for h in t.distance])
                 self.alogp = np.stack([h.logp for h in t.angle])
         const = -0.5 * math.log(2 * math.pi)
+        self.student_t = True if ind_nu > 0.0 else None
         self.p = (float(align_std), -math.log(align_std) + const, float(ind_mean),
                   1.0 / float(ind_std), float(ind_const), float(dlo),
                   1.0 / float(dwidth), float(self.dlogp.shape[1]), float(alo),
@@ -406,7 +409,7 @@ class KernelSweeper:
                 inst.a, inst.b, inst.phi, inst.log_lengths, inst.group, inst.outward,
                 self.moments, inst.pairs, inst.nbr_ptr, inst.nbr_idx, inst.group_ptr,
                 inst.group_members, self.p, self.dlogp, self.alogp, self.ew, self.sv,
-                self.use_walls, self.reuse, trace, feats)
+                self.use_walls, self.reuse, self.rows, self.student_t, trace, feats)
         ensure_compiled(args)
         run_sweeps(*args)
         labels[:] = lab
@@ -421,8 +424,9 @@ def _notice_wanted() -> bool:
     return bool(getattr(sys.stderr, "isatty", lambda: False)())
 
 
-#: The dispatcher known to hold a compiled signature (by identity: a test may replace it).
-_compiled_dispatcher: object = None
+#: (dispatcher, rows is None, student_t is None) of each kernel variant known to be compiled or
+#: loaded in this process (the dispatcher by identity: a test may replace it).
+_compiled: set[tuple[object, bool, bool]] = set()
 
 
 def ensure_compiled(args: tuple) -> None:
@@ -430,20 +434,18 @@ def ensure_compiled(args: tuple) -> None:
     one line to stderr if that takes longer than :data:`NOTICE_AFTER_S` (a cold cache).
 
     A warm cache is loaded by :func:`~romap.inference.kernel_load.load_cached` (without
-    numba's registry refresh). Every sweeper passes the same argument types, so one compiled
-    signature serves all calls; after the first it is remembered in a flag (asking the
-    dispatcher for its signatures costs more than a short chunk of sweeps)."""
-    global _compiled_dispatcher  # noqa: PLW0603  (a process-wide fact about the dispatcher)
-    if _compiled_dispatcher is run_sweeps:
-        return
-    if run_sweeps.signatures:
-        _compiled_dispatcher = run_sweeps
+    numba's registry refresh). Sweepers of models with the same door-rows and indentation
+    families pass the same argument types, so one compiled signature serves them all; after
+    the first it is remembered in a set (asking the dispatcher for its signatures costs more
+    than a short chunk of sweeps)."""
+    key = (run_sweeps, args[-4] is None, args[-3] is None)  # the rows and student_t arguments
+    if key in _compiled:
         return
     empty = list(args)
     empty[0] = args[0].copy()
     empty[1], empty[-2], empty[-1] = args[1][:0], args[-2][:0], args[-1][:0]
-    if load_cached(run_sweeps, tuple(empty)):  # warm: numba's compiler is not initialised
-        _compiled_dispatcher = run_sweeps
+    if load_cached(run_sweeps, tuple(empty)):  # compiled before, or a warm cache
+        _compiled.add(key)
         return
     timer = None
     if _notice_wanted():
@@ -453,7 +455,7 @@ def ensure_compiled(args: tuple) -> None:
         timer.start()
     try:
         run_sweeps(*empty)
-        _compiled_dispatcher = run_sweeps
+        _compiled.add(key)
     finally:
         if timer is not None:
             timer.cancel()
