@@ -19,6 +19,7 @@ from numba import njit
 
 from romap import numba_cache
 from romap.inference.kernel import KernelSweeper
+from romap.inference.kernel_load import load_cached
 from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import local_features as _local_features
 from romap.inference.kernel_terms import sync as _sync
@@ -60,14 +61,19 @@ class KernelEnergy:
     def __init__(self, model: RomapModel, inst: HallwayInstance) -> None:
         self.sweeper = KernelSweeper(model, inst)
         self.out = np.zeros(layout.N_KERNEL)
+        self._loaded = False
 
     def features(self, labels: np.ndarray) -> np.ndarray:
         """The model's feature vector (its own order) of ``labels``."""
         s, inst = self.sweeper, self.sweeper.inst
-        state_features(np.ascontiguousarray(labels, dtype=np.int64), s.len_table, inst.a,
-                       inst.b, inst.phi, inst.log_lengths, inst.group, inst.outward, s.moments,
-                       inst.pairs, inst.group_ptr, inst.group_members, s.p, s.dlogp, s.alogp,
-                       s.ew, s.sv, s.use_walls, self.out)
+        args = (np.ascontiguousarray(labels, dtype=np.int64), s.len_table, inst.a, inst.b,
+                inst.phi, inst.log_lengths, inst.group, inst.outward, s.moments, inst.pairs,
+                inst.group_ptr, inst.group_members, s.p, s.dlogp, s.alogp, s.ew, s.sv,
+                s.use_walls, self.out)
+        if not self._loaded:  # a warm cache without numba's registry refresh (kernel_load)
+            load_cached(state_features, args)
+            self._loaded = True
+        state_features(*args)
         return self.out[s.index]
 
     def __call__(self, labels: np.ndarray) -> float:
