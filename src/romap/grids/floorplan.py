@@ -41,6 +41,7 @@ class PlanStyle:
     furniture_per_room: Range = (1, 4)
     hall: bool = False              #: a hall at the corridor's far end
     hall_size: Range = (8.0, 12.0)
+    bend: Range = (0.0, 0.0)        #: the corridor turns this much along its length (degrees)
 
 
 PLAN_STYLES: dict[str, PlanStyle] = {
@@ -49,6 +50,7 @@ PLAN_STYLES: dict[str, PlanStyle] = {
                       room_depth=(5.0, 8.0), door_width=(0.9, 1.8), furniture_per_room=(3, 8),
                       inner_door_share=0.35),
     "hall": PlanStyle("hall", corridor_length=(15.0, 30.0), hall=True, furniture_per_room=(2, 5)),
+    "curved": PlanStyle("curved", corridor_length=(25.0, 40.0), bend=(45.0, 100.0)),
 }
 
 
@@ -230,6 +232,10 @@ def generate_floorplan(style: str = "offices", seed: int = 0, rotation: float = 
                            trajectory=trajectory, name=f"{style}-{seed}", style=style, seed=seed,
                            parameters={"corridor_width": width, "corridor_length": length}),
                      p.regions, p.doorways, p.t)
+    if st.bend[1] > 0:  # drawn last: the other styles' plans stay as they were
+        from romap.grids.bend import bend_plan  # noqa: PLC0415
+
+        plan = bend_plan(plan, p.u(st.bend))
     return rotate_plan(plan, rotation) if rotation else plan
 
 
