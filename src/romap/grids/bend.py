@@ -10,6 +10,7 @@ and furniture are small: their end points and corners are mapped, their directio
 
 from __future__ import annotations
 
+import itertools
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -29,7 +30,7 @@ def _subdivide(points: np.ndarray, closed: bool) -> np.ndarray:
     if closed:
         pts = np.concatenate([pts, pts[:1]])
     out = [pts[:1]]
-    for a, b in zip(pts[:-1], pts[1:], strict=True):
+    for a, b in itertools.pairwise(pts):
         n = max(int(np.ceil(np.hypot(*(b - a)) / STEP)), 1)
         t = (np.arange(1, n + 1) / n)[:, None]
         out.append(a + t * (b - a))
@@ -66,7 +67,7 @@ class _Arc:
 
 def bend_plan(plan: FloorPlan, degrees: float) -> FloorPlan:
     """The plan bent along an arc turning ``degrees`` over its corridor (see the module)."""
-    from romap.grids.floorplan import FloorPlan, TruthDoorway, TruthRegion  # noqa: PLC0415, F811
+    from romap.grids.floorplan import FloorPlan, TruthDoorway, TruthRegion  # noqa: PLC0415
 
     w = plan.world
     length = float(w.parameters["corridor_length"])

@@ -5,8 +5,9 @@ fully free. A real map (slam_toolbox, GMapping) is ray-cast from the robot's sca
 from one side only, ragged unknown borders where beams ended, holes behind furniture, stray
 hits. :func:`raycast_plan` makes such a grid from a plan with its truth:
 
-* the robot drives the corridor (scans every 0.5 m, 181 beams over 180 degrees) and looks into every room and hall it can reach through a door
-  from the corridor (``REACH`` m past the door, facing in, and back out);
+* the robot drives the corridor (scans every 0.5 m, 181 beams over 180 degrees) and looks
+  into every room and hall it can reach through a door from the corridor (``REACH`` m past
+  the door, facing in, and back out);
 * walls are solid: each wall line becomes the outline of a ``wall_thickness`` band, so a wall
   seen from both sides gives two faces, as in a real building;
 * scans come from :func:`romap.sim.laser.simulate_scans` (range and pose noise, drop-outs) and
