@@ -4,6 +4,7 @@ Usage::
 
     python benchmarks/bench_grids.py [--seeds 200 201] [--no-noise] [--ref-src DIR]
     python benchmarks/bench_grids.py --logs intel freiburg-079 [--ref-src DIR]
+    python benchmarks/bench_grids.py --raycast --seeds 300 301 [--cache DIR] [--ref-src DIR]
 
 Floor plans of every style (:mod:`romap.grids.floorplan`) are rendered to grids, once clean and
 once with SLAM-like noise (specks, ragged wall faces; cleaned by :func:`romap.grids.clean`), and
@@ -16,6 +17,12 @@ docs/grids.md (development 0-2 and 100-119; held out 200 and up). Last, one grid
 ``--logs`` ray-casts shared corrected logs at 0.05 m and scores them against the rooms drawn by
 hand in ``benchmarks/truth/NAME-rooms.json`` (:mod:`romap.grids.truth`; scored on the drawn area
 only).
+
+``--raycast`` scans each plan with the simulated laser and ray-casts the log into the grid
+(:mod:`romap.grids.raycast_plan`): walls seen from one side, ragged unknown borders, holes, as
+in a SLAM user's map; the development set for real grids. ``--cache DIR`` keeps those grids
+(map_server files and truth) so that later runs score the very same grids without re-casting.
+``--styles`` picks plan styles (default: all, including ``curved``).
 
 ``--ref-src DIR`` also runs the region finding of another source tree (e.g. an exported older
 commit's ``src``) on the very same map_server files, in a child process, and prints its scores
@@ -105,9 +112,40 @@ def _mean(rows: list[dict[str, float]], tree: str) -> None:
           f"{m['door_precision']:.3f}")
 
 
+def raycast_grid(style: str, seed: int, folder: Path,
+                 resolution: float) -> tuple[Path, np.ndarray, np.ndarray]:
+    """Map_server file, truth labels and true doorways of a ray-cast plan, from ``folder``
+    when it holds them, else cast and kept there."""
+    from romap.grids.raycast_plan import raycast_plan  # noqa: PLC0415
+
+    path, truth_path = folder / f"rc-{style}-{seed}.yaml", folder / f"rc-{style}-{seed}.npz"
+    if not (path.exists() and truth_path.exists()):
+        plan = generate_floorplan(style, seed, rotation=float(seed % 7) * 5.0)
+        cast = raycast_plan(plan, seed, resolution)
+        write_map_server(cast.grid, path)
+        np.savez(truth_path, truth=cast.truth, doorways=cast.doorways)
+    data = np.load(truth_path)
+    return path, data["truth"], data["doorways"]
+
+
+def run_raycast(args: argparse.Namespace, folder: Path) -> list[dict[str, float]]:
+    cache = Path(args.cache) if args.cache else folder
+    cache.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for style in args.styles:
+        for seed in args.seeds:
+            path, truth, true_doors = raycast_grid(style, seed, cache, args.resolution)
+            for tree, src in _trees(args):
+                cells, doors, seconds, _ = extract(path, src)
+                r = scores(truth, true_doors, cells, doors, args.resolution ** 2)
+                rows.append({**r, "tree": tree})
+                print(_line(f"rc-{style}-{seed}", tree, r, seconds), flush=True)
+    return rows
+
+
 def run_plans(args: argparse.Namespace, folder: Path) -> list[dict[str, float]]:
     rows = []
-    for style in PLAN_STYLES:
+    for style in args.styles:
         for seed in args.seeds:
             plan = generate_floorplan(style, seed, rotation=float(seed % 7) * 5.0)
             for noise in (False,) if args.no_noise else (False, True):
@@ -172,15 +210,24 @@ def main() -> None:
     parser.add_argument("--no-noise", action="store_true", help="clean grids only")
     parser.add_argument("--logs", nargs="+", help="score ray-cast logs against hand truth")
     parser.add_argument("--ref-src", help="also run the region finding of this source tree")
+    parser.add_argument("--styles", nargs="+", default=list(PLAN_STYLES), choices=PLAN_STYLES)
+    parser.add_argument("--raycast", action="store_true",
+                        help="plans scanned and ray-cast (a SLAM user's grid), not rendered")
+    parser.add_argument("--cache", help="keep and reuse the ray-cast grids in this folder")
     parser.add_argument("--no-timing", action="store_true", help="skip the 1,000 x 1,000 grid")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         print(_header())
-        rows = run_logs(args, folder) if args.logs else run_plans(args, folder)
+        if args.logs:
+            rows = run_logs(args, folder)
+        elif args.raycast:
+            rows = run_raycast(args, folder)
+        else:
+            rows = run_plans(args, folder)
         for tree, _ in _trees(args):
             _mean(rows, tree)
-        if args.logs or args.no_timing:
+        if args.logs or args.raycast or args.no_timing:
             return
         big = generate_floorplan("labs", 7, rotation=45.0)
         path = write_map_server(render_floorplan(big, 0.04), folder / "big.yaml")

@@ -29,6 +29,7 @@ from romap.grids.free_space import ClutterParams, without_clutter
 from romap.grids.occupancy import OccupancyGrid
 from romap.grids.read import read_grid
 from romap.grids.segments import GridSegmentParams, grid_segments
+from romap.grids.skeleton import SkeletonParams, corridor_runs
 from romap.segment_map import SegmentMap
 
 
@@ -41,6 +42,7 @@ class GridParams:
     clutter: ClutterParams = field(default_factory=ClutterParams)
     doors: DoorLineParams = field(default_factory=DoorLineParams)
     regions: Any = None  #: :class:`romap.regions.RegionParams`; None for its defaults
+    skeleton: SkeletonParams = field(default_factory=SkeletonParams)
     #: cells of finer grids are merged for region finding up to this size (m); see coarse.py
     working_resolution: float = WORKING_RESOLUTION
 
@@ -67,7 +69,7 @@ class GridMap:
 def regions_of(grid: OccupancyGrid, seg_map: SegmentMap,
                params: GridParams | None = None) -> GridMap:
     """Regions and doorways of a tidied grid and its segments (no robot path)."""
-    from romap.regions import find_regions  # noqa: PLC0415  (region finding on demand)
+    from romap.regions import RegionParams, find_regions  # noqa: PLC0415  (on demand)
     from romap.regions.doorways import find_doorways  # noqa: PLC0415
 
     p = params or GridParams()
@@ -75,7 +77,9 @@ def regions_of(grid: OccupancyGrid, seg_map: SegmentMap,
     open_space = without_clutter(grid, p.clutter)
     free = coarsen(open_space, factor)
     closed_free, closed = close_lines(free, door_lines(open_space, seg_map, p.doors))
-    found = find_regions(closed_free, seg_map, None, p.regions)
+    region_params = p.regions or RegionParams()
+    runs = corridor_runs(closed_free, region_params.trajectory, p.skeleton)
+    found = find_regions(closed_free, seg_map, None, region_params, runs=runs)
     coarse_cells = reopen(found.cells, closed)
     cells = refine_labels(coarse_cells, grid, factor)
     notes = [n for n in found.notes if not n.startswith("no robot path")]

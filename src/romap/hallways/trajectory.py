@@ -158,7 +158,13 @@ def straight_runs(xy: np.ndarray, params: TrajectoryParams | None = None) -> lis
     other.
     """
     p = params or TrajectoryParams()
-    pieces = sorted(straight_pieces(xy, p), key=len, reverse=True)
+    return group_pieces(straight_pieces(xy, p), p)
+
+
+def group_pieces(pieces: list[np.ndarray], p: TrajectoryParams) -> list[StraightRun]:
+    """Straight pieces (of one path or of several) grouped into runs, longest first, as
+    :func:`straight_runs` does."""
+    pieces = sorted(pieces, key=len, reverse=True)
     runs: list[StraightRun] = []
     for piece in pieces:
         for k, run in enumerate(runs):

@@ -47,15 +47,17 @@ def inside_share(hallway: Hallway, others: list[Hallway], step: float = 0.5) -> 
 
 
 def find_hallways(seg_map: SegmentMap, free: OccupancyGrid, path: np.ndarray | None,
-                  p: RegionParams) -> list[Hallway]:
+                  p: RegionParams, extra_runs: list[StraightRun] | None = None) -> list[Hallway]:
     """The hallways of the map, longest first (see the module docstring).
 
     The robot's path is the stronger evidence: hallways from the grid's free bands are added
     only where less than a third of their centre line runs inside a hallway of the path, and
     only when no walls cross them (:func:`~romap.regions.open_band.is_open_band`: a row of
-    rooms joined by doors is no corridor).
+    rooms joined by doors is no corridor). ``extra_runs`` (corridor candidates the caller found
+    otherwise, e.g. along a grid's medial axis) count as the path's.
     """
     runs = [] if path is None or len(path) < 2 else straight_runs(path, p.trajectory)
+    runs = runs + list(extra_runs or [])
     from_path = _checked(seg_map, runs, p)
     from_bands = [h for h in _checked(seg_map, band_runs(free, seg_map, p), p)
                   if inside_share(h, from_path) < 1.0 / 3.0 and is_open_band(h, free)]

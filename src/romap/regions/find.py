@@ -19,6 +19,7 @@ from scipy import ndimage
 from romap.grids.occupancy import OccupancyGrid
 from romap.hallways.detect import Hallway, assign_hallways
 from romap.hallways.frames import sides_in_frame
+from romap.hallways.trajectory import StraightRun
 from romap.regions.corridors import find_hallways, hallway_box
 from romap.regions.doorways import Doorway, find_doorways
 from romap.regions.outline import mask_outline, polygon_area
@@ -63,11 +64,14 @@ class RegionResult:
 
 
 def find_regions(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | None = None,
-                 params: RegionParams | None = None) -> RegionResult:
+                 params: RegionParams | None = None, *,
+                 runs: list[StraightRun] | None = None) -> RegionResult:
     """Every segment of ``seg_map`` and every free cell of ``free`` in one region.
 
     ``path`` is the robot's (K, 2) positions when known (logs); without it, hallways come from
-    the straight free bands of the grid alone. The map's own hallways are replaced.
+    the straight free bands of the grid alone. ``runs`` are further corridor candidates found by
+    the caller (a grid's medial axis), weighed like the path's. The map's own hallways are
+    replaced.
     """
     p = params or RegionParams()
     notes = []
@@ -76,7 +80,7 @@ def find_regions(free: OccupancyGrid, seg_map: SegmentMap, path: np.ndarray | No
     elif _travel(path) < p.trajectory.min_run_length:
         notes.append(f"the robot moved {_travel(path):.1f} m, less than one straight run of "
                      f"{p.trajectory.min_run_length:g} m: hallways from the free space only")
-    hallways = find_hallways(seg_map, free, path, p)
+    hallways = find_hallways(seg_map, free, path, p, runs)
     assigned = assign_hallways(seg_map, hallways, p.hallways)
     # assign_hallways drops hallways that hold no segment: keep the ones it kept, in its order
     kept = [hallways[k] for k in _kept_order(seg_map, hallways, assigned, p)]
