@@ -29,6 +29,7 @@ from romap.grids.free_space import ClutterParams, without_clutter
 from romap.grids.occupancy import OccupancyGrid
 from romap.grids.read import read_grid
 from romap.grids.segments import GridSegmentParams, grid_segments
+from romap.grids.shadows import without_shadows
 from romap.grids.skeleton import SkeletonParams, corridor_runs
 from romap.segment_map import SegmentMap
 
@@ -74,7 +75,7 @@ def regions_of(grid: OccupancyGrid, seg_map: SegmentMap,
 
     p = params or GridParams()
     factor = coarsening_factor(grid.resolution, p.working_resolution)
-    open_space = without_clutter(grid, p.clutter)
+    open_space = without_shadows(without_clutter(grid, p.clutter))
     free = coarsen(open_space, factor)
     closed_free, closed = close_lines(free, door_lines(open_space, seg_map, p.doors))
     region_params = p.regions or RegionParams()
