@@ -23,7 +23,7 @@ gives a skeleton whose clearance drops at every door.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import ndimage
@@ -50,6 +50,9 @@ class SkeletonParams:
         min_aspect: ... and at least this many times its width. Default 3, as free bands.
         spur: skeleton branches with a free end shorter than this are pruned (m). Default 2:
             a stub from a corridor's middle into a door or recess is about its half width.
+        straightness: the corridor stretches are cut into straight pieces at this tolerance
+            (m), half the robot path's 0.5 m: a medial axis has no driving wobble, and a
+            curved corridor's straight pieces then leave less of it outside their boxes.
     """
 
     min_clearance: float = 0.55
@@ -59,6 +62,7 @@ class SkeletonParams:
     min_length: float = 5.0
     min_aspect: float = 3.0
     spur: float = 2.0
+    straightness: float = 0.25
 
 
 _EIGHT = np.ones((3, 3), dtype=bool)
@@ -175,7 +179,9 @@ def corridor_runs(free: OccupancyGrid, trajectory: TrajectoryParams,
                   params: SkeletonParams | None = None) -> list[StraightRun]:
     """Corridor candidates of the free space: the straight pieces of its corridor stretches
     grouped into runs like a robot's path (see the module docstring)."""
+    p = params or SkeletonParams()
+    cut = replace(trajectory, straightness=p.straightness)
     pieces = []
-    for path in corridor_paths(free, params):
-        pieces += straight_pieces(path, trajectory)
+    for path in corridor_paths(free, p):
+        pieces += straight_pieces(path, cut)
     return group_pieces(pieces, trajectory)
