@@ -77,10 +77,6 @@ def skeleton_clearance(free: OccupancyGrid) -> tuple[np.ndarray, np.ndarray]:
     return skeletonize(mask), clearance
 
 
-def _neighbour_count(mask: np.ndarray) -> np.ndarray:
-    return ndimage.convolve(mask.astype(np.int8), _EIGHT.astype(np.int8), mode="constant") - mask
-
-
 #: The 8 neighbours in order around a cell (row, col offsets), for crossing numbers.
 _RING = ((1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1))
 
@@ -98,14 +94,18 @@ def _crossings(mask: np.ndarray) -> np.ndarray:
 
 def prune_spurs(skeleton: np.ndarray, steps: int) -> np.ndarray:
     """The skeleton without branches of fewer than ``steps`` cells that end freely: end cells
-    are peeled ``steps`` times, then the surviving ends grow back along the original skeleton
-    as far (so long branches keep their full length)."""
+    (one arm, :func:`_crossings`) are peeled ``steps`` times, then the surviving ends grow back
+    along the original skeleton as far (so long branches keep their full length), up to the
+    first fork (where a pruned spur left the branch)."""
     out = skeleton.copy()
     for _ in range(steps):
-        out &= ~(out & (_neighbour_count(out) <= 1))
+        out &= ~(out & (_crossings(out) <= 1))
+    eight = _EIGHT.astype(np.int8)
     for _ in range(steps):
-        ends = out & (_neighbour_count(out) == 1)
-        grown = ndimage.binary_dilation(ends, structure=_EIGHT) & skeleton & ~out
+        left = skeleton & ~out
+        choices = ndimage.convolve(left.astype(np.int8), eight, mode="constant")
+        ends = out & (_crossings(out) == 1) & (choices == 1)  # a fork (spur) stops the growth
+        grown = ndimage.binary_dilation(ends, structure=_EIGHT) & left
         if not grown.any():
             break
         out |= grown
