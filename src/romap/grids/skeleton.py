@@ -15,8 +15,10 @@ gives a skeleton whose clearance drops at every door.
 2. each branch is ordered along its length; a cell is *steady* when its clearance lies within
    ``tolerance`` (relative) of the branch's median clearance; gaps of up to ``max_gap`` m of
    unsteady cells (a door recess, a box at the wall) are bridged;
-3. every steady stretch at least ``min_length`` m long and ``min_aspect`` times its width
-   (twice the median clearance) long is a corridor candidate; its cells, cut into straight
+3. the end cells of a steady stretch wider than ``widening`` times its median clearance are
+   cut off (the axis runs on through an opening into a hall); every stretch at least
+   ``min_length`` m long and ``min_aspect`` times its width (twice the median clearance) long
+   is a corridor candidate; its cells, cut into straight
    pieces like a robot's path (:func:`romap.hallways.trajectory.straight_pieces`), become
    the candidate runs the region finder checks against the walls.
 """
@@ -50,6 +52,8 @@ class SkeletonParams:
         min_aspect: ... and at least this many times its width. Default 3, as free bands.
         spur: skeleton branches with a free end shorter than this are pruned (m). Default 2:
             a stub from a corridor's middle into a door or recess is about its half width.
+        widening: a stretch's end cells wider than this times its median clearance are cut
+            off (where the corridor opens into a hall). Default 1.1.
         straightness: the corridor stretches are cut into straight pieces at this tolerance
             (m), half the robot path's 0.5 m: a medial axis has no driving wobble, and a
             curved corridor's straight pieces then leave less of it outside their boxes.
@@ -63,6 +67,7 @@ class SkeletonParams:
     min_aspect: float = 3.0
     spur: float = 2.0
     straightness: float = 0.25
+    widening: float = 1.1
 
 
 _EIGHT = np.ones((3, 3), dtype=bool)
@@ -158,6 +163,14 @@ def _steady_stretches(clear: np.ndarray, step: float, p: SkeletonParams) -> list
             if s is not None and (s[0].stop - s[0].start) * step >= need]
 
 
+def _trimmed(clear: np.ndarray, widening: float) -> slice:
+    """The stretch without the end cells where it widens (clearance above ``widening`` times
+    its median): the medial axis runs on through an opening into the room or hall beyond."""
+    wide = clear > widening * float(np.median(clear))
+    narrow = np.flatnonzero(~wide)
+    return slice(int(narrow[0]), int(narrow[-1]) + 1) if len(narrow) else slice(0, 0)
+
+
 def corridor_paths(free: OccupancyGrid, params: SkeletonParams | None = None) -> list[np.ndarray]:
     """(K, 2) centre lines (m) of the corridor stretches of the free space (module docstring)."""
     p = params or SkeletonParams()
@@ -171,7 +184,8 @@ def corridor_paths(free: OccupancyGrid, params: SkeletonParams | None = None) ->
         step = free.resolution * float(np.mean(np.hypot(*np.diff(cells, axis=0).T))) \
             if len(cells) > 1 else free.resolution
         for s in _steady_stretches(clear, step, p):
-            paths.append(free.centre_of(cells[s]))
+            kept = _trimmed(clear[s], p.widening)
+            paths.append(free.centre_of(cells[s][kept]))
     return paths
 
 
