@@ -16,7 +16,10 @@ gives a skeleton whose clearance drops at every door.
    ``tolerance`` (relative) of the branch's median clearance; gaps of up to ``max_gap`` m of
    unsteady cells (a door recess, a box at the wall) are bridged;
 3. the end cells of a steady stretch wider than ``widening`` times its median clearance are
-   cut off (the axis runs on through an opening into a hall); every stretch at least
+   cut off (the axis runs on through an opening into a hall), and so is a length of its median
+   clearance at each end (the axis bends towards the corners there; the region finder grows a
+   hallway along both its walls as far as they go, so the corridor still ends at its walls);
+   every stretch at least
    ``min_length`` m long and ``min_aspect`` times its width (twice the median clearance) long
    is a corridor candidate; its cells, cut into straight
    pieces like a robot's path (:func:`romap.hallways.trajectory.straight_pieces`), become
@@ -184,8 +187,10 @@ def corridor_paths(free: OccupancyGrid, params: SkeletonParams | None = None) ->
         step = free.resolution * float(np.mean(np.hypot(*np.diff(cells, axis=0).T))) \
             if len(cells) > 1 else free.resolution
         for s in _steady_stretches(clear, step, p):
-            kept = _trimmed(clear[s], p.widening)
-            paths.append(free.centre_of(cells[s][kept]))
+            part = cells[s][_trimmed(clear[s], p.widening)]
+            cut = round(float(np.median(clear[s])) / step)
+            if len(part) > 2 * cut + 1:
+                paths.append(free.centre_of(part[cut:len(part) - cut]))
     return paths
 
 
