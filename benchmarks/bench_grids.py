@@ -11,8 +11,9 @@ once with SLAM-like noise (specks, ragged wall faces; cleaned by :func:`romap.gr
 written to and read back from map_server files, the way a user's map arrives. For each the
 regions and doorways found (:func:`romap.grids.mapping.extract_grid_map`) are scored against the
 plan's truth (:mod:`romap.evaluation.rooms`). Which seeds were used for which choice is in
-docs/grids.md (development 0-2 and 100-119; held out 200-206; ray-cast development 300-303). Last, one grid of about
-1,000 x 1,000 cells is timed (a labs plan turned by 45 degrees at 0.04 m per cell).
+docs/grids.md (development 0-2 and 100-119; held out 200-206; ray-cast development 300-303).
+Last, one grid of about 1,000 x 1,000 cells is timed (a labs plan turned by 45 degrees at
+0.04 m per cell).
 
 ``--logs`` ray-casts shared corrected logs at 0.05 m and scores them against the rooms drawn by
 hand in ``benchmarks/truth/NAME-rooms.json`` (:mod:`romap.grids.truth`; scored on the drawn area
