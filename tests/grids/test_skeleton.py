@@ -90,3 +90,13 @@ def test_prune_spurs_removes_short_stubs_and_keeps_the_line_whole() -> None:
     long_arm = line.copy()
     long_arm[11:19, 20] = True                      # 8 cells: longer than 6, kept
     assert np.array_equal(prune_spurs(long_arm, 6), long_arm)
+
+
+def test_without_scikit_image_the_error_says_what_to_install(monkeypatch) -> None:
+    import sys  # noqa: PLC0415
+
+    from romap.errors import RomapError  # noqa: PLC0415
+
+    monkeypatch.setitem(sys.modules, "skimage.morphology", None)
+    with pytest.raises(RomapError, match=r"romap\[grids\]"):
+        corridor_paths(_grid(_arc_corridor()))

@@ -35,6 +35,7 @@ from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
+from romap.errors import RomapError
 from romap.grids.occupancy import OccupancyGrid
 from romap.hallways.trajectory import StraightRun, TrajectoryParams, group_pieces, straight_pieces
 
@@ -78,7 +79,11 @@ _EIGHT = np.ones((3, 3), dtype=bool)
 
 def skeleton_clearance(free: OccupancyGrid) -> tuple[np.ndarray, np.ndarray]:
     """(H, W) bool medial axis of the free cells and (H, W) clearance (m) of every cell."""
-    from skimage.morphology import skeletonize  # noqa: PLC0415  (only the grid path needs it)
+    try:
+        from skimage.morphology import skeletonize  # noqa: PLC0415  (only grids need it)
+    except ImportError:
+        raise RomapError("finding corridors in an occupancy grid needs scikit-image: "
+                         "pip install 'romap[grids]'") from None
 
     mask = free.free
     clearance = ndimage.distance_transform_edt(mask) * free.resolution
