@@ -105,24 +105,38 @@ def _crossings(mask: np.ndarray) -> np.ndarray:
     return np.where(mask, steps, 0)
 
 
+def _ring_at(padded: np.ndarray, rc: np.ndarray) -> list[np.ndarray]:
+    """The 8 neighbours (in ring order) of cells ``rc`` of a padded mask."""
+    return [padded[rc[:, 0] + dr, rc[:, 1] + dc] for dr, dc in _RING]
+
+
 def prune_spurs(skeleton: np.ndarray, steps: int) -> np.ndarray:
     """The skeleton without branches of fewer than ``steps`` cells that end freely: end cells
     (one arm, :func:`_crossings`) are peeled ``steps`` times, then the surviving ends grow back
     along the original skeleton as far (so long branches keep their full length), up to the
-    first fork (where a pruned spur left the branch)."""
-    out = skeleton.copy()
+    first fork (where a pruned spur left the branch). Works on the skeleton's cells only."""
+    original = np.pad(skeleton, 1)
+    out = original.copy()
     for _ in range(steps):
-        out &= ~(out & (_crossings(out) <= 1))
-    eight = _EIGHT.astype(np.int8)
-    for _ in range(steps):
-        left = skeleton & ~out
-        choices = ndimage.convolve(left.astype(np.int8), eight, mode="constant")
-        ends = out & (_crossings(out) == 1) & (choices == 1)  # a fork (spur) stops the growth
-        grown = ndimage.binary_dilation(ends, structure=_EIGHT) & left
-        if not grown.any():
+        rc = np.argwhere(out)
+        ring = _ring_at(out, rc)
+        ends = rc[sum((~ring[k - 1]) & ring[k] for k in range(8)) <= 1]
+        if len(ends) == 0:
             break
-        out |= grown
-    return out
+        out[ends[:, 0], ends[:, 1]] = False
+    for _ in range(steps):
+        rc = np.argwhere(out)
+        ring = _ring_at(out, rc)
+        ends = rc[sum((~ring[k - 1]) & ring[k] for k in range(8)) == 1]
+        left = original & ~out
+        choices = _ring_at(left, ends)
+        ends = ends[sum(choices) == 1]  # a fork (spur) stops the growth
+        grown = (ends[None] + np.array(_RING)[:, None]).reshape(-1, 2)
+        grown = grown[left[grown[:, 0], grown[:, 1]]]
+        if len(grown) == 0:
+            break
+        out[grown[:, 0], grown[:, 1]] = True
+    return out[1:-1, 1:-1]
 
 
 def _branches(cells: np.ndarray) -> list[np.ndarray]:
