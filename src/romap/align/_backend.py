@@ -4,6 +4,7 @@ demand so that the base install works and a missing extra is one line naming the
 from __future__ import annotations
 
 import importlib
+import sys
 from types import ModuleType
 
 from romap.errors import RomapError
@@ -14,6 +15,9 @@ _PACKAGES = {"small_gicp": "small-gicp", "gtsam": "gtsam"}
 
 def require(module: str) -> ModuleType:
     """Import ``module`` (``small_gicp`` or ``gtsam``); RomapError naming the install command."""
+    loaded = sys.modules.get(module)
+    if loaded is not None:  # the hot path: registration asks once per call
+        return loaded
     try:
         return importlib.import_module(module)
     except ImportError:

@@ -3,6 +3,7 @@ the log's odometry (or, without odometry, constant velocity) as the initial gues
 
 from __future__ import annotations
 
+import math
 import sys
 from dataclasses import dataclass, field, replace
 
@@ -106,9 +107,12 @@ def select_nodes(odometry: np.ndarray, params: TrackingParams) -> np.ndarray:
     if not has_motion(odometry):
         return np.arange(n)
     chosen = [0]
-    for k in range(1, n):
-        step = geometry.relative(odometry[chosen[-1]], odometry[k])[0]
-        if np.hypot(step[0], step[1]) >= params.min_motion or abs(step[2]) >= params.min_turn:
+    xs, ys, headings = (odometry[:, i].tolist() for i in range(3))
+    for k in range(1, n):  # plain floats: one numpy call per scan costs more than the test
+        c = chosen[-1]
+        turn = abs((headings[k] - headings[c] + math.pi) % (2 * math.pi) - math.pi)
+        if math.hypot(xs[k] - xs[c], ys[k] - ys[c]) >= params.min_motion or \
+                turn >= params.min_turn:
             chosen.append(k)
     if chosen[-1] != n - 1:
         chosen.append(n - 1)
@@ -177,7 +181,9 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
     fitness[0] = 1.0
     covariances = np.tile(np.eye(3), (n, 1, 1))
     keyframes = [0]
-    target = prepare(geometry.transform(poses[0], scans[nodes[0]]), registration)
+    # World points of each keyframe, laid once: a keyframe's pose never changes in tracking.
+    laid = {0: geometry.transform(poses[0], scans[nodes[0]])}
+    target = prepare(laid[0], registration)
     velocity = np.zeros(3)
     for k in tqdm(range(1, n), desc="registering scans", unit="scan", disable=not progress,
                   file=sys.stderr, initial=1, total=n):
@@ -196,8 +202,10 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
         last = geometry.relative(poses[keyframes[-1]], poses[k])[0]
         if np.hypot(last[0], last[1]) >= p.keyframe_distance or abs(last[2]) >= p.keyframe_angle:
             keyframes.append(k)
-            window = keyframes[-p.window:]
-            target = prepare(np.concatenate([geometry.transform(poses[i], scans[nodes[i]])
-                                             for i in window]), registration)
+            laid[k] = geometry.transform(poses[k], scans[nodes[k]])
+            if len(keyframes) > p.window:
+                laid.pop(keyframes[-p.window - 1], None)
+            target = prepare(np.concatenate([laid[i] for i in keyframes[-p.window:]]),
+                             registration)
     return Track(nodes, poses, registered, fitness, covariances,
                  [int(nodes[i]) for i in keyframes], moving)

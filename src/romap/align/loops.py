@@ -120,9 +120,9 @@ def submap(scans: list[np.ndarray], poses: np.ndarray, keyframes: list[int], cen
     """Points of the keyframes around scan ``centre`` (``half`` either side), in its frame."""
     at = keyframes.index(centre)
     chosen = keyframes[max(0, at - half): at + half + 1]
-    frame = poses[centre]
-    return np.concatenate([geometry.transform(geometry.relative(frame, poses[k])[0], scans[k])
-                           for k in chosen])
+    local = geometry.relative(poses[centre], poses[chosen])
+    return np.concatenate([geometry.transform(pose, scans[k])
+                           for pose, k in zip(local, chosen, strict=True)])
 
 
 def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,

@@ -13,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from romap.align import geometry
 from romap.align._backend import require
@@ -50,12 +49,14 @@ class RegistrationParams:
 
 @dataclass(frozen=True)
 class Cloud:
-    """A point set ready for registration: 2-D points, their search tree, the 3-D cloud."""
+    """A point set ready for registration: 2-D points, the extruded 3-D cloud and its search
+    tree, and the height of the cloud's middle layer (the 2-D points themselves, so that the
+    tree's nearest neighbour of a point at that height is its nearest 2-D neighbour)."""
 
     points: np.ndarray
-    tree: cKDTree
     cloud: object
     cloud_tree: object
+    height: float = 0.0
 
     def __len__(self) -> int:
         return len(self.points)
@@ -79,8 +80,13 @@ class Registration:
     information: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
 
 
+def _heights(params: RegistrationParams) -> np.ndarray:
+    """Heights of the extruded layers (odd count: the middle one is ``params.height``)."""
+    return params.height + params.resolution * np.linspace(-1.0, 1.0, max(3, params.layers | 1))
+
+
 def _extrude(points: np.ndarray, params: RegistrationParams) -> np.ndarray:
-    heights = params.height + params.resolution * np.linspace(-1.0, 1.0, max(3, params.layers | 1))
+    heights = _heights(params)
     xy = np.repeat(points, len(heights), axis=0)
     z = np.tile(heights, len(points))
     return np.column_stack([xy, z])
@@ -99,7 +105,8 @@ def prepare(points: np.ndarray, params: RegistrationParams | None = None) -> Clo
     cloud_tree = sg.KdTree(cloud)
     if len(pts):
         sg.estimate_covariances(cloud, cloud_tree, num_neighbors=p.neighbours)
-    return Cloud(pts, cKDTree(pts), cloud, cloud_tree)
+    heights = _heights(p)
+    return Cloud(pts, cloud, cloud_tree, float(heights[len(heights) // 2]))
 
 
 def fitness(target: Cloud, source: Cloud, pose: np.ndarray,
@@ -107,9 +114,11 @@ def fitness(target: Cloud, source: Cloud, pose: np.ndarray,
     """``(share of inliers, rmse of inliers)`` of ``source`` laid at ``pose`` onto ``target``."""
     if len(source) == 0 or len(target) == 0:
         return 0.0, float("inf")
-    d, _ = target.tree.query(geometry.transform(pose, source.points),
-                             distance_upper_bound=inlier_distance)
-    inlier = np.isfinite(d)
+    laid = geometry.transform(pose, source.points)
+    query = np.column_stack([laid, np.full(len(laid), target.height)])
+    _, squared = target.cloud_tree.batch_nearest_neighbor_search(query)
+    d = np.sqrt(np.asarray(squared, dtype=float))
+    inlier = d <= inlier_distance
     if not inlier.any():
         return 0.0, float("inf")
     return float(inlier.mean()), float(np.sqrt(np.mean(d[inlier] ** 2)))
