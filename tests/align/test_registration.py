@@ -7,7 +7,7 @@ import pytest
 
 from romap.align import geometry
 from romap.align.frontend import scan_points
-from romap.align.registration import prepare, register
+from romap.align.registration import fitness, prepare, register
 from tests.align.simulated import clean_log
 
 pytest.importorskip("small_gicp")
@@ -52,3 +52,18 @@ def test_too_few_points_give_the_guess_back_with_zero_fitness() -> None:
     result = register(prepare(np.zeros((0, 2))), prepare(np.ones((3, 2))), guess)
     assert result.fitness == 0.0
     np.testing.assert_array_equal(result.pose, guess)
+
+
+def test_fitness_matches_brute_force_nearest_neighbours() -> None:
+    # fitness() queries small_gicp's tree of the extruded cloud at its middle layer; a
+    # brute-force 2-D nearest neighbour over the downsampled target points is the reference.
+    log = clean_log()
+    target, source = prepare(scan_points(log, 20, 30.0)), prepare(scan_points(log, 24, 30.0))
+    pose = np.array([0.4, -0.1, np.radians(3.0)])
+    for inlier_distance in (0.05, 0.1, 0.3):
+        share, rmse = fitness(target, source, pose, inlier_distance)
+        laid = geometry.transform(pose, source.points)
+        d = np.sqrt(((laid[:, None, :] - target.points[None, :, :]) ** 2).sum(-1)).min(axis=1)
+        inlier = d <= inlier_distance
+        assert share == pytest.approx(inlier.mean(), abs=1e-12)
+        assert rmse == pytest.approx(np.sqrt(np.mean(d[inlier] ** 2)), rel=1e-9)

@@ -167,7 +167,9 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
     inconsistent: set[tuple[int, int]] = set()
     for round_ in range(max(1, p.rounds)):
         # Later rounds search around optimised poses: near guesses, no wide search.
-        search = p.loops if round_ == 0 else replace(p.loops, search_offset=0.0)
+        search = p.loops if round_ == 0 else replace(
+            p.loops, search_offset=0.0, stride=p.loops.confirm_stride,
+            per_query=p.loops.confirm_per_query)
         found = find_loops(scans, poses, tracked.keyframes, search, p.loop_registration,
                            tested=tested, confirm=round_ > 0, progress=progress)
         # Refused pairs are tried again around the optimised poses of the next round.

@@ -12,7 +12,14 @@ from scipy.spatial import cKDTree
 from tqdm import tqdm
 
 from romap.align import geometry
-from romap.align.registration import Cloud, Registration, RegistrationParams, prepare, register
+from romap.align.registration import (
+    Cloud,
+    Registration,
+    RegistrationParams,
+    fitness,
+    prepare,
+    register,
+)
 
 
 @dataclass(frozen=True)
@@ -38,6 +45,13 @@ class LoopParams:
             where the optimised poses put it. Partial overlap (a revisit from another side)
             lowers fitness; agreement with a map already closed by strict closures is what a
             wrong match rarely has.
+        wide_starts: of those 8 guesses, the coarse pass runs from this many, the ones with
+            the most source points within ``prescreen_distance`` of the target (one
+            nearest-neighbour query each, far cheaper than a coarse pass); 8: from all.
+        prescreen_distance: see ``wide_starts``.
+        confirm_stride: query spacing of a search around optimised poses...
+        confirm_per_query: ...and its candidates per query (such a search verifies each pair
+            from one near guess, without the wide search, so it costs far less per pair).
     """
 
     min_travel: float = 10.0
@@ -53,6 +67,10 @@ class LoopParams:
     confirm_fitness: float = 0.3
     confirm_distance: float = 0.2
     confirm_angle: float = 0.03
+    wide_starts: int = 8
+    prescreen_distance: float = 0.5
+    confirm_stride: float = 3.0
+    confirm_per_query: int = 1
 
 
 @dataclass(frozen=True)
@@ -136,11 +154,14 @@ def verify(target: Cloud, source: Cloud, guess: np.ndarray, params: LoopParams,
         return best
     coarse = replace(registration, max_iterations=0)
     steps = (-p.search_offset, 0.0, p.search_offset)
+    offsets = [geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
+               for dx, dy in itertools.product(steps, steps) if not dx == dy == 0.0]
+    if p.wide_starts < len(offsets):
+        overlap = [fitness(target, source, o, p.prescreen_distance)[0] for o in offsets]
+        keep = sorted(np.argsort(overlap, kind="stable")[::-1][:max(1, p.wide_starts)])
+        offsets = [offsets[k] for k in keep]
     start, start_fitness = None, best.fitness
-    for dx, dy in itertools.product(steps, steps):
-        if dx == dy == 0.0:
-            continue
-        offset = geometry.compose(guess, np.array([dx, dy, 0.0]))[0]
+    for offset in offsets:
         result = register(target, source, offset, coarse)
         if result.fitness > start_fitness:
             start, start_fitness = result.pose, result.fitness
