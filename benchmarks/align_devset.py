@@ -40,9 +40,9 @@ LOGS = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "radish-
 #: Candidate changes, each a function of the defaults; written down before their runs.
 VARIANTS: dict[str, Callable[[AlignParams], AlignParams]] = {
     "default": lambda p: p,
-    # adopted 21:53 UTC (now the default; "tracking-0.05" is the old default)
-    "tracking-0.05": lambda p: replace(
-        p, tracking_registration=replace(p.tracking_registration, resolution=0.05)),
+    # adopted 21:53 UTC by the speed rule, reverted 22:30 (docs/alignment.md)
+    "tracking-0.1": lambda p: replace(
+        p, tracking_registration=replace(p.tracking_registration, resolution=0.1)),
     "wide-3": lambda p: replace(p, loops=replace(p.loops, wide_starts=3)),
     "confirm-dense": lambda p: replace(
         p, loops=replace(p.loops, confirm_stride=1.5, confirm_per_query=2)),

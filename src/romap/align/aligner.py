@@ -23,8 +23,8 @@ class AlignParams:
 
     Attributes:
         tracking, tracking_registration: scan-to-map tracking (fine pass only: odometry is a
-            good guess between neighbouring scans; 10 cm downsampling, chosen on the
-            development set, ``benchmarks/align_devset.py``: a quarter less CPU than 5 cm).
+            good guess between neighbouring scans; 5 cm downsampling: 10 cm costs a quarter
+            less CPU but lost 6-30 mm of ATE on drifted aces, docs/alignment.md).
         loops, loop_registration: loop-closure search and verification (coarse and fine pass).
         graph: pose-graph optimisation.
         rounds: search-verify-optimise rounds (later rounds search around optimised poses,
@@ -39,7 +39,7 @@ class AlignParams:
 
     tracking: TrackingParams = field(default_factory=TrackingParams)
     tracking_registration: RegistrationParams = field(
-        default_factory=lambda: RegistrationParams(resolution=0.1, coarse_iterations=0))
+        default_factory=lambda: RegistrationParams(coarse_iterations=0))
     loops: LoopParams = field(default_factory=LoopParams)
     loop_registration: RegistrationParams = field(
         default_factory=lambda: RegistrationParams(resolution=0.1))

@@ -168,7 +168,7 @@ def track(log: ScanLog, scans: list[np.ndarray], params: TrackingParams | None =
     """Laser poses of every scan of ``log`` (points ``scans`` in the laser frame), the first
     pose kept where the log puts it."""
     p = params or TrackingParams()
-    registration = registration or RegistrationParams(resolution=0.1, coarse_iterations=0)
+    registration = registration or RegistrationParams(coarse_iterations=0)
     odometry = log.laser_poses
     moving = has_motion(odometry)
     nodes = select_nodes(odometry, p)
