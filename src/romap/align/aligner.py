@@ -23,7 +23,8 @@ class AlignParams:
 
     Attributes:
         tracking, tracking_registration: scan-to-map tracking (fine pass only: odometry is a
-            good guess between neighbouring scans).
+            good guess between neighbouring scans; 5 cm downsampling: 10 cm costs a quarter
+            less CPU but lost 6-30 mm of ATE on drifted aces, docs/alignment.md).
         loops, loop_registration: loop-closure search and verification (coarse and fine pass).
         graph: pose-graph optimisation.
         rounds: search-verify-optimise rounds (later rounds search around optimised poses,
@@ -167,7 +168,9 @@ def align_log(log: ScanLog, params: AlignParams | None = None, *,
     inconsistent: set[tuple[int, int]] = set()
     for round_ in range(max(1, p.rounds)):
         # Later rounds search around optimised poses: near guesses, no wide search.
-        search = p.loops if round_ == 0 else replace(p.loops, search_offset=0.0)
+        search = p.loops if round_ == 0 else replace(
+            p.loops, search_offset=0.0, stride=p.loops.confirm_stride,
+            per_query=p.loops.confirm_per_query)
         found = find_loops(scans, poses, tracked.keyframes, search, p.loop_registration,
                            tested=tested, confirm=round_ > 0, progress=progress)
         # Refused pairs are tried again around the optimised poses of the next round.
