@@ -2,8 +2,8 @@
 
 For every log the segment map is extracted once (cached as a pickle in ``--cache``: extraction
 does not depend on the seed) and its hallways are labelled as ``romap map`` labels them
-(:func:`romap.pipeline.label_hallways`, the default model unless ``--model``) with seeds 0 and 1.
-Per log it prints the labelled segments, the share whose labels agree, the largest and the
+(:func:`romap.pipeline.label_hallways`, the default model unless ``--model``) with seeds 0 and 1
+(``--seeds A B`` for others). Per log it prints the labelled segments, the share whose labels agree, the largest and the
 number of marginal differences above 0.05, and how many hallways failed the R-hat check
 (seed 0). ``--maps DIR`` adds the paper's labelled ``.map`` files (their hallways; no labels
 are used). ``--before-src PATH`` first runs the same comparison in a subprocess on another
@@ -67,30 +67,44 @@ def labeler_for(args: argparse.Namespace):
     """The model with the requested sampler settings (only those given are changed)."""
     from romap.pipeline import resolve_labeler  # noqa: PLC0415
 
-    labeler = resolve_labeler(args.model)
-    for name in ("n_chains", "n_sweeps", "burn_in", "anneal", "n_temps", "min_beta", "start",
-                 "block_every", "decision"):
-        value = getattr(args, name)
+    return with_settings(resolve_labeler(args.model), args)
+
+
+def with_settings(labeler, args: argparse.Namespace):
+    """``labeler`` with the sampler flags given on the command line."""
+    for flag, _ in SAMPLER_FLAGS:
+        value = getattr(args, flag_dest(flag))
         if value is not None:
-            setattr(labeler, name, value)
+            setattr(labeler, flag_dest(flag), value)
     return labeler
 
 
+def room_labeler_for(args: argparse.Namespace, labeler):
+    """The shipped room model with the same sampler flags (None: nothing given)."""
+    from romap.labelling import resolve_room_labeler  # noqa: PLC0415
+
+    if not sampler_flags(args):
+        return None
+    return with_settings(resolve_room_labeler(None, labeler), args)
+
+
 def label_twice(seg_map, args: argparse.Namespace) -> dict:
-    """Label with seeds 0 and 1; agreement, CPU seconds per labelling, unconverged hallways."""
+    """Label with the two seeds; agreement, CPU seconds per labelling, unconverged hallways."""
     from romap.pipeline import label_hallways  # noqa: PLC0415
 
     out, failed, seconds = [], 0, 0.0
-    for seed in (0, 1):
+    for seed in args.seeds:
         labeler = labeler_for(args)
         labeler.seed = seed
         t0 = time.process_time()
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            labelled = label_hallways(seg_map, labeler)
+            labelled = label_hallways(seg_map, labeler,
+                                      room_model=room_labeler_for(args, labeler))
         seconds += time.process_time() - t0
-        if seed == 0:
-            failed = sum("R-hat" in str(w.message) for w in caught)
+        if seed == args.seeds[0]:
+            failed = sum("R-hat" in str(w.message) and "disagree in" not in str(w.message)
+                         for w in caught)
         out.append(labelled)
     a, b = out
     if len(a) == 0 or a.marginals is None:
@@ -148,7 +162,8 @@ def compare_dirs(dir0: Path, dir1: Path) -> dict:
 #: Sampler flags of this script and their types (``--blocks`` is ``block_every``).
 SAMPLER_FLAGS = (("chains", int), ("sweeps", int), ("burn-in", int), ("anneal", int),
                  ("temps", int), ("min-beta", float), ("start", str), ("blocks", int),
-                 ("decision", str))
+                 ("decision", str), ("exact-states", int), ("max-mcse", float),
+                 ("max-sweeps", int))
 
 
 def flag_dest(flag: str) -> str:
@@ -180,6 +195,8 @@ def main() -> None:
     ap.add_argument("--same-settings", action="store_true",
                     help="give the --before-src run this run's sampler flags (default: its own)")
     ap.add_argument("--json", action="store_true", help="print one JSON object only")
+    ap.add_argument("--seeds", type=int, nargs=2, default=(0, 1),
+                    help="the two seeds compared (default 0 1)")
     ap.add_argument("--compare", nargs=2, type=Path, metavar="DIR")
     for flag, kind in SAMPLER_FLAGS:
         ap.add_argument(f"--{flag}", dest=flag_dest(flag), type=kind, default=None)
@@ -190,7 +207,8 @@ def main() -> None:
     if args.before_src is not None:
         env = dict(os.environ, PYTHONPATH=str(args.before_src.resolve()))
         cmd = [sys.executable, __file__, "--json", "--logs", str(args.logs), "--cache",
-               str(args.cache)] + (["--model", args.model] if args.model else [])
+               str(args.cache), "--seeds", *map(str, args.seeds)]
+        cmd += ["--model", args.model] if args.model else []
         cmd += ["--maps", str(args.maps)] if args.maps is not None else []
         if args.same_settings:
             cmd += sampler_flags(args)
@@ -202,10 +220,8 @@ def main() -> None:
     if args.json:
         print(json.dumps(rows))
         return
-    settings = {k: getattr(args, k) for k in ("n_chains", "n_sweeps", "burn_in", "anneal",
-                                              "n_temps", "min_beta", "start", "block_every",
-                                              "decision")
-                if getattr(args, k) is not None}
+    settings = {flag_dest(f): getattr(args, flag_dest(f)) for f, _ in SAMPLER_FLAGS
+                if getattr(args, flag_dest(f)) is not None}
     print_table(f"after (this tree, settings {settings or 'of the model'})", rows)
 
 

@@ -8,6 +8,8 @@ attributes that end in ``_``. :meth:`Labeler.predict` runs the Gibbs sampler.
 from __future__ import annotations
 
 import json
+import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -16,8 +18,14 @@ from typing import Any
 import numpy as np
 
 from romap.errors import InputError, RomapError
-from romap.inference.convergence import warn_if_unconverged
+from romap.inference.adaptive import DEFAULT_MAX_SWEEPS, StoppingRule
+from romap.inference.convergence import (
+    RHAT_THRESHOLD,
+    SamplerConvergenceWarning,
+    warn_if_unconverged,
+)
 from romap.inference.gibbs import GibbsResult, gibbs
+from romap.inference.trusted import UNCONVERGED, MapLabelling, label_map, unconverged_message
 from romap.io.atomic import atomic_write_text
 from romap.learning.partial import fit_partial, is_partial
 from romap.learning.pseudo_likelihood import DEFAULT_SIGMA, fit_pseudo_likelihood
@@ -28,9 +36,10 @@ from romap.segment_map import SegmentMap
 FORMAT_NAME = "romap-model"
 FORMAT_VERSION = 1
 _PARAMS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend", "start",
-           "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision")
+           "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision", "exact_states",
+           "max_mcse", "max_sweeps")
 _INT_PARAMS = ("n_chains", "n_sweeps", "burn_in", "seed", "anneal", "n_temps", "swap_every",
-               "block_every")
+               "block_every", "exact_states", "max_sweeps")
 
 
 class Labeler:
@@ -49,6 +58,12 @@ class Labeler:
             of :func:`romap.inference.gibbs.gibbs` (initial labels, annealed burn-in sweeps,
             parallel-tempering replicas, hottest inverse temperature, sweeps between swaps and
             between block-move passes, how final labels are chosen).
+        exact_states: units with at most this many labellings (3^n) are labelled exactly by
+            enumeration in :meth:`predict` (0: never; :mod:`romap.inference.exact_units`).
+        max_mcse: in :meth:`predict`, keep sampling a unit in chunks until every marginal's
+            Monte Carlo error is at most this and R-hat passes (0: the fixed ``n_sweeps``;
+            :mod:`romap.inference.adaptive`).
+        max_sweeps: cap of sweeps per chain of that rule.
 
     :meth:`predict` warns (:class:`~romap.inference.convergence.SamplerConvergenceWarning`)
     when the chains fail the R-hat check.
@@ -58,7 +73,9 @@ class Labeler:
                  n_chains: int = 4, n_sweeps: int = 1000, burn_in: int = 200, seed: int = 0,
                  backend: str = "auto", start: str = "random", anneal: int = 0,
                  n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
-                 block_every: int = 0, decision: str = "counts") -> None:
+                 block_every: int = 0, decision: str = "counts",
+                 exact_states: int = 0, max_mcse: float = 0.0,
+                 max_sweeps: int = DEFAULT_MAX_SWEEPS) -> None:
         self.features = features
         self.sigma = sigma
         self.n_chains = n_chains
@@ -73,6 +90,9 @@ class Labeler:
         self.swap_every = swap_every
         self.block_every = block_every
         self.decision = decision
+        self.exact_states = exact_states
+        self.max_mcse = max_mcse
+        self.max_sweeps = max_sweeps
 
     # ----- estimator protocol -----------------------------------------------------------
     def get_params(self) -> dict[str, Any]:
@@ -128,12 +148,45 @@ class Labeler:
                      swap_every=self.swap_every, block_every=self.block_every,
                      decision=self.decision)
 
+    @property
+    def trusted(self) -> bool:
+        """Whether :meth:`predict` labels small units exactly or samples to convergence."""
+        return self.exact_states > 0 or self.max_mcse > 0
+
+    def stopping_rule(self) -> StoppingRule:
+        """The convergence rule of :meth:`predict` (a cap of ``n_sweeps`` when it is off)."""
+        if self.max_mcse <= 0:
+            return StoppingRule(max_rhat=RHAT_THRESHOLD, max_mcse=math.inf,
+                                batch=max((self.n_sweeps - self.burn_in) // 2, 1),
+                                max_sweeps=self.n_sweeps)
+        return StoppingRule(max_mcse=self.max_mcse, max_sweeps=self.max_sweeps)
+
+    def label(self, seg_map: SegmentMap) -> MapLabelling:
+        """Labels, marginals and per-unit reports (exact or sampled to convergence)."""
+        return label_map(self._fitted_model(), seg_map, exact_states=self.exact_states,
+                         rule=self.stopping_rule(), n_chains=self.n_chains,
+                         n_sweeps=self.n_sweeps, burn_in=self.burn_in, seed=self.seed,
+                         backend=self.backend, start=self.start, anneal=self.anneal,
+                         n_temps=self.n_temps, min_beta=self.min_beta,
+                         swap_every=self.swap_every, block_every=self.block_every,
+                         decision=self.decision)
+
     def predict(self, seg_map: SegmentMap) -> SegmentMap:
         """A copy of ``seg_map`` with ``labels`` (see ``decision``) and ``marginals``; warns
-        when the chains disagree (R-hat check)."""
-        result = self.sample(seg_map)
-        warn_if_unconverged(result.rhat, _where(seg_map))
-        return replace(seg_map.copy(), labels=result.labels, marginals=result.marginals)
+        when the chains disagree (R-hat check) or a unit hit the sampling cap."""
+        if not self.trusted:
+            result = self.sample(seg_map)
+            warn_if_unconverged(result.rhat, _where(seg_map))
+            return replace(seg_map.copy(), labels=result.labels, marginals=result.marginals)
+        out = self.label(seg_map)
+        rule = self.stopping_rule()
+        for unit in out.units:
+            if unit.method == UNCONVERGED:
+                where = _where(seg_map.subset(unit.index))
+                warnings.warn(SamplerConvergenceWarning(
+                    unconverged_message(unit, rule, where), where,
+                    len(unit.index), len(unit.index)), stacklevel=2)
+        return replace(seg_map.copy(), labels=out.labels, marginals=out.marginals)
 
     def predict_proba(self, seg_map: SegmentMap) -> np.ndarray:
         """(N, 3) sampled marginals of W, D, O."""
@@ -200,7 +253,7 @@ def _check_params(params: dict[str, Any]) -> None:
         if key in params and (isinstance(params[key], bool) or not isinstance(params[key], int)):
             msg = f"params.{key} must be an integer, got {params[key]!r}"
             raise ValueError(msg)
-    for key in ("sigma", "min_beta"):
+    for key in ("sigma", "min_beta", "max_mcse"):
         if key in params and (isinstance(params[key], bool)
                               or not isinstance(params[key], int | float)):
             msg = f"params.{key} must be a number, got {params[key]!r}"

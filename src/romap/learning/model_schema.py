@@ -24,11 +24,13 @@ FORMAT_VERSION = 1
 TOP_KEYS = frozenset({"format", "format_version", "params", "model", "romap_version",
                       "training"})
 PARAM_KEYS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend",
-              "start", "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision")
+              "start", "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision",
+              "exact_states", "max_mcse", "max_sweeps")
 #: Sampler settings (romap.inference) with their ranges: sweeps and replicas stay bounded.
 MAX_TEMPS = 64
 _SAMPLER_INTS = {"anneal": (0, 10**6), "n_temps": (1, MAX_TEMPS), "swap_every": (1, 10**6),
-                 "block_every": (0, 10**6)}
+                 "block_every": (0, 10**6), "exact_states": (0, 3**12),
+                 "max_sweeps": (1, 10**7)}
 MODEL_KEYS = frozenset({"templates", "feature_names", "weights"})
 BACKENDS = ("auto", "numba", "numpy")
 
@@ -111,6 +113,10 @@ def check_params(path: str | Path | None, params: dict[str, Any]) -> None:
                                      and 0 < params["min_beta"] <= 1):
         raise InputError(path, f"params.min_beta: expected a number in (0, 1], got "
                          f"{_show(params['min_beta'])}")
+    if "max_mcse" in params and not (is_number(params["max_mcse"])
+                                     and 0 <= params["max_mcse"] <= 0.5):
+        raise InputError(path, f"params.max_mcse: expected a number in [0, 0.5], got "
+                         f"{_show(params['max_mcse'])}")
     from romap.inference.gibbs import DECISIONS  # noqa: PLC0415  (numba: only for model files)
     from romap.inference.starts import STARTS  # noqa: PLC0415
 
