@@ -2,16 +2,17 @@
 
 For every log the segment map is extracted once (cached as a pickle in ``--cache``: extraction
 does not depend on the seed) and its hallways are labelled as ``romap map`` labels them
-(:func:`romap.pipeline.label_hallways`, the default model unless ``--model``) with seeds 0 and
-1 (``--seeds A B`` for others). Per log it prints the labelled segments, the share whose labels
-agree, the largest and the number of marginal differences above 0.05, and how many hallways failed the R-hat check
-(seed 0). ``--maps DIR`` adds the paper's labelled ``.map`` files (their hallways; no labels
-are used). ``--before-src PATH`` first runs the same comparison in a subprocess on another
-source tree (e.g. ``/work/main/src``, the sampler before this change), so before and after
-come from the same run; ``--same-settings`` gives that run this command's sampler flags
-(to time a driver change under the same sampler). Times are CPU seconds per labelling of the
-whole log (the machine may be shared), after one untimed warm-up labelling (numba
-compilation). ``--compare DIR0 DIR1`` compares two ``romap map`` output folders.
+(:func:`romap.pipeline.label_hallways`, the default model unless ``--model``) with seeds 0 and 1
+(``--seeds A B`` for others). Per log it prints the labelled segments, the share whose labels
+agree, the largest and the number of marginal differences above 0.05, and how many hallways
+failed the R-hat check (first seed). ``--maps DIR`` adds the paper's labelled ``.map`` files
+(their hallways; no labels are used). ``--before-src PATH`` first runs the same comparison in a
+subprocess on another source tree (e.g. ``/work/main/src``, the sampler before this change), so
+before and after come from the same run; ``--same-settings`` gives that run this command's
+sampler flags (to time a driver change under the same sampler). Times are CPU seconds per
+labelling of the whole log (the machine may be shared), after one untimed warm-up labelling
+(numba compilation). The sampler flags apply to the hallway labeller and to the shipped room
+model alike. ``--compare DIR0 DIR1`` compares two ``romap map`` output folders.
 
 Run: ``PYTHONPATH=src python benchmarks/seed_agreement.py --before-src ../main/src``
 """
