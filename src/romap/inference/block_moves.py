@@ -24,6 +24,9 @@ for the built-in templates, microseconds a proposal, else :meth:`RomapModel.ener
   :data:`MAX_ANGLE_DEG` of the group's wall, clustered by depth with gaps over :data:`DEPTH_GAP`); a
   group whose segments share one label gets one of the two other labels for all (a symmetric
   proposal), accepted with ``min(1, exp(E' - E))``; groups with mixed labels are left alone.
+* **relabel a cluster of equal neighbours** (:mod:`.cluster_moves`): a connected component of
+  equally labelled neighbours gets another label at once; :data:`CLUSTER_TRIES_PER` segments
+  per proposal (at least one proposal per pass).
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ import math
 
 import numpy as np
 
+from romap.inference.cluster_moves import cluster_move
 from romap.inference.starts import local_scores
 from romap.labels import N_LABELS, Label
 from romap.model.instance import HallwayInstance
@@ -48,6 +52,8 @@ DEPTH_GAP = 0.15
 #: Bounds of a restore probability (every labelling stays reachable both ways).
 PI_MIN, PI_MAX = 0.05, 0.95
 _W, _O = int(Label.WALL), int(Label.OTHER)
+#: One cluster proposal per this many segments of a unit, per pass.
+CLUSTER_TRIES_PER = 10
 
 
 def wall_run_groups(inst: HallwayInstance) -> list[np.ndarray]:
@@ -103,7 +109,7 @@ class BlockMover:
     @property
     def active(self) -> bool:
         """Whether there is anything to move."""
-        return bool(self.groups or self.sides)
+        return bool(self.groups or self.sides or len(self.inst.pairs))
 
     def energy(self, labels: np.ndarray) -> float:
         """``w · f`` of the hallway under ``labels``."""
@@ -175,7 +181,8 @@ class BlockMover:
         return self._accept(labels, proposal, energy, 0.0, u)
 
     def sweep(self, labels: np.ndarray, energy: float, rng: np.random.Generator) -> float:
-        """One side move and one swap move per side, one run move per group; ``labels``
+        """One side move and one swap move per side, one run move per group, cluster moves
+        (:data:`CLUSTER_TRIES_PER`); ``labels``
         updated in place. ``energy`` is that of the given labels; returns that of the final
         ones."""
         for members in self.sides:
@@ -183,4 +190,9 @@ class BlockMover:
             energy = self.swap_move(labels, members, energy, rng)
         for group in self.groups:
             energy = self.run_move(labels, group, energy, rng)
+        if len(self.inst.pairs):
+            for _ in range(max(1, self.inst.n // CLUSTER_TRIES_PER)):
+                energy, accepted = cluster_move(self.inst, self.energy, labels, energy, rng)
+                self.tried += 1
+                self.accepted += int(accepted)
         return energy
