@@ -186,7 +186,8 @@ class Labeler:
                 warnings.warn(SamplerConvergenceWarning(
                     unconverged_message(unit, rule, where), where,
                     len(unit.index), len(unit.index)), stacklevel=2)
-        return replace(seg_map.copy(), labels=out.labels, marginals=out.marginals)
+        return replace(seg_map.copy(), labels=out.labels, marginals=out.marginals,
+                       inference=out.methods())
 
     def predict_proba(self, seg_map: SegmentMap) -> np.ndarray:
         """(N, 3) sampled marginals of W, D, O."""

@@ -14,7 +14,7 @@ from typing import Protocol
 
 import numpy as np
 
-from romap.segment_map import SegmentMap
+from romap.segment_map import NO_INFERENCE, SegmentMap
 
 
 class SupportsPredict(Protocol):
@@ -84,7 +84,9 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
     from tqdm import tqdm  # noqa: PLC0415
 
     out = seg_map.copy()
+    out.inference = None  # set again below by a labeller that says how it labelled
     marginals = np.full((len(out), 3), np.nan)
+    inference = np.full(len(out), NO_INFERENCE, dtype=np.int8)
     units = _units(out)
     by_region = out.regions is not None and bool(out.region_table)
     rooms = [u for u in units if by_region and out.region_table[u].kind != "hallway"]
@@ -100,6 +102,9 @@ def label_hallways(seg_map: SegmentMap, labeler: SupportsPredict, *,
         out.labels[idx] = labelled.labels
         if labelled.marginals is not None:
             marginals[idx] = labelled.marginals
+        if labelled.inference is not None:  # a labeller that says how (exact, sampled)
+            inference[idx] = labelled.inference
+            out.inference = inference
     held = np.zeros(len(out), dtype=bool)
     for idx, _ in units.values():
         held[idx] = True

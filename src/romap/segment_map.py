@@ -21,6 +21,9 @@ LEFT, RIGHT, NO_SIDE = 1, -1, 0
 #: Region index of a segment in no region, and wall group of a segment in no explicit group.
 NO_REGION = -1
 NO_WALL_GROUP = -1
+#: How a segment's labels were inferred (``SegmentMap.inference`` codes; map.json names them).
+INFERENCE_METHODS = ("exact", "sampled", "unconverged")
+NO_INFERENCE = -1
 #: Kinds of region (see :class:`Region`).
 REGION_KINDS = ("hallway", "room", "hall")
 
@@ -92,6 +95,9 @@ class SegmentMap:
             within its labelling unit (``hallways``), or ``NO_WALL_GROUP``. None means the
             groups follow ``sides`` (one Wall object per hallway side, the paper's model).
         scan_support: optional (N,) int array, number of scans supporting each segment.
+        inference: optional (N,) int8 array: how the segment's unit was labelled, an index into
+            :data:`INFERENCE_METHODS` (exact enumeration, sampled to convergence, sampling cap
+            reached) or ``NO_INFERENCE``; None when the labeller does not say.
         units, frame, source: metadata written with the map.
     """
 
@@ -109,6 +115,7 @@ class SegmentMap:
     regions: np.ndarray | None = None
     region_table: dict[int, Region] = field(default_factory=dict)
     wall_groups: np.ndarray | None = None
+    inference: np.ndarray | None = None
     units: str = "m"
     frame: str = "map"
     source: str = ""
@@ -132,6 +139,8 @@ class SegmentMap:
             self.regions = np.asarray(self.regions, dtype=np.int64).reshape(n)
         if self.wall_groups is not None:
             self.wall_groups = np.asarray(self.wall_groups, dtype=np.int64).reshape(n)
+        if self.inference is not None:
+            self.inference = np.asarray(self.inference, dtype=np.int8).reshape(n)
         if len(self.ends) != n or len(self.ids) != n:
             msg = f"inconsistent sizes: {n} starts, {len(self.ends)} ends, {len(self.ids)} ids"
             raise ValueError(msg)
@@ -229,6 +238,7 @@ class SegmentMap:
             scan_support=None if self.scan_support is None else self.scan_support[idx],
             regions=None if self.regions is None else self.regions[idx],
             wall_groups=None if self.wall_groups is None else self.wall_groups[idx],
+            inference=None if self.inference is None else self.inference[idx],
             frames={h: f for h, f in self.frames.items() if h in kept_hallways},
         )
 

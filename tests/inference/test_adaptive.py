@@ -125,3 +125,19 @@ def test_bad_rules_are_refused() -> None:
         StoppingRule(max_mcse=0.0).check(1000, 200)
     with pytest.raises(RomapError, match="max_sweeps"):
         StoppingRule(max_sweeps=500).check(1000, 200)
+
+
+def test_predict_says_how_each_unit_was_labelled() -> None:
+    from romap.labelling import label_hallways  # noqa: PLC0415
+    from romap.segment_map import INFERENCE_METHODS  # noqa: PLC0415
+
+    model = fitted_model("all", seed=5, scale=1.0)
+    seg_map = synthetic_map(np.random.default_rng(5), 6, n_hallways=2)
+    seg_map.hallways[seg_map.hallways == 1] = -1  # one unit, the rest unlabelled
+    labeler = Labeler.from_model(model, exact_states=3**6, max_mcse=0.0125)
+    out = label_hallways(seg_map, labeler)
+    held = seg_map.hallways == 0
+    assert set(out.inference[held].tolist()) == {INFERENCE_METHODS.index(EXACT)}
+    assert set(out.inference[~held].tolist()) == {-1}
+    plain = label_hallways(out, Labeler.from_model(model))
+    assert plain.inference is None  # a plain labeller does not say; no stale value is kept

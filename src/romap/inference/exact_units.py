@@ -13,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import logsumexp
 
 from romap.labels import N_LABELS
 from romap.model.instance import HallwayInstance
@@ -40,7 +39,8 @@ def is_exact(n: int, max_states: int) -> bool:
 
 def marginals_from_energies(energies: np.ndarray, n: int) -> tuple[np.ndarray, float]:
     """(n, 3) marginals and log Z from the (3^n,) energies in lexicographic order."""
-    log_z = float(logsumexp(energies))
+    top = float(np.max(energies))
+    log_z = top + float(np.log(np.sum(np.exp(energies - top))))
     p = np.exp(energies - log_z).reshape((N_LABELS,) * n)
     marg = np.empty((n, N_LABELS))
     for k in range(n):

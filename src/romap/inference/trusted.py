@@ -24,10 +24,10 @@ from romap.inference.gibbs import DECISIONS, resolve_backend
 from romap.labels import N_LABELS
 from romap.model.instance import build_instances
 from romap.model.model import RomapModel
-from romap.segment_map import SegmentMap
+from romap.segment_map import INFERENCE_METHODS, NO_INFERENCE, SegmentMap
 
 #: How a unit's labels were found, as map.json's ``inference`` field names it.
-EXACT, SAMPLED, UNCONVERGED = "exact", "sampled", "unconverged"
+EXACT, SAMPLED, UNCONVERGED = INFERENCE_METHODS
 
 
 @dataclass(frozen=True)
@@ -51,10 +51,11 @@ class MapLabelling:
     units: list[UnitReport] = field(default_factory=list)
 
     def methods(self) -> np.ndarray:
-        """(N,) object array: each segment's unit method (``None`` outside every unit)."""
-        out = np.full(len(self.labels), None, dtype=object)
+        """(N,) int8: each segment's unit method as an index into
+        :data:`~romap.segment_map.INFERENCE_METHODS` (``NO_INFERENCE`` outside every unit)."""
+        out = np.full(len(self.labels), NO_INFERENCE, dtype=np.int8)
         for u in self.units:
-            out[u.index] = u.method
+            out[u.index] = INFERENCE_METHODS.index(u.method)
         return out
 
 

@@ -24,6 +24,7 @@ from romap.errors import InputError
 from romap.hallways.frames import assign_hallway_frames
 from romap.io.atomic import atomic_write_text, read_text
 from romap.io.json_doorways import DoorwayLike, doorways_to_document, read_doorways
+from romap.io.json_inference import inference_of, read_inference
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, LocatedDict, loads_located
 from romap.io.json_regions import (
     check_points,
@@ -57,7 +58,7 @@ _HALLWAY_KEYS_V1 = ("id", "origin", "axis", "width")
 _HALLWAY_KEYS = (*_HALLWAY_KEYS_V1, "outline")
 _SEGMENT_KEYS_V1 = ("id", "start", "end", "hallway", "side", "label", "true_label", "marginals",
                     "support", "scan_support")
-_SEGMENT_KEYS = (*_SEGMENT_KEYS_V1, "region", "wall_group")
+_SEGMENT_KEYS = (*_SEGMENT_KEYS_V1, "region", "wall_group", "inference")
 _SEGMENT_REQUIRED = ("id", "start", "end")
 
 
@@ -93,6 +94,8 @@ def map_to_document(seg_map: SegmentMap, *, misalignment_score: float | None = N
             "region": None if region < 0 else region,
             "wall_group": None if region < 0 or group < 0 else group,
         })
+        if seg_map.inference is not None:  # only for labellers that say (json_inference)
+            segments[-1]["inference"] = inference_of(seg_map, i)
     doc: dict[str, Any] = {"format": FORMAT_NAME, "version": FORMAT_VERSION,
                            "frame": seg_map.frame, "units": seg_map.units,
                            "source": seg_map.source}
@@ -205,6 +208,9 @@ def _parse_document(text: str, path: str | Path | None) -> tuple[SegmentMap,
     seg_map = assign_hallway_frames(builder.build(frames=frames, **meta))
     if v1:
         return seg_map, []
+    inference = read_inference(path, doc["segments"])
+    if inference is not None:
+        seg_map = replace(seg_map, inference=inference)
     table = read_regions(path, doc, set(frames))
     regions, groups = check_segment_regions(path, table, refs)
     doorways = read_doorways(path, doc, table)
