@@ -23,7 +23,7 @@ from romap.commands._common import (
     note,
     say,
 )
-from romap.errors import InputError
+from romap.errors import InputError, RomapError
 from romap.evaluation.output import check_output_path
 from romap.inference.convergence import convergence_notes
 from romap.inference.gibbs import DECISIONS
@@ -66,8 +66,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--decision", choices=DECISIONS, default=None,
                         help="final labels: most frequent (counts) or the best kept state; "
                         "None: the model's")
+    parser.add_argument("--exact-states", type=int, default=None, metavar="N",
+                        help="label units of at most N labellings (3^segments) exactly, by "
+                        "enumeration (0: never); None: the model's")
+    parser.add_argument("--max-mcse", type=float, default=None, metavar="E",
+                        help="sample other units until every marginal's Monte Carlo error is "
+                        "at most E and R-hat passes (0: fixed sweeps); None: the model's")
+    parser.add_argument("--max-sweeps", type=int, default=None, metavar="SWEEPS",
+                        help="cap of sweeps per chain of --max-mcse; None: the model's")
     add_quiet(parser)
     parser.set_defaults(func=run)
+
+
+def check_trust_flags(labeler: Labeler) -> None:
+    """Refuse out-of-range ``--exact-states``, ``--max-mcse``, ``--max-sweeps`` in one line."""
+    if labeler.exact_states < 0 or not 0 <= labeler.max_mcse <= 0.5:
+        msg = (f"need --exact-states >= 0 and --max-mcse in [0, 0.5], got "
+               f"{labeler.exact_states} and {labeler.max_mcse}")
+        raise RomapError(msg)
+    if labeler.max_mcse > 0 and labeler.max_sweeps < labeler.n_sweeps:
+        msg = (f"--max-sweeps ({labeler.max_sweeps}) must be at least the sweeps per chain "
+               f"({labeler.n_sweeps})")
+        raise RomapError(msg)
 
 
 def training_note(map_path: str, model: str | None) -> str:
@@ -95,10 +115,12 @@ def run(args: argparse.Namespace) -> int:
     for name, value in (("n_chains", args.chains), ("n_sweeps", args.sweeps),
                         ("burn_in", args.burn_in), ("block_every", args.block_every),
                         ("anneal", args.anneal), ("n_temps", args.temps),
-                        ("decision", args.decision)):
+                        ("decision", args.decision), ("exact_states", args.exact_states),
+                        ("max_mcse", args.max_mcse), ("max_sweeps", args.max_sweeps)):
         if value is not None:
             setattr(labeler, name, value)
     check_sampler_flags(labeler.n_chains, labeler.n_sweeps, labeler.burn_in)
+    check_trust_flags(labeler)
     if labeler.backend == "numpy":
         note(args, "label", "the model asks for the numpy sampler (backend \"numpy\"), which is "
              "much slower than the numba kernel")
