@@ -164,7 +164,7 @@ def compare_dirs(dir0: Path, dir1: Path) -> dict:
 SAMPLER_FLAGS = (("chains", int), ("sweeps", int), ("burn-in", int), ("anneal", int),
                  ("temps", int), ("min-beta", float), ("start", str), ("blocks", int),
                  ("decision", str), ("exact-states", int), ("max-mcse", float),
-                 ("max-sweeps", int))
+                 ("max-sweeps", int), ("block-moves", str))
 
 
 def flag_dest(flag: str) -> str:

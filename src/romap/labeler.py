@@ -37,7 +37,7 @@ FORMAT_NAME = "romap-model"
 FORMAT_VERSION = 1
 _PARAMS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend", "start",
            "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision", "exact_states",
-           "max_mcse", "max_sweeps")
+           "max_mcse", "max_sweeps", "block_moves")
 _INT_PARAMS = ("n_chains", "n_sweeps", "burn_in", "seed", "anneal", "n_temps", "swap_every",
                "block_every", "exact_states", "max_sweeps")
 
@@ -64,6 +64,7 @@ class Labeler:
             Monte Carlo error is at most this and R-hat passes (0: the fixed ``n_sweeps``;
             :mod:`romap.inference.adaptive`).
         max_sweeps: cap of sweeps per chain of that rule.
+        block_moves: the moves of a block pass, ``all`` or ``cluster`` (cluster moves only).
 
     :meth:`predict` warns (:class:`~romap.inference.convergence.SamplerConvergenceWarning`)
     when the chains fail the R-hat check.
@@ -75,7 +76,7 @@ class Labeler:
                  n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
                  block_every: int = 0, decision: str = "counts",
                  exact_states: int = 0, max_mcse: float = 0.0,
-                 max_sweeps: int = DEFAULT_MAX_SWEEPS) -> None:
+                 max_sweeps: int = DEFAULT_MAX_SWEEPS, block_moves: str = "all") -> None:
         self.features = features
         self.sigma = sigma
         self.n_chains = n_chains
@@ -93,6 +94,7 @@ class Labeler:
         self.exact_states = exact_states
         self.max_mcse = max_mcse
         self.max_sweeps = max_sweeps
+        self.block_moves = block_moves
 
     # ----- estimator protocol -----------------------------------------------------------
     def get_params(self) -> dict[str, Any]:
@@ -146,7 +148,7 @@ class Labeler:
                      backend=self.backend, keep_samples=keep_samples, start=self.start,
                      anneal=self.anneal, n_temps=self.n_temps, min_beta=self.min_beta,
                      swap_every=self.swap_every, block_every=self.block_every,
-                     decision=self.decision)
+                     decision=self.decision, block_moves=self.block_moves)
 
     @property
     def trusted(self) -> bool:
@@ -169,7 +171,7 @@ class Labeler:
                          backend=self.backend, start=self.start, anneal=self.anneal,
                          n_temps=self.n_temps, min_beta=self.min_beta,
                          swap_every=self.swap_every, block_every=self.block_every,
-                         decision=self.decision)
+                         decision=self.decision, block_moves=self.block_moves)
 
     def predict(self, seg_map: SegmentMap) -> SegmentMap:
         """A copy of ``seg_map`` with ``labels`` (see ``decision``) and ``marginals``; warns
@@ -264,7 +266,7 @@ def _check_params(params: dict[str, Any]) -> None:
                                           and all(isinstance(f, str) for f in features))):
         msg = f"params.features must be a name or a list of names, got {features!r}"
         raise ValueError(msg)
-    for key in ("backend", "start", "decision"):
+    for key in ("backend", "start", "decision", "block_moves"):
         if key in params and not isinstance(params[key], str):
             msg = f"params.{key} must be a string, got {params[key]!r}"
             raise ValueError(msg)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from romap.errors import RomapError
 from romap.inference import gibbs
 from romap.inference.block_moves import BlockMover
 from romap.inference.cluster_moves import cluster_move, same_label_component, touches_label
@@ -114,3 +115,18 @@ def test_cluster_move_only_from_a_whole_component() -> None:
                 changed.tolist()
         else:
             assert len(changed) == 0
+
+
+def test_cluster_only_block_passes() -> None:
+    model = scaled_model(fitted_model("lengths+neighbors", seed=2, scale=0.5), 0.5)
+    seg_map = clutter_map()
+    (inst,) = build_instances(seg_map)
+    mover = BlockMover(model, inst, "cluster")
+    assert mover.sides == [] and mover.groups == [] and mover.active
+    assert BlockMover(model, inst).sides  # "all": the side moves too
+    with pytest.raises(RomapError, match="unknown block moves"):
+        BlockMover(model, inst, "some")
+    exact, _ = exact_marginals(model, inst)
+    r = gibbs(model, seg_map, n_chains=4, n_sweeps=4000, burn_in=200, seed=0, block_every=1,
+              block_moves="cluster")
+    assert np.abs(r.marginals - exact).max() < 0.05

@@ -131,13 +131,13 @@ def sample_unit(model: RomapModel, inst: HallwayInstance, h: int, rule: Stopping
                 n_chains: int, n_sweeps: int, burn_in: int, seed: int, backend: str,
                 start: str = "random", anneal: int = 0, n_temps: int = 1,
                 min_beta: float = 0.3, swap_every: int = 10,
-                block_every: int = 0) -> SampledUnit:
+                block_every: int = 0, block_moves: str = "all") -> SampledUnit:
     """Sample unit ``inst`` (position ``h`` among the map's units, for the random streams)
     until ``rule`` holds or its cap is reached."""
     rule.check(n_sweeps, burn_in)
     acc = BatchCounts(inst.n, n_chains, burn_in, rule.batch, n_temps)
     sweepers = SweeperCache(model, lambda m: make_sweeper(m, inst, backend))
-    mover = BlockMover(model, inst) if block_every > 0 else None
+    mover = BlockMover(model, inst, block_moves) if block_every > 0 else None
     betas, local = beta_ladder(n_temps, min_beta), None
     chains = []
     for c in range(n_chains):

@@ -35,6 +35,7 @@ import math
 
 import numpy as np
 
+from romap.errors import RomapError
 from romap.inference.cluster_moves import cluster_move
 from romap.inference.starts import local_scores
 from romap.labels import N_LABELS, Label
@@ -54,6 +55,8 @@ PI_MIN, PI_MAX = 0.05, 0.95
 _W, _O = int(Label.WALL), int(Label.OTHER)
 #: One cluster proposal per this many segments of a unit, per pass.
 CLUSTER_TRIES_PER = 10
+#: Which moves a pass makes: every move, or the cluster moves only.
+BLOCK_MOVES = ("all", "cluster")
 
 
 def wall_run_groups(inst: HallwayInstance) -> list[np.ndarray]:
@@ -94,10 +97,14 @@ def restore_probabilities(model: RomapModel, inst: HallwayInstance) -> np.ndarra
 class BlockMover:
     """Block moves of one hallway; counts of tried and accepted moves."""
 
-    def __init__(self, model: RomapModel, inst: HallwayInstance) -> None:
+    def __init__(self, model: RomapModel, inst: HallwayInstance, moves: str = "all") -> None:
+        if moves not in BLOCK_MOVES:
+            msg = f"unknown block moves {moves!r}, expected one of {', '.join(BLOCK_MOVES)}"
+            raise RomapError(msg)
         self.model, self.inst = model, inst
-        self.groups = wall_run_groups(inst)
-        self.sides = [m for g in range(inst.n_groups) if len(m := inst.members(g))]
+        walls = moves == "all"  # the side, swap and wall-run moves
+        self.groups = wall_run_groups(inst) if walls else []
+        self.sides = [m for g in range(inst.n_groups) if walls and len(m := inst.members(g))]
         self.pi = restore_probabilities(model, inst)
         self.tried = self.accepted = 0
         self._energy = None

@@ -90,7 +90,8 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
           burn_in: int = 200, seed: int = 0, backend: str = "auto",
           keep_samples: bool = False, init: np.ndarray | None = None, start: str = "random",
           anneal: int = 0, n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
-          block_every: int = 0, decision: str = "counts") -> GibbsResult:
+          block_every: int = 0, decision: str = "counts",
+          block_moves: str = "all") -> GibbsResult:
     """Sample labels of ``seg_map`` under ``model`` (see the module docstring).
 
     Args:
@@ -113,6 +114,7 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
         block_every: sweeps between passes of block moves (:mod:`.block_moves`) on the β = 1
             replica, also run after every annealing stage (0: none).
         decision: ``counts`` (marginal mode) or ``best`` (highest-energy kept state).
+        block_moves: ``all`` (every block move) or ``cluster`` (cluster moves only).
     """
     _check(n_chains, n_sweeps, burn_in, anneal=anneal, n_temps=n_temps, swap_every=swap_every,
            block_every=block_every, decision=decision, start=start)
@@ -130,7 +132,7 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
     betas = beta_ladder(n_temps, min_beta)
     for h, inst in enumerate(build_instances(seg_map)):
         sweepers = SweeperCache(model, lambda m, i=inst: make_sweeper(m, i, backend))
-        mover = BlockMover(model, inst) if block_every > 0 else None
+        mover = BlockMover(model, inst, block_moves) if block_every > 0 else None
         local = None
         for c in range(n_chains):
             chain = Chain(model, inst, sweepers, betas=betas, seed=seed, h=h, c=c, mover=mover,

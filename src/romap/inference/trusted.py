@@ -63,7 +63,8 @@ def label_map(model: RomapModel, seg_map: SegmentMap, *, exact_states: int,
               rule: StoppingRule, n_chains: int = 4, n_sweeps: int = 1000, burn_in: int = 200,
               seed: int = 0, backend: str = "auto", start: str = "random", anneal: int = 0,
               n_temps: int = 1, min_beta: float = 0.3, swap_every: int = 10,
-              block_every: int = 0, decision: str = "counts") -> MapLabelling:
+              block_every: int = 0, decision: str = "counts",
+              block_moves: str = "all") -> MapLabelling:
     """Label every unit of ``seg_map`` exactly or by sampling to convergence (module docs).
 
     ``decision``: ``counts`` (each segment's most probable label) or ``best`` (the labelling
@@ -88,7 +89,8 @@ def label_map(model: RomapModel, seg_map: SegmentMap, *, exact_states: int,
             s = sample_unit(model, inst, h, rule, n_chains=n_chains, n_sweeps=n_sweeps,
                             burn_in=burn_in, seed=seed, backend=backend, start=start,
                             anneal=anneal, n_temps=n_temps, min_beta=min_beta,
-                            swap_every=swap_every, block_every=block_every)
+                            swap_every=swap_every, block_every=block_every,
+                            block_moves=block_moves)
             marg, best = s.marginals, s.best_labels
             reports.append(UnitReport(inst.index, SAMPLED if s.converged else UNCONVERGED,
                                       s.sweeps, float(np.max(s.rhat)), float(np.max(s.mcse))))

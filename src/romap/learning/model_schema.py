@@ -25,7 +25,7 @@ TOP_KEYS = frozenset({"format", "format_version", "params", "model", "romap_vers
                       "training"})
 PARAM_KEYS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "backend",
               "start", "anneal", "n_temps", "min_beta", "swap_every", "block_every", "decision",
-              "exact_states", "max_mcse", "max_sweeps")
+              "exact_states", "max_mcse", "max_sweeps", "block_moves")
 #: Sampler settings (romap.inference) with their ranges: sweeps and replicas stay bounded.
 MAX_TEMPS = 64
 _SAMPLER_INTS = {"anneal": (0, 10**6), "n_temps": (1, MAX_TEMPS), "swap_every": (1, 10**6),
@@ -117,10 +117,12 @@ def check_params(path: str | Path | None, params: dict[str, Any]) -> None:
                                      and 0 <= params["max_mcse"] <= 0.5):
         raise InputError(path, f"params.max_mcse: expected a number in [0, 0.5], got "
                          f"{_show(params['max_mcse'])}")
+    from romap.inference.block_moves import BLOCK_MOVES  # noqa: PLC0415
     from romap.inference.gibbs import DECISIONS  # noqa: PLC0415  (numba: only for model files)
     from romap.inference.starts import STARTS  # noqa: PLC0415
 
-    for key, choices, default in (("start", STARTS, "random"), ("decision", DECISIONS, "counts")):
+    for key, choices, default in (("start", STARTS, "random"), ("decision", DECISIONS, "counts"),
+                                  ("block_moves", BLOCK_MOVES, "all")):
         if params.get(key, default) not in choices:
             raise InputError(path, f"params.{key}: expected one of {', '.join(choices)}, got "
                              f"{_show(params[key])}")
