@@ -120,9 +120,15 @@ def _template(doc: dict, name: str) -> dict:
     (lambda d: d["params"].update(backend="gpu"),
      "params.backend: expected one of auto, numba, numpy, got 'gpu'"),
     (lambda d: d["params"].update(colour="red"),
-     "params: unknown key 'colour', expected some of anneal, backend, block_every, burn_in, "
-     "decision, features, min_beta, n_chains, n_sweeps, n_temps, seed, sigma, start, "
-     "swap_every"),
+     "params: unknown key 'colour', expected some of anneal, backend, block_every, "
+     "block_moves, burn_in, decision, exact_states, features, max_mcse, max_sweeps, min_beta, "
+     "n_chains, n_sweeps, n_temps, seed, sigma, start, swap_every"),
+    (lambda d: d["params"].update(max_mcse=0.7),
+     "params.max_mcse: expected a number in [0, 0.5], got 0.7"),
+    (lambda d: d["params"].update(exact_states=-1),
+     "params.exact_states: expected an integer in 0..531441, got -1"),
+    (lambda d: d["params"].update(block_moves="most"),
+     "params.block_moves: expected one of all, cluster, got 'most'"),
     (lambda d: _template(d, "length")["log_length"][0].update(std=0.0),
      "model.templates[1].params.log_length[0].std: expected a scale in [1e-09, 1e+09], got 0.0"),
     (lambda d: _template(d, "wall_alignment").update(std=0.0),
