@@ -22,6 +22,7 @@ from romap.evaluation.methods import (
     baseline_factory,
     learner_settings,
     romap_factory,
+    shipped_sampler,
 )
 from romap.evaluation.output import check_output_path, write_result_text
 from romap.evaluation.report import evaluation_json, format_table1, format_table2
@@ -47,6 +48,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="choose the prior sigma per fold among these values by nested "
                         "leave-one-environment-out validation inside the training environments "
                         "(None: the fixed sigma of the learner)")
+    parser.add_argument("--sampler", choices=("plain", "shipped"), default="plain",
+                        help="how the held-out maps are labelled: the plain sampler (4 chains "
+                        "x 1,000 sweeps) or the shipped model's (exact small units, sampling "
+                        "to convergence, cluster moves; docs/sampler.md)")
     parser.add_argument("--seeds", type=int, default=1,
                         help="repetitions with different seeds (mean and spread reported)")
     parser.add_argument("--json", default=None, metavar="OUT", help="write the results as JSON")
@@ -88,7 +93,9 @@ def run(args: argparse.Namespace) -> int:
         msg = (f"--nested-sigma needs at least 3 environments (one to test, two to validate "
                f"the choice on), {args.directory} has {len(environments)}")
         raise RomapError(msg)
-    methods = {f: romap_factory(f, args.method, args.nested_sigma) for f in args.features}
+    sampler = shipped_sampler() if args.sampler == "shipped" else None
+    methods = {f: romap_factory(f, args.method, args.nested_sigma, sampler)
+               for f in args.features}
     methods.update({b: baseline_factory(b) for b in baselines})
     start = time.perf_counter()
     result = cross_validate(methods, environments, n_repeats=args.seeds, base_seed=args.seed,
@@ -115,7 +122,9 @@ def run(args: argparse.Namespace) -> int:
                     "nested_sigma": args.nested_sigma,
                     "seeds": args.seeds, "seed": args.seed, "jobs": args.jobs,
                     "scale": args.scale, "wall_seconds": round(wall, 3),
-                    "skipped_baselines": skipped, "romap": learner_settings(args.method)}
+                    "skipped_baselines": skipped,
+                    "romap": {**learner_settings(args.method), **(sampler or {})},
+                    "sampler": args.sampler}
         doc = evaluation_json(romap_rows, summaries[len(args.features):], settings)
         write_result_text(args.json, json.dumps(doc, indent=2) + "\n")
     if args.plot:

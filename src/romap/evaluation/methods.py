@@ -27,25 +27,45 @@ BASELINES = ("gbt", "logreg", "majority")
 _SKLEARN_KIND = {"gbt": "gradient_boosting", "logreg": "logistic_regression"}
 
 
-def _romap_estimator(features: str, method: str, sigma: float | None, seed: int) -> Estimator:
+#: Labeller parameters that only say how to sample (``--sampler shipped`` copies these).
+SAMPLER_PARAMS = ("n_chains", "n_sweeps", "burn_in", "start", "anneal", "n_temps", "min_beta",
+                  "swap_every", "block_every", "decision", "exact_states", "max_mcse",
+                  "max_sweeps", "block_moves")
+
+
+def shipped_sampler() -> dict[str, object]:
+    """The packaged default model's sampler settings (exact units, convergence rule, moves)."""
+    from romap.learning.defaults import default_model  # noqa: PLC0415 - model import is heavy
+
+    params = default_model().get_params()
+    return {k: params[k] for k in SAMPLER_PARAMS}
+
+
+def _romap_estimator(features: str, method: str, sigma: float | None,
+                     sampler: tuple[tuple[str, object], ...], seed: int) -> Estimator:
     from romap.learning.training import make_labeler  # noqa: PLC0415 - model import is heavy
 
     params = {} if sigma is None else {"sigma": sigma}
-    return make_labeler(features, method=method, seed=seed, **params)
+    return make_labeler(features, method=method, seed=seed, **params, **dict(sampler))
 
 
 def romap_factory(features: str, method: str = "pl",
-                  sigmas: Sequence[float] | None = None) -> EstimatorFactory:
+                  sigmas: Sequence[float] | None = None,
+                  sampler: dict[str, object] | None = None) -> EstimatorFactory:
     """Factory of RO-Map labellers of ``features`` trained by ``method`` (``pl`` or ``mcmc``).
 
     With several ``sigmas`` the prior's sigma is chosen per fold by nested leave-one-environment
     -out validation inside the training environments (:mod:`romap.evaluation.nested`).
+    ``sampler``: labeller parameters of the sampler (None: the labeller's defaults, the plain
+    4 x 1,000 sweeps; :func:`shipped_sampler` for the shipped model's).
     """
+    frozen = tuple(sorted((sampler or {}).items()))
     if not sigmas:
-        return partial(_romap_estimator, features, method, None)
+        return partial(_romap_estimator, features, method, None, frozen)
     from romap.evaluation.nested import nested_factory  # noqa: PLC0415
 
-    return nested_factory([(f"sigma={s:g}", partial(_romap_estimator, features, method, s))
+    return nested_factory([(f"sigma={s:g}", partial(_romap_estimator, features, method, s,
+                                                    frozen))
                            for s in sigmas])
 
 
