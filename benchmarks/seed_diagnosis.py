@@ -2,7 +2,8 @@
 
 For every shared log (its extraction cached by ``seed_agreement.py``) and, with ``--maps``, the
 paper's maps, every labelling unit is sampled as ``romap map`` samples it (the unit's labeller,
-its own seed :func:`romap.labelling.hallway_seed`) with two base seeds (default 2 and 3: 0 and 1
+its own seed :func:`romap.labelling.hallway_seed`; the plain sampler, 4 chains x 1,000 sweeps,
+unless ``--blocks``) with two base seeds (default 2 and 3: 0 and 1
 are kept for the final report). Per unit that disagrees (a label or a marginal beyond 0.05) it
 prints its kind, segments, Wall-object groups, both seeds' largest split R-hat, and a verdict:
 
@@ -44,6 +45,7 @@ def units_of(seg_map, labeler):
 
     by_region = seg_map.regions is not None and bool(seg_map.region_table)
     room = resolve_room_labeler(None, labeler) if by_region else labeler
+    room.block_every, room.block_moves = labeler.block_every, labeler.block_moves
     for unit, (_, view) in _units(seg_map).items():
         kind = seg_map.region_table[unit].kind if by_region else "hallway"
         yield unit, kind, view, (labeler if kind == "hallway" else room)
@@ -120,11 +122,16 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, nargs=2, default=(2, 3))
     ap.add_argument("--exact", type=int, default=10, help="enumerate units up to this size")
     ap.add_argument("--only", nargs="*", default=None, help="log or map names to run")
+    ap.add_argument("--blocks", type=int, default=0, help="sweeps between block passes (0)")
+    ap.add_argument("--block-moves", default="all", choices=("all", "cluster"))
     args = ap.parse_args()
     from romap.io.paper_format import read_paper_map  # noqa: PLC0415
     from romap.labelling import resolve_labeler  # noqa: PLC0415
 
     labeler = resolve_labeler(None)
+    # the plain sampler (4 x 1,000) unless --blocks: the shipped models' exact units and
+    # convergence rule are not used here (``Labeler.sample`` is the fixed-sweep sampler)
+    labeler.block_every, labeler.block_moves = args.blocks, args.block_moves
     items = [(p.name.split(".")[0], lambda p=p: pickle.loads(p.read_bytes()))
              for p in sorted(args.cache.glob("*.pkl"))]
     if args.maps is not None:
