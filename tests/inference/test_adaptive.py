@@ -17,6 +17,7 @@ from romap.inference.tempering import scaled_model
 from romap.inference.trusted import EXACT, SAMPLED, UNCONVERGED, label_map
 from romap.labeler import Labeler
 from romap.model import build_instances
+from romap.segment_map import INFERENCE_METHODS
 from tests.model.factories import fitted_model, synthetic_map
 
 PLAIN = {"n_chains": 4, "n_sweeps": 1000, "burn_in": 200, "seed": 3, "backend": "numba"}
@@ -104,7 +105,7 @@ def test_small_units_are_exact_and_seed_free() -> None:
     for inst in build_instances(seg_map):
         exact, _ = exact_marginals(model, inst)
         np.testing.assert_allclose(a.marginals[inst.index], exact, atol=1e-12)
-    assert set(a.methods()) == {EXACT}
+    assert set(a.methods().tolist()) == {INFERENCE_METHODS.index(EXACT)}
 
 
 def test_same_seed_same_bytes_when_sampled() -> None:
@@ -129,7 +130,6 @@ def test_bad_rules_are_refused() -> None:
 
 def test_predict_says_how_each_unit_was_labelled() -> None:
     from romap.labelling import label_hallways  # noqa: PLC0415
-    from romap.segment_map import INFERENCE_METHODS  # noqa: PLC0415
 
     model = fitted_model("all", seed=5, scale=1.0)
     seg_map = synthetic_map(np.random.default_rng(5), 6, n_hallways=2)
