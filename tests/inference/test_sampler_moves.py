@@ -174,6 +174,8 @@ def test_swap_moves_alone_keep_the_exact_marginals(model, monkeypatch: pytest.Mo
     Weak weights, so that Gibbs mixes and often-accepted swaps would show any bias."""
     monkeypatch.setattr(BlockMover, "side_move", lambda self, labels, m, e, rng: e)
     monkeypatch.setattr(BlockMover, "run_move", lambda self, labels, g, e, rng: e)
+    monkeypatch.setattr("romap.inference.block_moves.cluster_move",
+                        lambda inst, energy_of, labels, e, rng: (e, False))
     weak = scaled_model(model, 0.3)
     seg_map = wall_runs_map()
     (inst,) = build_instances(seg_map)
