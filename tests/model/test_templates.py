@@ -119,7 +119,7 @@ def test_local_contains_every_dependence_on_yk(seed: int, features: str) -> None
 
 
 @settings(max_examples=20, deadline=None)
-@given(st.integers(0, 2**32 - 1), st.sampled_from(["all", "rows", "all_u", "all_ud"]))
+@given(st.integers(0, 2**32 - 1), st.sampled_from(["all", "rows", "all_u", "all_ud", "all_udr"]))
 def test_incremental_features_equal_full_recomputation(seed: int, features: str) -> None:
     """Random label changes applied with O(1) Wall updates vs recomputation from scratch.
 

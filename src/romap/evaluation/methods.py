@@ -20,8 +20,9 @@ FEATURE_SETS = ("lengths", "lengths+neighbors", "all")
 #: Feature sets selectable by name (``--features``): the paper's plus ``all_t`` (``all`` with
 #: Student-t length and indentation sub-models; docs/evaluation.md, "Robustness to unseen door
 #: types"), ``rows`` (door rows), ``all_u`` (a uniform baseline for groups without Walls) and
-#: ``all_ud`` (``all_u`` with double-width doors; docs/model.md). Not evaluated unless asked for.
-SELECTABLE_FEATURE_SETS = (*FEATURE_SETS, "all_t", "rows", "all_u", "all_ud")
+#: ``all_ud`` (``all_u`` with double-width doors), ``all_udr`` (``all_ud`` with the recess shape;
+#: docs/model.md). Not evaluated unless asked for.
+SELECTABLE_FEATURE_SETS = (*FEATURE_SETS, "all_t", "rows", "all_u", "all_ud", "all_udr")
 #: Baselines by short name; the scikit-learn ones need the optional extra.
 BASELINES = ("gbt", "logreg", "majority")
 _SKLEARN_KIND = {"gbt": "gradient_boosting", "logreg": "logistic_regression"}

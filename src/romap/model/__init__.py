@@ -7,6 +7,7 @@ from romap.model import (  # noqa: F401  (register templates)
     templates_empty,
     templates_length,
     templates_local,
+    templates_recess,
     templates_rows,
     templates_wall,
 )

@@ -22,6 +22,7 @@ import numpy as np
 
 from romap.hallways.frames import estimate_frame, sides_in_frame
 from romap.model.point_pairs import close_pairs
+from romap.model.recess import RecessGeometry, recess_geometry
 from romap.model.wall_groups import wall_groups
 from romap.segment_map import LEFT, NO_HALLWAY, NO_SIDE, RIGHT, SegmentMap
 
@@ -53,6 +54,7 @@ class HallwayInstance:
         pairs: (P, 2) neighbour pairs i < j.
         nbr_ptr, nbr_idx: CSR neighbour lists (each pair appears in both lists).
         group_ptr, group_members: CSR lists of each group's segments.
+        recess: recess ends and jamb pairs (:mod:`romap.model.recess`).
     """
 
     hallway: int
@@ -74,6 +76,7 @@ class HallwayInstance:
     nbr_idx: np.ndarray
     group_ptr: np.ndarray
     group_members: np.ndarray
+    recess: RecessGeometry
 
     @property
     def n(self) -> int:
@@ -164,12 +167,15 @@ def build_instance(seg_map: SegmentMap, index: np.ndarray, hallway: int) -> Hall
     raw = None if seg_map.wall_groups is None or hallway == NO_HALLWAY else (
         seg_map.wall_groups[index])
     groups = wall_groups(a, b, side, raw)
+    recess = recess_geometry(a, b, dirs=dirs, lengths=lengths, group=groups.group,
+                             outward=groups.outward, pairs=pairs, radius=NEIGHBOUR_RADIUS)
     return HallwayInstance(
         hallway=int(hallway), index=index, a=a, b=b, offset=offset, lengths=lengths,
         log_lengths=np.log(np.maximum(lengths, 1e-300)), dirs=dirs,
         phi=np.arctan2(dirs[:, 1], dirs[:, 0]), rotation=rotation, side=side,
         group=groups.group, outward=groups.outward, moments=segment_moments(a, b), pairs=pairs,
         nbr_ptr=nbr_ptr, nbr_idx=nbr_idx, group_ptr=groups.ptr, group_members=groups.members,
+        recess=recess,
     )
 
 

@@ -17,7 +17,8 @@ RELATION = 14  # 4: distance D, angle D, distance O, angle O
 NO_WALL = 18  # 2: D, O
 VARIANCE = 20  # 1
 DOOR_ROWS = 21  # 2: row indentation, row width
-N_KERNEL = 23
+RECESS = 23  # 12: recess ends W, D, O; jamb pairs (flat, jamb) WW, WD, ..., OO
+N_KERNEL = 35
 
 PAIR_NAMES = ("WW", "WD", "WO", "DD", "DO", "OO")
 #: Index of the unordered label pair (l1, l2) in ``PAIR_NAMES``.

@@ -41,6 +41,10 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     # single/double mixture; templates_length; docs/model.md, "Double doors")
     "all_ud": ("bias", "length_d", "neighbors", "wall_alignment", "door_indentation",
                "wall_relation_u", "no_wall", "indentation_variance"),
+    # not in the paper: ``all_ud`` with the recess shape (recess ends and door-jamb adjacency
+    # from label-independent geometry; templates_recess; docs/model.md, "Recess shape")
+    "all_udr": ("bias", "length_d", "neighbors", "wall_alignment", "door_indentation",
+                "wall_relation_u", "no_wall", "indentation_variance", "recess"),
 }
 
 
