@@ -11,7 +11,8 @@ from romap.model import LabelView, build_instances
 from tests.model.factories import fitted_model, synthetic_map
 
 
-@pytest.mark.parametrize("features", ["all", "rows", "all_t", "all_u", "lengths+neighbors"])
+@pytest.mark.parametrize("features", ["all", "rows", "all_t", "all_u", "all_udr",
+                                      "lengths+neighbors"])
 def test_features_equal_the_numpy_model(features: str) -> None:
     model = fitted_model(features, seed=1, scale=0.7)
     rng = np.random.default_rng(5)

@@ -10,7 +10,8 @@ from tests.model.factories import fitted_model
 
 
 @pytest.mark.parametrize("features",
-                         ["lengths", "lengths+neighbors", "all", "rows", "all_u", "all_ud"])
+                         ["lengths", "lengths+neighbors", "all", "rows", "all_u", "all_ud",
+                          "all_udr"])
 @pytest.mark.parametrize("seed", [0, 1])
 def test_same_samples_and_features(features: str, seed: int) -> None:
     rng = np.random.default_rng(seed)

@@ -31,7 +31,8 @@ def test_value_is_sum_of_negative_log_conditionals() -> None:
     assert value == pytest.approx(want, rel=1e-10)
 
 
-@pytest.mark.parametrize("features", ["lengths+neighbors", "all", "rows", "all_u", "all_ud"])
+@pytest.mark.parametrize("features",
+                         ["lengths+neighbors", "all", "rows", "all_u", "all_ud", "all_udr"])
 def test_gradient_matches_finite_differences(features: str) -> None:
     model, _, data = _setup(features, seed=1)
     rng = np.random.default_rng(2)

@@ -35,6 +35,8 @@ from numba import njit
 
 from romap import numba_cache
 from romap.inference.draw import draw_from_cdf, label_cdf
+from romap.inference.kernel_recess import recess_energy as _recess_energy
+from romap.inference.kernel_recess import recess_features as _recess_features
 from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import energy as _energy
 from romap.inference.kernel_terms import fbin as _fbin
@@ -77,7 +79,7 @@ _PAIR = layout.PAIR_INDEX
 @njit(cache=True, error_model="numpy")
 def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward, moments,
                pairs, nbr_ptr, nbr_idx, gptr, members, p, dlogp, alogp, ew, sv, use_walls,
-               reuse, trace, feats):
+               reuse, rec_ends, jambs, jptr, jpartner, jrole, use_recess, trace, feats):
     """Systematic-scan sweeps; see :func:`romap.inference.reference.reference_sweeps`.
 
     ``w`` kernel-layout weights; ``p`` scalar parameters (see
@@ -96,6 +98,9 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
     for bit the same and so is a recomputed row. A sweep without any label change copies the
     previous feature vector (same labels, same state). ``reuse=False`` recomputes everything
     every step; both give identical samples and features.
+
+    ``rec_ends``, ``jambs``, ``jptr``/``jpartner``/``jrole``: the recess geometry
+    (:class:`romap.model.recess.RecessGeometry`), read when ``use_recess``.
     """
     n = labels.shape[0]
     ng = max(outward.shape[0], 1)
@@ -149,6 +154,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                     yj = labels[nbr_idx[t]]
                     for lab in range(3):
                         e[lab] += w[6 + _PAIR[lab, yj]]
+                if use_recess:
+                    _recess_energy(k, labels, rec_ends, jptr, jpartner, jrole, w, e)
                 alt_has = False
                 if use_walls and s < 0:  # no group: the no-wall weights alone
                     e[1] += w[18]
@@ -314,6 +321,8 @@ def run_sweeps(labels, uniforms, w, len_table, a, b, phi, loglen, group, outward
                 out[q] = feats[sweep - 1, q]
             continue
         _local_features(labels, len_table, pairs, group, out)
+        if use_recess:
+            _recess_features(labels, rec_ends, jambs, out)
         if use_walls:
             _sync(labels, moments, outward, gptr, members, a, b, phi, loglen, p, ew, dlogp,
                   alogp, stats, lines, has, cache, tot, wstats, lists, counts, pos, lgeo, out)
@@ -346,6 +355,7 @@ class KernelSweeper:
             w[self.index[sl]] = model.weights[sl]
         self.w = w
         self.use_walls = model.wall_dependent
+        self.use_recess = any(t.kernel_slot == layout.RECESS for t in model.templates)
         self.len_table = np.zeros((inst.n, 3))
         align_std, ind_mean, ind_std, self.sv = 0.03, 0.1, 0.1, 0.05
         row_ind_std, row_width_std = 0.05, 0.1
@@ -395,6 +405,11 @@ class KernelSweeper:
         self.moments = np.ascontiguousarray(np.concatenate(
             [m, m[:, 1:3] / length, m[:, 3:6] / length], axis=1))
 
+    def recess_args(self) -> tuple:
+        """The recess geometry arguments of :func:`run_sweeps` and ``use_recess``."""
+        geo = self.inst.recess
+        return geo.ends, geo.jambs, geo.ptr, geo.partner, geo.role, self.use_recess
+
     def __call__(self, labels: np.ndarray, uniforms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         inst = self.inst
         n_sweeps = len(uniforms)
@@ -405,7 +420,7 @@ class KernelSweeper:
                 inst.a, inst.b, inst.phi, inst.log_lengths, inst.group, inst.outward,
                 self.moments, inst.pairs, inst.nbr_ptr, inst.nbr_idx, inst.group_ptr,
                 inst.group_members, self.p, self.dlogp, self.alogp, self.ew, self.sv,
-                self.use_walls, self.reuse, trace, feats)
+                self.use_walls, self.reuse, *self.recess_args(), trace, feats)
         ensure_compiled(args)
         run_sweeps(*args)
         labels[:] = lab

@@ -19,6 +19,7 @@ from numba import njit
 
 from romap import numba_cache
 from romap.inference.kernel import KernelSweeper
+from romap.inference.kernel_recess import recess_features as _recess_features
 from romap.inference.kernel_terms import N_STATS
 from romap.inference.kernel_terms import local_features as _local_features
 from romap.inference.kernel_terms import sync as _sync
@@ -32,11 +33,13 @@ numba_cache.configure()  # before any cache=True kernel is defined
 
 @njit(cache=True, error_model="numpy")
 def state_features(labels, len_table, a, b, phi, loglen, group, outward, moments, pairs, gptr,
-                   members, p, dlogp, alogp, ew, sv, use_walls, out):
+                   members, p, dlogp, alogp, ew, sv, use_walls, rec_ends, jambs, use_recess, out):
     """Kernel-layout features of ``labels`` into ``out`` (arguments as the kernel's)."""
     n = labels.shape[0]
     ng = max(outward.shape[0], 1)
     _local_features(labels, len_table, pairs, group, out)
+    if use_recess:
+        _recess_features(labels, rec_ends, jambs, out)
     if not use_walls:
         return
     stats = np.zeros((ng, N_STATS))
@@ -67,7 +70,8 @@ class KernelEnergy:
         state_features(np.ascontiguousarray(labels, dtype=np.int64), s.len_table, inst.a,
                        inst.b, inst.phi, inst.log_lengths, inst.group, inst.outward, s.moments,
                        inst.pairs, inst.group_ptr, inst.group_members, s.p, s.dlogp, s.alogp,
-                       s.ew, s.sv, s.use_walls, self.out)
+                       s.ew, s.sv, s.use_walls, inst.recess.ends, inst.recess.jambs,
+                       s.use_recess, self.out)
         return self.out[s.index]
 
     def __call__(self, labels: np.ndarray) -> float:
