@@ -89,7 +89,7 @@ def _template(doc: dict, name: str) -> dict:
     (lambda d: d["model"]["templates"][0].update(name="colour"),
      "malformed model file: unknown template 'colour', known: bias, door_indentation, "
      "door_indentation_t, door_rows, indentation_variance, length, length_d, length_t, "
-     "neighbors, no_wall, wall_alignment, wall_relation, wall_relation_u"),
+     "neighbors, no_wall, recess, wall_alignment, wall_relation, wall_relation_u"),
     (lambda d: _template(d, "wall_alignment").update(std=0.0),
      "model.templates[3].params.std: expected a scale in [1e-09, 1e+09], got 0.0"),
     (lambda d: _template(d, "indentation_variance").update(std=-1.0),
