@@ -39,9 +39,9 @@ class _SlowDispatcher:
 
 
 def _args(rows: object = None) -> tuple:
-    """run_sweeps' 27 arguments: labels, uniforms, ..., rows, student_t, trace, feats."""
+    """run_sweeps' 33 arguments: labels, uniforms, ..., rows, student_t, trace, feats."""
     labels = np.zeros(3, dtype=np.int64)
-    return (labels, np.zeros((5, 3)), *([None] * 21), rows, None, np.zeros((5, 3), np.int8),
+    return (labels, np.zeros((5, 3)), *([None] * 27), rows, None, np.zeros((5, 3), np.int8),
             np.zeros((5, 23)))
 
 

@@ -29,7 +29,8 @@ numba_cache.configure()  # before any cache=True kernel is defined
 
 @njit(cache=True, error_model="numpy")
 def enumerate_energies(n_states, w, len_table, a, b, phi, loglen, group, outward, moments,
-                       pairs, gptr, members, p, dlogp, alogp, ew, sv, use_walls, energies):
+                       pairs, gptr, members, p, dlogp, alogp, ew, sv, use_walls, rec_ends, jambs,
+                       use_recess, energies):
     """``energies[code] = w · f(labels(code))`` for ``code`` in ``0 .. n_states - 1``, where
     ``labels(code)`` is ``code`` written in base 3 with segment 0 the most significant digit."""
     n = len_table.shape[0]
@@ -43,7 +44,8 @@ def enumerate_energies(n_states, w, len_table, a, b, phi, loglen, group, outward
         for q in range(out.shape[0]):
             out[q] = 0.0
         state_features(labels, len_table, a, b, phi, loglen, group, outward, moments, pairs,
-                       gptr, members, p, dlogp, alogp, ew, sv, use_walls, out)
+                       gptr, members, p, dlogp, alogp, ew, sv, use_walls, rec_ends, jambs,
+                       use_recess, out)
         e = 0.0
         for q in range(out.shape[0]):
             e += out[q] * w[q]
@@ -59,7 +61,7 @@ def kernel_energies(model: RomapModel, inst: HallwayInstance) -> np.ndarray:
     enumerate_energies(n_states, s.w, s.len_table, inst.a, inst.b, inst.phi, inst.log_lengths,
                        inst.group, inst.outward, s.moments, inst.pairs, inst.group_ptr,
                        inst.group_members, s.p, s.dlogp, s.alogp, s.ew, s.sv, s.use_walls,
-                       energies)
+                       inst.recess.ends, inst.recess.jambs, s.use_recess, energies)
     return energies
 
 
