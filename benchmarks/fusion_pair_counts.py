@@ -1,6 +1,8 @@
 """Why the union-find fusion grows faster than its input: work counted per scan line.
 
-Run from the repository root: ``python benchmarks/fusion_pair_counts.py``. Extracts the scan
+Run from the repository root with a tree from before incremental fusion on the path (it counts
+that tree's union-find): ``git archive 88f9336 src | tar -x -C OLD; PYTHONPATH=OLD/src python
+benchmarks/fusion_pair_counts.py``. Extracts the scan
 lines of Freiburg 079 (corrected) and Freiburg 101 (raw odometry) and runs, on prefixes of 1/8,
 1/4, 1/2 and all scans, a copy of the canonical-cell union-find (the first fusion pass of
 round two) that counts its work: grid entries (cells a line's box touches), entries per grid key,
@@ -18,13 +20,26 @@ import numba
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
+sys.path.insert(0, str(ROOT))
 
-from benchmarks.bench_fusion import CASES, prefix, union_args  # noqa: E402
+from benchmarks.bench_fusion import CASES  # noqa: E402
 
 from romap.pipeline import load_log  # noqa: E402
 from romap.scans import fusion  # noqa: E402
 from romap.scans.extract import extract_lines  # noqa: E402
+
+
+def union_args(lines) -> tuple:
+    """The old union-find's arguments for ``lines``: (common, (cell_lo, n_y, n_bins))."""
+    p = fusion.FusionParams()
+    keys, members, t_lo, t_hi, cell_lo, n_y, n_bins = fusion._grid_entries(
+        lines.starts, lines.ends, p)
+    reach = float(np.hypot(p.gap_tolerance, max(p.offset_tolerance,
+                                                p.overlap_offset_tolerance))) + 1e-9
+    return ((keys, members, t_lo, t_hi, lines.starts, lines.ends, lines.lengths,
+             float(np.cos(p.angle_tolerance)), float(p.offset_tolerance),
+             float(p.gap_tolerance), float(p.overlap_offset_tolerance),
+             float(p.overlap_fraction), reach, len(lines)), (cell_lo, n_y, n_bins))
 
 
 @numba.njit
@@ -78,7 +93,7 @@ def main() -> None:
         total = int(lines.scans.max()) + 1
         print(f"{name}: {total} scans")
         for frac in (8, 4, 2, 1):
-            part = prefix(lines, total // frac)
+            part = lines.subset(lines.scans < total // frac)
             common, extra = union_args(part)
             roots, visits, canon, tested, joined = counted_union(*common, *extra)
             n = len(part)

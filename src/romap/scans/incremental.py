@@ -1,0 +1,335 @@
+"""Incremental fusion: each scan line is compared with the running fused lines near it.
+
+A wall seen by k scans is k near-identical lines. Union-find over all compatible pairs compares
+each of them with the others (k² tests per wall, so Freiburg 079's fusion grew with a log-log
+slope of 1.5 in the number of lines); here every group keeps one *representative*, the total
+least squares line of all its members' points with the extent of their ends, and a new line is
+tested against the representatives of the groups registered in the grid cells its box touches:
+the work per line is bounded by how many distinct surfaces are near it, not by how often the
+robot saw them.
+
+Lines are taken in scan order. A line joins the compatible group with the most points; any other
+compatible group is merged into that one only when the merged points still lie on one line (the
+root mean square distance of all their points from the merged TLS line at most
+``straight_tolerance``), so the walls on either side of a corridor bend, bridged by a line at the
+corner, stay two groups instead of becoming one chord.
+
+:func:`incremental_groups` is the entry point; :func:`reference_groups` is the same rule without
+the grid (every current group is a candidate), in plain Python, for the tests.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from romap import numba_cache
+
+numba_cache.configure()  # before any cache=True kernel is defined
+
+
+@numba.njit(cache=True)
+def compatible_xy(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1,  # noqa: PLR0917
+                  cos_tol, offset_tol, gap_tol, overlap_offset_tol, overlap_fraction) -> bool:
+    """Whether segments a and b are compatible (see :mod:`romap.scans.fusion`); symmetric."""
+    li = np.hypot(ax1 - ax0, ay1 - ay0)
+    lj = np.hypot(bx1 - bx0, by1 - by0)
+    if li < lj:
+        ax0, ay0, ax1, ay1, bx0, by0, bx1, by1 = bx0, by0, bx1, by1, ax0, ay0, ax1, ay1
+        li, lj = lj, li
+    if li <= 0.0:
+        return False
+    dx = (ax1 - ax0) / li
+    dy = (ay1 - ay0) / li
+    parallel = True
+    if lj > 0.0:
+        ex = (bx1 - bx0) / lj
+        ey = (by1 - by0) / lj
+        parallel = abs(dx * ex + dy * ey) >= cos_tol
+        # A short line's angle is noisy: past the angle tolerance it may still join a line at
+        # least three times and 1 m longer when its turn across its own length stays within
+        # twice the offset tolerance (short lines among themselves could chain wall to door).
+        if not parallel and (li < max(3.0 * lj, 1.0)
+                             or abs(dx * ey - dy * ex) * lj > 2.0 * offset_tol):
+            return False
+    qx = bx0 - ax0
+    qy = by0 - ay0
+    rx = bx1 - ax0
+    ry = by1 - ay0
+    offset = max(abs(-qx * dy + qy * dx), abs(-rx * dy + ry * dx))
+    ta = qx * dx + qy * dy
+    tb = rx * dx + ry * dy
+    lo = min(ta, tb)
+    hi = max(ta, tb)
+    if offset <= offset_tol:
+        return max(lo - li, -hi) <= gap_tol
+    # Side by side copies of one surface (scans slightly misaligned): overlapping, a bit apart.
+    overlap = min(hi, li) - max(lo, 0.0)
+    return (parallel and offset <= overlap_offset_tol
+            and overlap >= overlap_fraction * max(lj, 1e-12))
+
+
+@numba.njit(cache=True)
+def tls_line(count, mom):
+    """(centre x, centre y, direction x, direction y, rms residual) of summed statistics."""
+    cx = mom[0] / count
+    cy = mom[1] / count
+    sxx = mom[2] / count - cx * cx
+    sxy = mom[3] / count - cx * cy
+    syy = mom[4] / count - cy * cy
+    theta = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
+    smallest = 0.5 * (sxx + syy - np.hypot(sxx - syy, 2.0 * sxy))
+    return cx, cy, np.cos(theta), np.sin(theta), np.sqrt(max(smallest, 0.0))
+
+
+@numba.njit(cache=True)
+def _find(parent, i):
+    root = i
+    while parent[root] != root:
+        root = parent[root]
+    while parent[i] != root:
+        nxt = parent[i]
+        parent[i] = root
+        i = nxt
+    return root
+
+
+@numba.njit(cache=True)
+def _refit(g, g_cnt, g_mom, g_rep, points, k):  # noqa: PLR0917
+    """Set group g's representative: TLS line of its statistics over the extent of points[:k]."""
+    cx, cy, dx, dy, _ = tls_line(g_cnt[g], g_mom[g])
+    lo = np.inf
+    hi = -np.inf
+    for p in range(k):
+        t = (points[p, 0] - cx) * dx + (points[p, 1] - cy) * dy
+        lo = min(lo, t)
+        hi = max(hi, t)
+    g_rep[g, 0] = cx + lo * dx
+    g_rep[g, 1] = cy + lo * dy
+    g_rep[g, 2] = cx + hi * dx
+    g_rep[g, 3] = cy + hi * dy
+
+
+@numba.njit(cache=True)
+def _straight_if_merged(a, b, g_cnt, g_mom, straight_tol) -> bool:
+    """Whether the points of groups a and b together lie on one line (rms within tolerance)."""
+    return tls_line(g_cnt[a] + g_cnt[b], g_mom[a] + g_mom[b])[4] <= straight_tol
+
+
+@numba.njit(cache=True)
+def _join(i, cand, nc, parent, g_cnt, g_mom, g_rep, straight_tol):  # noqa: PLR0917
+    """Line i joins the first candidate group (most points); the others merge into it when the
+    result stays straight. Returns the group's root."""
+    root = cand[0]
+    points = np.empty((2 * nc + 2, 2))
+    points[0] = g_rep[root, 0:2]
+    points[1] = g_rep[root, 2:4]
+    points[2] = g_rep[i, 0:2]
+    points[3] = g_rep[i, 2:4]
+    k = 4
+    parent[i] = root
+    g_cnt[root] += g_cnt[i]
+    g_mom[root] += g_mom[i]
+    for c in range(1, nc):
+        other = cand[c]
+        if _straight_if_merged(root, other, g_cnt, g_mom, straight_tol):
+            parent[other] = root
+            g_cnt[root] += g_cnt[other]
+            g_mom[root] += g_mom[other]
+            points[k] = g_rep[other, 0:2]
+            points[k + 1] = g_rep[other, 2:4]
+            k += 2
+    _refit(root, g_cnt, g_mom, g_rep, points, k)
+    return root
+
+
+@numba.njit(cache=True)
+def _sort_candidates(cand, nc, g_cnt):
+    """Insertion sort of cand[:nc]: most points first, then the smaller root."""
+    for a in range(1, nc):
+        x = cand[a]
+        b = a - 1
+        while b >= 0 and (g_cnt[cand[b]] < g_cnt[x]
+                          or (g_cnt[cand[b]] == g_cnt[x] and cand[b] > x)):
+            cand[b + 1] = cand[b]
+            b -= 1
+        cand[b + 1] = x
+
+
+@numba.njit(cache=True)
+def _bin_of(rep, bin_width, n_bins):
+    theta = np.arctan2(rep[3] - rep[1], rep[2] - rep[0]) % np.pi
+    return min(int(np.floor(theta / bin_width)), n_bins - 1)
+
+
+@numba.njit(cache=True)
+def _grid_groups(starts, ends, counts, moments, cell_lo, cell_hi, n_y, n_bins,  # noqa: PLR0917
+                 tolerances, straight_tol):
+    """Group roots (n,) of lines taken in index order; see the module docstring.
+
+    Groups are registered in a hash grid keyed by (cell, angle bin of the representative; short
+    representatives, whose angle the pair test forgives, also in a bin of their own); a line
+    looks up the cells of its box in its own bin and two bins either side, a short line in every
+    bin, a line of 1 m or more also in the short bin. Stale entries (groups merged since)
+    resolve to their root, and each root is tested once per line.
+    """
+    cos_tol, offset_tol, gap_tol, ov_tol, ov_frac = tolerances
+    n = len(starts)
+    bin_width = np.pi / n_bins
+    n_keys = n_bins + 1  # the angle bins and one for short groups, of any direction
+    # Lines two bins apart or more differ by more than two bin widths: only a line shorter than
+    # this can join across that angle (its turn across its length within twice the offset).
+    short_length = 2.0 * offset_tol / np.sin(min(2.0 * bin_width, 0.5 * np.pi))
+    parent = np.arange(n)
+    g_cnt = counts.astype(np.float64)
+    g_mom = moments.astype(np.float64).copy()
+    g_rep = np.empty((n, 4))
+    g_rep[:, 0:2] = starts
+    g_rep[:, 2:4] = ends
+    capacity = 1
+    for i in range(n):
+        capacity += 2 * (cell_hi[i, 0] - cell_lo[i, 0] + 1) * (cell_hi[i, 1] - cell_lo[i, 1] + 1)
+    size = 1
+    while size < 2 * capacity:
+        size *= 2
+    head = np.full(size, -1, np.int64)
+    e_key = np.empty(capacity, np.int64)
+    e_group = np.empty(capacity, np.int64)
+    e_next = np.empty(capacity, np.int64)
+    n_e = 0
+    stamp = np.full(n, -1, np.int64)
+    cand = np.empty(n, np.int64)
+    for i in range(n):
+        own = _bin_of(g_rep[i], bin_width, n_bins)
+        # Past two bins only the pair test's short-line rule joins: a line shorter than
+        # short_length with one of at least 1 m. A short line looks in every bin; a line of
+        # 1 m or more also among the short groups of any direction.
+        length = np.hypot(ends[i, 0] - starts[i, 0], ends[i, 1] - starts[i, 1])
+        short = length < short_length
+        n_look = n_bins if short else min(5, n_bins) + (1 if length >= 1.0 else 0)
+        nc = 0
+        for cx in range(cell_lo[i, 0], cell_hi[i, 0] + 1):
+            for cy in range(cell_lo[i, 1], cell_hi[i, 1] + 1):
+                for db in range(n_look):
+                    look = db if short else (own + db - 2) % n_bins
+                    if db == 5:
+                        look = n_bins  # short groups of any direction
+                    key = (cx * n_y + cy) * n_keys + look
+                    e = head[(key * 2654435761) % size]
+                    while e >= 0:
+                        if e_key[e] == key:
+                            r = _find(parent, e_group[e])
+                            if stamp[r] != i:
+                                stamp[r] = i
+                                if compatible_xy(g_rep[r, 0], g_rep[r, 1], g_rep[r, 2],
+                                                 g_rep[r, 3], starts[i, 0], starts[i, 1],
+                                                 ends[i, 0], ends[i, 1], cos_tol, offset_tol,
+                                                 gap_tol, ov_tol, ov_frac):
+                                    cand[nc] = r
+                                    nc += 1
+                        e = e_next[e]
+        root = i
+        if nc:
+            _sort_candidates(cand, nc, g_cnt)
+            root = _join(i, cand, nc, parent, g_cnt, g_mom, g_rep, straight_tol)
+        rbin = _bin_of(g_rep[root], bin_width, n_bins)
+        rep_short = np.hypot(g_rep[root, 2] - g_rep[root, 0],
+                             g_rep[root, 3] - g_rep[root, 1]) < short_length
+        for cx in range(cell_lo[i, 0], cell_hi[i, 0] + 1):
+            for cy in range(cell_lo[i, 1], cell_hi[i, 1] + 1):
+                for b in (rbin, n_bins):
+                    if b == n_bins and not rep_short:
+                        break
+                    key = (cx * n_y + cy) * n_keys + b
+                    slot = (key * 2654435761) % size
+                    e = head[slot]
+                    while e >= 0 and not (e_key[e] == key
+                                          and _find(parent, e_group[e]) == root):
+                        e = e_next[e]
+                    if e < 0:
+                        e_key[n_e] = key
+                        e_group[n_e] = root
+                        e_next[n_e] = head[slot]
+                        head[slot] = n_e
+                        n_e += 1
+    for i in range(n):
+        parent[i] = _find(parent, i)
+    return parent
+
+
+def _cells(starts: np.ndarray, ends: np.ndarray, reach: float,
+           cell_size: float) -> tuple[np.ndarray, np.ndarray, int]:
+    """First and last grid cell (n, 2) of each line's box grown by ``reach``; cells along y."""
+    lo = np.minimum(starts, ends) - reach
+    hi = np.maximum(starts, ends) + reach
+    origin = lo.min(axis=0)
+    c0 = np.floor((lo - origin) / cell_size).astype(np.int64)
+    c1 = np.floor((hi - origin) / cell_size).astype(np.int64)
+    return c0, c1, int(c1[:, 1].max()) + 1
+
+
+def incremental_groups(starts: np.ndarray, ends: np.ndarray, counts: np.ndarray,
+                       moments: np.ndarray, tolerances: tuple[float, ...], *,
+                       angle_tolerance: float, straight_tolerance: float,
+                       cell_size: float = 1.0) -> np.ndarray:
+    """Group root (n,) of every line, lines taken in the order given.
+
+    ``tolerances``: (cos of the angle tolerance, offset, gap, overlap offset, overlap fraction),
+    as in :class:`romap.scans.fusion.FusionParams`.
+    """
+    n = len(starts)
+    if n == 0:
+        return np.zeros(0, np.int64)
+    reach = max(tolerances[1], tolerances[2], tolerances[3])
+    c0, c1, n_y = _cells(starts, ends, reach, cell_size)
+    n_bins = max(int(np.floor(np.pi / (2.0 * angle_tolerance))), 1)
+    return _grid_groups(np.ascontiguousarray(starts, np.float64),
+                        np.ascontiguousarray(ends, np.float64),
+                        np.asarray(counts, np.float64), np.asarray(moments, np.float64),
+                        c0, c1, n_y, n_bins, tuple(float(t) for t in tolerances),
+                        float(straight_tolerance))
+
+
+def reference_groups(starts: np.ndarray, ends: np.ndarray, counts: np.ndarray,
+                     moments: np.ndarray, tolerances: tuple[float, ...], *,
+                     straight_tolerance: float) -> list[int]:
+    """The rule of :func:`incremental_groups` in plain Python, every current group a candidate."""
+    compatible = compatible_xy.py_func
+    n = len(starts)
+    parent = list(range(n))
+    cnt = [float(c) for c in counts]
+    mom = [np.asarray(m, float).copy() for m in moments]
+    rep = [np.r_[starts[i], ends[i]].astype(float) for i in range(n)]
+    roots: list[int] = []
+
+    def straight(c: float, m: np.ndarray) -> bool:
+        return tls_line.py_func(c, m)[4] <= straight_tolerance
+
+    for i in range(n):
+        cand = [r for r in roots if compatible(*rep[r], *rep[i], *tolerances)]
+        cand.sort(key=lambda r: (-cnt[r], r))
+        if not cand:
+            roots.append(i)
+            continue
+        root = cand[0]
+        points = [rep[root][:2], rep[root][2:], rep[i][:2], rep[i][2:]]
+        parent[i] = root
+        cnt[root] += cnt[i]
+        mom[root] = mom[root] + mom[i]
+        for other in cand[1:]:
+            if straight(cnt[root] + cnt[other], mom[root] + mom[other]):
+                parent[other] = root
+                roots.remove(other)
+                cnt[root] += cnt[other]
+                mom[root] = mom[root] + mom[other]
+                points += [rep[other][:2], rep[other][2:]]
+        cx, cy, dx, dy, _ = tls_line.py_func(cnt[root], mom[root])
+        t = [(p[0] - cx) * dx + (p[1] - cy) * dy for p in points]
+        rep[root] = np.array([cx + min(t) * dx, cy + min(t) * dy,
+                              cx + max(t) * dx, cy + max(t) * dy])
+    def find(i: int) -> int:
+        while parent[i] != i:
+            i = parent[i]
+        return i
+
+    return [find(i) for i in range(n)]
