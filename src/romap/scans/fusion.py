@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from romap.scans.bends import split_bends
 from romap.scans.extract import ScanLines
 from romap.scans.incremental import incremental_groups
 from romap.segment_map import NO_HALLWAY, SegmentMap
@@ -62,8 +63,10 @@ class FusionParams:
         min_points: fused segments with fewer points are dropped. Default 10.
         min_length: fused segments shorter than this are dropped (m). Default 0.2.
         straight_tolerance: two groups a line is compatible with are merged only when their
-            points together lie within this root mean square distance of one line (m), so
-            that the walls either side of a corridor bend stay apart. Default 0.06.
+            points together lie within this root mean square distance of one line, and a
+            fused group farther from its line is split where it bends (m; see
+            :mod:`romap.scans.bends`), so that the walls either side of a corridor bend stay
+            apart. Default 0.04, the offset tolerance.
     """
 
     angle_tolerance: float = float(np.deg2rad(5.0))
@@ -78,7 +81,7 @@ class FusionParams:
     min_scans: int = 2
     min_points: int = 10
     min_length: float = 0.2
-    straight_tolerance: float = 0.06
+    straight_tolerance: float = 0.04
 
 
 def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -183,6 +186,8 @@ def fuse_groups(lines: ScanLines,
             angle_tolerance=p.angle_tolerance, straight_tolerance=p.straight_tolerance,
             cell_size=p.cell_size)]
         _, inverse = np.unique(roots, return_inverse=True)
+        _, inverse = np.unique(split_bends(current.counts, current.moments, inverse,
+                                           p.straight_tolerance), return_inverse=True)
         assignment = inverse[assignment]
         current = _group(current, inverse, p.end_support if first else 1,
                          p.end_support_lines if first else 1)
