@@ -163,20 +163,46 @@ def _bin_of(rep, bin_width, n_bins):
 
 
 @numba.njit(cache=True)
-def _grid_groups(starts, ends, counts, moments, cell_lo, cell_hi, n_y, n_bins,  # noqa: PLR0917
-                 tolerances, straight_tol):
+def _register(key, root, parent, head, ent, n_e):  # noqa: PLR0917
+    """Enter group ``root`` under ``key`` unless it is there (entries: key, group, next; grown
+    when full). Returns (entries, count)."""
+    slot = (key * 2654435761) % len(head)
+    e = head[slot]
+    while e >= 0:
+        if ent[e, 0] == key and _find(parent, ent[e, 1]) == root:
+            return ent, n_e
+        e = ent[e, 2]
+    if n_e == len(ent):
+        bigger = np.empty((2 * len(ent), 3), np.int64)
+        bigger[:n_e] = ent
+        ent = bigger
+    ent[n_e, 0] = key
+    ent[n_e, 1] = root
+    ent[n_e, 2] = head[slot]
+    head[slot] = n_e
+    return ent, n_e + 1
+
+
+@numba.njit(cache=True)
+def _grid_groups(starts, ends, counts, moments, cell_lo, cell_hi, grid,  # noqa: PLR0917
+                 n_bins, tolerances, straight_tol):
     """Group roots (n,) of lines taken in index order; see the module docstring.
 
-    Groups are registered in a hash grid keyed by (cell, angle bin of the representative; short
-    representatives, whose angle the pair test forgives, also in a bin of their own); a line
-    looks up the cells of its box in its own bin and two bins either side, a short line in every
-    bin, a line of 1 m or more also in the short bin. Stale entries (groups merged since)
-    resolve to their root, and each root is tested once per line.
+    Groups are registered in a hash grid keyed by (cell, angle bin of the representative); a line
+    looks up the cells of its box in its own bin and two bins either side. Past two bins only
+    the pair test's short-line rule joins, a line shorter than ``short_length`` with one of at
+    least 1 m: short representatives are also entered in a *short* bin, which lines of 1 m or
+    more look up, and representatives of 1 m or more in a *long* bin (over their whole box when
+    they reach 1 m), which short lines look up. Stale entries (groups merged since) resolve to
+    their root, and each root is tested once per line. ``grid``: (origin x, origin y, cell
+    size, box margin, cells along y).
     """
     cos_tol, offset_tol, gap_tol, ov_tol, ov_frac = tolerances
+    ox, oy, cell_size, margin, n_y_f = grid
+    n_y = int(n_y_f)
     n = len(starts)
     bin_width = np.pi / n_bins
-    n_keys = n_bins + 1  # the angle bins and one for short groups, of any direction
+    short_bin, long_bin, n_keys = n_bins, n_bins + 1, n_bins + 2
     # Lines two bins apart or more differ by more than two bin widths: only a line shorter than
     # this can join across that angle (its turn across its length within twice the offset).
     short_length = 2.0 * offset_tol / np.sin(min(2.0 * bin_width, 0.5 * np.pi))
@@ -186,39 +212,41 @@ def _grid_groups(starts, ends, counts, moments, cell_lo, cell_hi, n_y, n_bins,  
     g_rep = np.empty((n, 4))
     g_rep[:, 0:2] = starts
     g_rep[:, 2:4] = ends
-    capacity = 1
+    cells = 1
     for i in range(n):
-        capacity += 2 * (cell_hi[i, 0] - cell_lo[i, 0] + 1) * (cell_hi[i, 1] - cell_lo[i, 1] + 1)
+        cells += (cell_hi[i, 0] - cell_lo[i, 0] + 1) * (cell_hi[i, 1] - cell_lo[i, 1] + 1)
     size = 1
-    while size < 2 * capacity:
+    while size < 4 * cells:
         size *= 2
     head = np.full(size, -1, np.int64)
-    e_key = np.empty(capacity, np.int64)
-    e_group = np.empty(capacity, np.int64)
-    e_next = np.empty(capacity, np.int64)
+    ent = np.empty((2 * cells, 3), np.int64)
     n_e = 0
     stamp = np.full(n, -1, np.int64)
     cand = np.empty(n, np.int64)
+    looks = np.empty(6, np.int64)
     for i in range(n):
         own = _bin_of(g_rep[i], bin_width, n_bins)
-        # Past two bins only the pair test's short-line rule joins: a line shorter than
-        # short_length with one of at least 1 m. A short line looks in every bin; a line of
-        # 1 m or more also among the short groups of any direction.
         length = np.hypot(ends[i, 0] - starts[i, 0], ends[i, 1] - starts[i, 1])
-        short = length < short_length
-        n_look = n_bins if short else min(5, n_bins) + (1 if length >= 1.0 else 0)
+        n_look = 0
+        for db in range(-2, 3):
+            if db + 2 < n_bins:
+                looks[n_look] = (own + db) % n_bins
+                n_look += 1
+        if length < short_length:
+            looks[n_look] = long_bin
+            n_look += 1
+        elif length >= 1.0:
+            looks[n_look] = short_bin
+            n_look += 1
         nc = 0
         for cx in range(cell_lo[i, 0], cell_hi[i, 0] + 1):
             for cy in range(cell_lo[i, 1], cell_hi[i, 1] + 1):
-                for db in range(n_look):
-                    look = db if short else (own + db - 2) % n_bins
-                    if db == 5:
-                        look = n_bins  # short groups of any direction
-                    key = (cx * n_y + cy) * n_keys + look
+                for k in range(n_look):
+                    key = (cx * n_y + cy) * n_keys + looks[k]
                     e = head[(key * 2654435761) % size]
                     while e >= 0:
-                        if e_key[e] == key:
-                            r = _find(parent, e_group[e])
+                        if ent[e, 0] == key:
+                            r = _find(parent, ent[e, 1])
                             if stamp[r] != i:
                                 stamp[r] = i
                                 if compatible_xy(g_rep[r, 0], g_rep[r, 1], g_rep[r, 2],
@@ -227,45 +255,50 @@ def _grid_groups(starts, ends, counts, moments, cell_lo, cell_hi, n_y, n_bins,  
                                                  gap_tol, ov_tol, ov_frac):
                                     cand[nc] = r
                                     nc += 1
-                        e = e_next[e]
+                        e = ent[e, 2]
         root = i
+        was_long = length >= 1.0
         if nc:
             _sort_candidates(cand, nc, g_cnt)
+            was_long = np.hypot(g_rep[cand[0], 2] - g_rep[cand[0], 0],
+                                g_rep[cand[0], 3] - g_rep[cand[0], 1]) >= 1.0
             root = _join(i, cand, nc, parent, g_cnt, g_mom, g_rep, straight_tol)
-        rbin = _bin_of(g_rep[root], bin_width, n_bins)
-        rep_short = np.hypot(g_rep[root, 2] - g_rep[root, 0],
-                             g_rep[root, 3] - g_rep[root, 1]) < short_length
+        rep = g_rep[root]
+        rep_length = np.hypot(rep[2] - rep[0], rep[3] - rep[1])
+        rbin = _bin_of(rep, bin_width, n_bins)
         for cx in range(cell_lo[i, 0], cell_hi[i, 0] + 1):
             for cy in range(cell_lo[i, 1], cell_hi[i, 1] + 1):
-                for b in (rbin, n_bins):
-                    if b == n_bins and not rep_short:
-                        break
-                    key = (cx * n_y + cy) * n_keys + b
-                    slot = (key * 2654435761) % size
-                    e = head[slot]
-                    while e >= 0 and not (e_key[e] == key
-                                          and _find(parent, e_group[e]) == root):
-                        e = e_next[e]
-                    if e < 0:
-                        e_key[n_e] = key
-                        e_group[n_e] = root
-                        e_next[n_e] = head[slot]
-                        head[slot] = n_e
-                        n_e += 1
+                base = (cx * n_y + cy) * n_keys
+                ent, n_e = _register(base + rbin, root, parent, head, ent, n_e)
+                if rep_length < short_length:
+                    ent, n_e = _register(base + short_bin, root, parent, head, ent, n_e)
+                elif rep_length >= 1.0:
+                    ent, n_e = _register(base + long_bin, root, parent, head, ent, n_e)
+        if rep_length >= 1.0 and not was_long:
+            # Just reached 1 m: short lines anywhere along it must find it.
+            x0 = int(np.floor((min(rep[0], rep[2]) - margin - ox) / cell_size))
+            x1 = int(np.floor((max(rep[0], rep[2]) + margin - ox) / cell_size))
+            y0 = int(np.floor((min(rep[1], rep[3]) - margin - oy) / cell_size))
+            y1 = int(np.floor((max(rep[1], rep[3]) + margin - oy) / cell_size))
+            for cx in range(max(x0, 0), x1 + 1):
+                for cy in range(max(y0, 0), min(y1, n_y - 1) + 1):
+                    ent, n_e = _register((cx * n_y + cy) * n_keys + long_bin, root, parent,
+                                         head, ent, n_e)
     for i in range(n):
         parent[i] = _find(parent, i)
     return parent
 
 
 def _cells(starts: np.ndarray, ends: np.ndarray, reach: float,
-           cell_size: float) -> tuple[np.ndarray, np.ndarray, int]:
-    """First and last grid cell (n, 2) of each line's box grown by ``reach``; cells along y."""
+           cell_size: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """First and last grid cell (n, 2) of each line's box grown by ``reach``, the grid's
+    origin and its number of cells along y."""
     lo = np.minimum(starts, ends) - reach
     hi = np.maximum(starts, ends) + reach
     origin = lo.min(axis=0)
     c0 = np.floor((lo - origin) / cell_size).astype(np.int64)
     c1 = np.floor((hi - origin) / cell_size).astype(np.int64)
-    return c0, c1, int(c1[:, 1].max()) + 1
+    return c0, c1, origin, int(c1[:, 1].max()) + 1
 
 
 def incremental_groups(starts: np.ndarray, ends: np.ndarray, counts: np.ndarray,
@@ -281,12 +314,13 @@ def incremental_groups(starts: np.ndarray, ends: np.ndarray, counts: np.ndarray,
     if n == 0:
         return np.zeros(0, np.int64)
     reach = max(tolerances[1], tolerances[2], tolerances[3])
-    c0, c1, n_y = _cells(starts, ends, reach, cell_size)
+    c0, c1, origin, n_y = _cells(starts, ends, reach, cell_size)
     n_bins = max(int(np.floor(np.pi / (2.0 * angle_tolerance))), 1)
+    grid = (float(origin[0]), float(origin[1]), float(cell_size), float(reach), float(n_y))
     return _grid_groups(np.ascontiguousarray(starts, np.float64),
                         np.ascontiguousarray(ends, np.float64),
                         np.asarray(counts, np.float64), np.asarray(moments, np.float64),
-                        c0, c1, n_y, n_bins, tuple(float(t) for t in tolerances),
+                        c0, c1, grid, n_bins, tuple(float(t) for t in tolerances),
                         float(straight_tolerance))
 
 
