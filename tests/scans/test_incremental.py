@@ -10,12 +10,9 @@ from hypothesis import strategies as st
 
 from romap.scans.extract import ScanLines
 from romap.scans.fusion import FusionParams, fuse_groups
-from romap.scans.incremental import (
-    compatible_xy,
-    incremental_groups,
-    reference_groups,
-    tls_line,
-)
+from romap.scans.incremental import incremental_groups
+from romap.scans.pairs import compatible_xy, tls_line
+from tests.scans.reference import reference_groups
 from tests.scans.test_fusion import lines_from_points, points_on
 
 P = FusionParams()

@@ -14,8 +14,8 @@ root mean square distance of all their points from the merged TLS line at most
 ``straight_tolerance``), so the walls on either side of a corridor bend, bridged by a line at the
 corner, stay two groups instead of becoming one chord.
 
-:func:`incremental_groups` is the entry point; :func:`reference_groups` is the same rule without
-the grid (every current group is a candidate), in plain Python, for the tests.
+:func:`incremental_groups` is the entry point; ``tests/scans/reference.py`` holds the same rule
+without the grid (every current group a candidate), in plain Python, to test it against.
 """
 
 from __future__ import annotations
@@ -24,62 +24,9 @@ import numba
 import numpy as np
 
 from romap import numba_cache
+from romap.scans.pairs import compatible_xy, tls_line
 
 numba_cache.configure()  # before any cache=True kernel is defined
-
-
-@numba.njit(cache=True)
-def compatible_xy(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1,  # noqa: PLR0917
-                  cos_tol, offset_tol, gap_tol, overlap_offset_tol, overlap_fraction) -> bool:
-    """Whether segments a and b are compatible (see :mod:`romap.scans.fusion`); symmetric."""
-    li = np.hypot(ax1 - ax0, ay1 - ay0)
-    lj = np.hypot(bx1 - bx0, by1 - by0)
-    if li < lj:
-        ax0, ay0, ax1, ay1, bx0, by0, bx1, by1 = bx0, by0, bx1, by1, ax0, ay0, ax1, ay1
-        li, lj = lj, li
-    if li <= 0.0:
-        return False
-    dx = (ax1 - ax0) / li
-    dy = (ay1 - ay0) / li
-    parallel = True
-    if lj > 0.0:
-        ex = (bx1 - bx0) / lj
-        ey = (by1 - by0) / lj
-        parallel = abs(dx * ex + dy * ey) >= cos_tol
-        # A short line's angle is noisy: past the angle tolerance it may still join a line at
-        # least three times and 1 m longer when its turn across its own length stays within
-        # twice the offset tolerance (short lines among themselves could chain wall to door).
-        if not parallel and (li < max(3.0 * lj, 1.0)
-                             or abs(dx * ey - dy * ex) * lj > 2.0 * offset_tol):
-            return False
-    qx = bx0 - ax0
-    qy = by0 - ay0
-    rx = bx1 - ax0
-    ry = by1 - ay0
-    offset = max(abs(-qx * dy + qy * dx), abs(-rx * dy + ry * dx))
-    ta = qx * dx + qy * dy
-    tb = rx * dx + ry * dy
-    lo = min(ta, tb)
-    hi = max(ta, tb)
-    if offset <= offset_tol:
-        return max(lo - li, -hi) <= gap_tol
-    # Side by side copies of one surface (scans slightly misaligned): overlapping, a bit apart.
-    overlap = min(hi, li) - max(lo, 0.0)
-    return (parallel and offset <= overlap_offset_tol
-            and overlap >= overlap_fraction * max(lj, 1e-12))
-
-
-@numba.njit(cache=True)
-def tls_line(count, mom):
-    """(centre x, centre y, direction x, direction y, rms residual) of summed statistics."""
-    cx = mom[0] / count
-    cy = mom[1] / count
-    sxx = mom[2] / count - cx * cx
-    sxy = mom[3] / count - cx * cy
-    syy = mom[4] / count - cy * cy
-    theta = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
-    smallest = 0.5 * (sxx + syy - np.hypot(sxx - syy, 2.0 * sxy))
-    return cx, cy, np.cos(theta), np.sin(theta), np.sqrt(max(smallest, 0.0))
 
 
 @numba.njit(cache=True)
@@ -322,48 +269,3 @@ def incremental_groups(starts: np.ndarray, ends: np.ndarray, counts: np.ndarray,
                         np.asarray(counts, np.float64), np.asarray(moments, np.float64),
                         c0, c1, grid, n_bins, tuple(float(t) for t in tolerances),
                         float(straight_tolerance))
-
-
-def reference_groups(starts: np.ndarray, ends: np.ndarray, counts: np.ndarray,
-                     moments: np.ndarray, tolerances: tuple[float, ...], *,
-                     straight_tolerance: float) -> list[int]:
-    """The rule of :func:`incremental_groups` in plain Python, every current group a candidate."""
-    compatible = compatible_xy.py_func
-    n = len(starts)
-    parent = list(range(n))
-    cnt = [float(c) for c in counts]
-    mom = [np.asarray(m, float).copy() for m in moments]
-    rep = [np.r_[starts[i], ends[i]].astype(float) for i in range(n)]
-    roots: list[int] = []
-
-    def straight(c: float, m: np.ndarray) -> bool:
-        return tls_line.py_func(c, m)[4] <= straight_tolerance
-
-    for i in range(n):
-        cand = [r for r in roots if compatible(*rep[r], *rep[i], *tolerances)]
-        cand.sort(key=lambda r: (-cnt[r], r))
-        if not cand:
-            roots.append(i)
-            continue
-        root = cand[0]
-        points = [rep[root][:2], rep[root][2:], rep[i][:2], rep[i][2:]]
-        parent[i] = root
-        cnt[root] += cnt[i]
-        mom[root] = mom[root] + mom[i]
-        for other in cand[1:]:
-            if straight(cnt[root] + cnt[other], mom[root] + mom[other]):
-                parent[other] = root
-                roots.remove(other)
-                cnt[root] += cnt[other]
-                mom[root] = mom[root] + mom[other]
-                points += [rep[other][:2], rep[other][2:]]
-        cx, cy, dx, dy, _ = tls_line.py_func(cnt[root], mom[root])
-        t = [(p[0] - cx) * dx + (p[1] - cy) * dy for p in points]
-        rep[root] = np.array([cx + min(t) * dx, cy + min(t) * dy,
-                              cx + max(t) * dx, cy + max(t) * dy])
-    def find(i: int) -> int:
-        while parent[i] != i:
-            i = parent[i]
-        return i
-
-    return [find(i) for i in range(n)]
