@@ -80,10 +80,10 @@ def split_bends(counts: np.ndarray, moments: np.ndarray, groups: np.ndarray,
     next_group = n_groups
     by_group = np.argsort(groups, kind="stable")
     first = np.searchsorted(groups[by_group], np.arange(n_groups + 1))
-    for g in np.flatnonzero(rms > 0.5 * tolerance):
+    n_members = np.diff(first)
+    for g in np.flatnonzero((rms > 0.5 * tolerance) & (n_members >= 2)
+                            & (g_counts >= 2 * MIN_POINTS)):
         members = by_group[first[g]:first[g + 1]]
-        if len(members) < 2:
-            continue
         centre = g_moments[g, :2] / g_counts[g]
         centred = g_moments[g, 2:] / g_counts[g] - [centre[0] ** 2, centre[0] * centre[1],
                                                      centre[1] ** 2]
