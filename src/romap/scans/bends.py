@@ -81,18 +81,52 @@ def split_bends(counts: np.ndarray, moments: np.ndarray, groups: np.ndarray,
     by_group = np.argsort(groups, kind="stable")
     first = np.searchsorted(groups[by_group], np.arange(n_groups + 1))
     n_members = np.diff(first)
-    for g in np.flatnonzero((rms > 0.5 * tolerance) & (n_members >= 2)
-                            & (g_counts >= 2 * MIN_POINTS)):
-        members = by_group[first[g]:first[g + 1]]
-        centre = g_moments[g, :2] / g_counts[g]
-        centred = g_moments[g, 2:] / g_counts[g] - [centre[0] ** 2, centre[0] * centre[1],
-                                                     centre[1] ** 2]
-        theta = 0.5 * np.arctan2(2.0 * centred[1], centred[0] - centred[2])
-        along = (moments[members, :2] / counts[members, None] - centre) @ [np.cos(theta),
-                                                                           np.sin(theta)]
-        order = members[np.argsort(along, kind="stable")]
-        pieces = _split_members(counts[order], moments[order], tolerance)
+    cand = np.flatnonzero((rms > 0.5 * tolerance) & (n_members >= 2)
+                          & (g_counts >= 2 * MIN_POINTS))
+    if len(cand) == 0:
+        return out
+    members = np.concatenate([by_group[first[g]:first[g + 1]] for g in cand])
+    owner = np.repeat(np.arange(len(cand)), n_members[cand])
+    centre = g_moments[cand, :2] / g_counts[cand, None]
+    cov = g_moments[cand, 2:] / g_counts[cand, None] - np.c_[
+        centre[:, 0] ** 2, centre[:, 0] * centre[:, 1], centre[:, 1] ** 2]
+    theta = 0.5 * np.arctan2(2.0 * cov[:, 1], cov[:, 0] - cov[:, 2])
+    rel = moments[members, :2] / counts[members, None] - centre[owner]
+    along = rel[:, 0] * np.cos(theta[owner]) + rel[:, 1] * np.sin(theta[owner])
+    order = np.lexsort((along, owner))
+    members, owner = members[order], owner[order]
+    worth = _first_cut_halves(counts[members], moments[members], owner, rms[cand])
+    start = np.r_[0, np.cumsum(n_members[cand])]
+    for k in np.flatnonzero(worth):
+        ordered = members[start[k]:start[k + 1]]
+        pieces = _split_members(counts[ordered], moments[ordered], tolerance)
         for piece in range(1, int(pieces.max()) + 1):
-            out[order[pieces == piece]] = next_group
+            out[ordered[pieces == piece]] = next_group
             next_group += 1
     return out
+
+
+def _first_cut_halves(counts: np.ndarray, moments: np.ndarray, owner: np.ndarray,
+                      whole_rms: np.ndarray) -> np.ndarray:
+    """Per candidate group (members in order along its line, ``owner`` its index), whether its
+    best cut leaves both sides at most half its rms: :func:`_best_cut` for all groups at once."""
+    n_groups = len(whole_rms)
+    first = np.searchsorted(owner, np.arange(n_groups))
+    c = np.cumsum(counts)
+    m = np.cumsum(moments, axis=0)
+    base_c = np.where(first > 0, c[first - 1], 0.0)
+    base_m = np.where((first > 0)[:, None], m[first - 1], 0.0)
+    last = np.r_[first[1:], len(owner)] - 1
+    total_c = c[last] - base_c
+    total_m = m[last] - base_m
+    left_c = c - base_c[owner]
+    left_m = m - base_m[owner]
+    right_c = total_c[owner] - left_c
+    right_m = total_m[owner] - left_m
+    ok = (left_c >= MIN_POINTS) & (right_c >= MIN_POINTS)
+    sse_l, sse_r = _sse(left_c, left_m), _sse(right_c, right_m)
+    total = np.where(ok, sse_l + sse_r, np.inf)
+    best = np.lexsort((total, owner))[first]
+    rms_l = np.sqrt(sse_l[best] / np.maximum(left_c[best], 1.0))
+    rms_r = np.sqrt(sse_r[best] / np.maximum(right_c[best], 1.0))
+    return ok[best] & (np.maximum(rms_l, rms_r) <= 0.5 * whole_rms)
