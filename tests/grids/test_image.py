@@ -91,6 +91,12 @@ def test_bare_image_pixel_centres(tmp_path: Path) -> None:
     (b"P2\n2 2\n255\n1 2 3\n", "expected 4 pixel values, found 3"),
     (b"P2\n2 1\n100\n1 200\n", "above the maximum value 100"),
     (b"P5\n# only a comment", "expected the width as an integer, got end of header"),
+    # found by the nightly fuzz run: OverflowError on a value of 20+ digits; numpy also read
+    # "-5" (wrapped to 65531), "+5" and "1_0" as pixel values
+    (b"P2\n2 1\n255\n1 " + b"7" * 30 + b"\n", "pixel value '77777777777777777777' is not an"),
+    (b"P2\n2 1\n255\n1 -5\n", "pixel value '-5' is not an integer 0-65535"),
+    (b"P2\n2 1\n255\n+1 5\n", "pixel value '\\+1' is not an integer"),
+    (b"P2\n2 1\n255\n1_0 5\n", "pixel value '1_0' is not an integer"),
 ])
 def test_bad_pgm_names_the_file(tmp_path: Path, content: bytes, reason: str) -> None:
     path = tmp_path / "bad.pgm"

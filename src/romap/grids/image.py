@@ -113,10 +113,12 @@ def read_pgm(path: Path) -> Pixels:
             raise InputError(path, msg)
         samples = np.frombuffer(raw, dtype=dtype, count=n).astype(np.uint16)
     else:
-        try:
-            samples = np.array(data[pos:].split(), dtype=np.int64)
-        except ValueError:
-            raise InputError(path, "PGM data: non-numeric pixel value") from None
+        tokens = data[pos:].split()
+        bad = next((t for t in tokens if not (t.isdigit() and len(t) <= 5)), None)
+        if bad is not None:  # numpy would take "-5", "+5", "1_0" and fail on 20 digits
+            shown = bad[:20].decode("latin-1")
+            raise InputError(path, f"PGM data: pixel value {shown!r} is not an integer 0-65535")
+        samples = np.array(tokens, dtype=np.int64)
         if len(samples) != n:
             raise InputError(path, f"PGM data: expected {n} pixel values, found {len(samples)}")
     if samples.size and int(samples.max()) > max_value:
