@@ -71,8 +71,11 @@ def worker(args: argparse.Namespace) -> int:
         try:
             while sum(t.inputs for t in tallies.values()) < args.inputs:
                 left = args.inputs - sum(t.inputs for t in tallies.values())
-                each = max(1, min(args.chunk, -(-left // len(targets))))
-                for target in targets:
+                live = [t for t in targets if not tallies[t.name].failures]  # failed: shrunk
+                if not live:
+                    break
+                each = max(1, min(args.chunk, -(-left // len(live))))
+                for target in live:
                     run_target(target, each, run_seed=args.seed * 1000 + result["rounds"],
                                limit=args.time_limit, stop_at=stop_at,
                                tally=tallies[target.name])

@@ -17,31 +17,47 @@ HOSTILE = [b"", b"\x00", b"\xff", b"\xef\xbb\xbf", b"\r", b"\n", b"\t", b" ", b"
            b"true", b"-0", b"0", b"2147483648", b"18446744073709551616", b"1e-320"]
 
 
-def _edit(data: bytes, at: int, cut: int, piece: bytes) -> bytes:
-    at %= len(data) + 1
-    return data[:at] + piece + data[at + cut:]
+def apply_edits(valid: bytes, program: bytes, tokens: list[bytes], max_edits: int = 4) -> bytes:
+    """``valid`` edited as ``program`` says (its bytes are the edits, so hypothesis draws one
+    byte string per input, which is several times cheaper than drawing each edit).
+
+    Byte 0: the number of edits (1..``max_edits``) and whether to truncate the result; then per
+    edit 4 bytes: offset (2 bytes, scaled to the data's length), bytes cut (0-8), and what to
+    insert: a syntax token, a hostile piece, or the next 0-3 bytes of the program as they are.
+    """
+    if not program:
+        return valid
+    n_edits, truncate = program[0] % max_edits + 1, program[0] >= 0xF0
+    data, pos = valid, 1
+    for _ in range(n_edits):
+        at, cut, what = program[pos:pos + 2], program[pos + 2:pos + 3], program[pos + 3:pos + 4]
+        pos += 4
+        offset = int.from_bytes(at.ljust(2, b"\0"), "big") * (len(data) + 1) >> 16
+        choice = what[0] if what else 0
+        if choice < 128:
+            piece = tokens[choice % len(tokens)]
+        elif choice < 224:
+            piece = HOSTILE[choice % len(HOSTILE)]
+        else:
+            piece, pos = program[pos:pos + choice % 4], pos + choice % 4
+        data = data[:offset] + piece + data[offset + (cut[0] % 9 if cut else 0):]
+    if truncate:
+        data = data[: int.from_bytes(program[-2:], "big") * (len(data) + 1) >> 16]
+    return data
 
 
 def mutated(valid: bytes, tokens: list[bytes], max_edits: int = 4) -> st.SearchStrategy[bytes]:
-    """``valid`` with 1..``max_edits`` edits: at a drawn offset, cut 0-8 bytes and insert a
-    syntax token, a hostile piece or 0-4 random bytes; sometimes truncated at the end."""
-    piece = st.sampled_from(tokens) | st.sampled_from(HOSTILE) | st.binary(max_size=4)
-    edit = st.tuples(st.integers(0, max(len(valid), 1) * 4), st.integers(0, 8), piece)
-
-    def apply(args: tuple[list[tuple[int, int, bytes]], int | None]) -> bytes:
-        edits, end = args
-        data = valid
-        for at, cut, insert in edits:
-            data = _edit(data, at, cut, insert)
-        return data if end is None else data[: end % (len(data) + 1)]
-
-    return st.tuples(st.lists(edit, min_size=1, max_size=max_edits),
-                     st.none() | st.none() | st.integers(0, 2**20)).map(apply)
+    """``valid`` with 1..``max_edits`` edits (:func:`apply_edits`): at an offset, cut 0-8 bytes
+    and insert a syntax token, a hostile piece or 0-3 random bytes; sometimes truncated."""
+    return st.binary(min_size=1, max_size=4 * max_edits + 8).map(
+        lambda program: apply_edits(valid, program, tokens, max_edits))
 
 
 def soup(tokens: list[bytes], max_size: int = 120) -> st.SearchStrategy[bytes]:
-    """Up to ``max_size`` syntax tokens end to end: text that looks like the format."""
-    return st.lists(st.sampled_from(tokens), max_size=max_size).map(b"".join)
+    """Up to ``max_size`` syntax tokens end to end (one drawn byte each): text that looks like
+    the format."""
+    return st.binary(max_size=max_size).map(
+        lambda picks: b"".join(tokens[b % len(tokens)] for b in picks))
 
 
 def arbitrary(max_size: int = 400) -> st.SearchStrategy[bytes]:

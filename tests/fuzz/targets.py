@@ -180,5 +180,5 @@ def readers() -> dict[str, Builder]:
     """Reader name -> builder of its targets (grids and ROS bags in their own modules)."""
     from tests.fuzz.targets_files import grid, ros1_bag, ros2_bag  # noqa: PLC0415
 
-    return {**_maps(), "model": _model, "world": _world, "carmen": _carmen, "tum": _tum,
-            "grid": grid, "truth": _truth, "ros1-bag": ros1_bag, "ros2-bag": ros2_bag}
+    return {**_maps(), "tum": _tum, "world": _world, "truth": _truth, "model": _model,
+            "carmen": _carmen, "grid": grid, "ros1-bag": ros1_bag, "ros2-bag": ros2_bag}

@@ -79,17 +79,18 @@ def grid(scratch: Path) -> list[Target]:
 
 
 def _byte_edits(valid: bytes) -> st.SearchStrategy[bytes]:
-    """``valid`` with 1-6 bytes set to drawn values and perhaps cut (damage, not new syntax)."""
-    def apply(args: tuple[list[tuple[int, int]], int | None]) -> bytes:
-        edits, cut = args
+    """``valid`` with 1-6 bytes set to drawn values and perhaps cut (damage, not new syntax);
+    drawn as one byte string: 5 bytes per edit (4 of offset, 1 of value), 4 of cut at the end
+    when its length is odd."""
+    def apply(program: bytes) -> bytes:
         data = bytearray(valid)
-        for where, value in edits:
-            data[where % len(data)] = value
-        return bytes(data if cut is None else data[: cut % len(data)])
+        for k in range(0, len(program) - 4, 5):
+            data[int.from_bytes(program[k:k + 4], "big") % len(data)] = program[k + 4]
+        if len(program) % 2:
+            data = data[: int.from_bytes(program[-4:], "big") % len(data)]
+        return bytes(data)
 
-    edits = st.lists(st.tuples(st.integers(0, 2**31), st.integers(0, 255)), min_size=1,
-                     max_size=6)
-    return st.tuples(edits, st.none() | st.integers(0, 2**31)).map(apply)
+    return st.binary(min_size=5, max_size=34).map(apply)
 
 
 def _read_bag(path: Path) -> None:
