@@ -4,7 +4,7 @@ Usage::
 
     PYTHONPATH=src python benchmarks/fuzz_nightly.py [--inputs 100000] [--readers .map,carmen]
         [--seed 0] [--chunk 5000] [--time-limit 10] [--memory-gib 4] [--stop-at 23:05]
-        [--out fuzz-nightly.json]
+        [--max-seconds S] [--out fuzz-nightly.json]
 
 Readers run one after another (one fuzz process at a time), each in a worker under an
 address-space limit (``RLIMIT_AS``, so a reader that asks for too much memory fails with
@@ -13,7 +13,8 @@ address-space limit (``RLIMIT_AS``, so a reader that asks for too much memory fa
 in rounds of ``--chunk`` inputs per target, with hypothesis seed ``seed * 1000 + round``, until
 the inputs it counted reach ``--inputs``. Each input has ``--time-limit`` seconds (a hang is
 reported with its input). The JSON result is rewritten after every round, so a run stopped
-with SIGINT or by ``--stop-at`` (UTC, HH:MM) keeps what it counted.
+with SIGINT, by ``--stop-at`` (UTC, HH:MM) or by ``--max-seconds`` (per reader, then the next
+reader starts) keeps what it counted.
 """
 
 from __future__ import annotations
@@ -57,6 +58,9 @@ def worker(args: argparse.Namespace) -> int:
     from tests.fuzz.targets import readers  # noqa: PLC0415
 
     stop_at = _stop_at(args.stop_at)
+    if args.max_seconds:
+        own = time.monotonic() + args.max_seconds
+        stop_at = own if stop_at is None else min(stop_at, own)
     out = Path(args.out)
     with tempfile.TemporaryDirectory(prefix="romap-fuzz-") as scratch:
         targets = readers()[args.worker](Path(scratch))
@@ -96,6 +100,8 @@ def _run_reader(name: str, args: argparse.Namespace, folder: Path) -> dict:
            "--time-limit", str(args.time_limit), "--memory-gib", str(args.memory_gib)]
     if args.stop_at:
         cmd += ["--stop-at", args.stop_at]
+    if args.max_seconds:
+        cmd += ["--max-seconds", str(args.max_seconds)]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "src"), str(ROOT)])}
     start = time.perf_counter()
     child = subprocess.Popen(cmd, env=env)
@@ -109,6 +115,16 @@ def _run_reader(name: str, args: argparse.Namespace, folder: Path) -> dict:
     result["wall_seconds"] = round(time.perf_counter() - start, 1)
     result["cpu_seconds"] = round(usage.ru_utime + usage.ru_stime, 1)
     return result
+
+
+def _commit() -> str:
+    """The commit of the code under test (and whether files differ from it)."""
+    def git(*words: str) -> str:
+        done = subprocess.run(["git", "-C", str(ROOT), *words], capture_output=True, text=True,
+                              check=False)
+        return done.stdout.strip()
+    return git("rev-parse", "--short", "HEAD") + (" (modified)" if git("status", "--porcelain",
+                                                                       "src", "tests") else "")
 
 
 def _summary(results: list[dict]) -> str:
@@ -137,6 +153,8 @@ def main() -> int:
     parser.add_argument("--time-limit", type=float, default=10.0, help="seconds per input")
     parser.add_argument("--memory-gib", type=float, default=4.0, help="RLIMIT_AS per worker")
     parser.add_argument("--stop-at", default=None, help="HH:MM UTC: stop, keep the counts")
+    parser.add_argument("--max-seconds", type=float, default=None,
+                        help="wall seconds per reader, then the next reader")
     parser.add_argument("--out", default="fuzz-nightly.json")
     parser.add_argument("--worker", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -155,8 +173,8 @@ def main() -> int:
             print(f"{name}: fuzzing up to {args.inputs:,} inputs", file=sys.stderr, flush=True)
             results.append(_run_reader(name, args, Path(folder)))
             _write(Path(args.out), {"seed": args.seed, "inputs_per_reader": args.inputs,
-                                    "readers": results})
-            if results[-1].get("stopped"):
+                                    "commit": _commit(), "readers": results})
+            if args.stop_at and _stop_at(args.stop_at) <= time.monotonic():
                 break
     print(_summary(results))
     failures = [f for r in results for t in r.get("targets", {}).values() for f in t["failures"]]

@@ -6,8 +6,9 @@ itself (not hypothesis's estimate). Only :class:`romap.errors.InputError` with a
 message may leave a reader; anything else, an input that takes longer than ``time_limit``
 seconds (:class:`InputHangError`, raised by ``SIGALRM``) or a :class:`MemoryError` under the
 worker's address-space limit is a failure. For throughput the search runs without shrinking
-and without a database on disk; after a failure it is run again, from the failing example
-kept in memory, with shrinking only, so that the report shows a small input.
+and without a database; after a failure it is run again from the same seed, which generates the
+same inputs up to the failure, now with shrinking, so that the report shows a small input.
+(Replaying the failure from an in-memory database did not shrink it in hypothesis 6.173.)
 """
 
 from __future__ import annotations
@@ -24,13 +25,12 @@ from typing import Any
 
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from hypothesis.database import InMemoryExampleDatabase
 
 from romap.errors import InputError
 
 #: Phases of the search (no shrink: a failure found is shrunk in a second run).
 SEARCH_PHASES = (Phase.explicit, Phase.generate)
-SHRINK_PHASES = (Phase.reuse, Phase.shrink)
+SHRINK_PHASES = (Phase.explicit, Phase.generate, Phase.shrink)
 
 
 class InputHangError(Exception):
@@ -119,23 +119,24 @@ def run_target(target: Target, examples: int, *, run_seed: int, limit: float = 1
     recorded in the tally (after shrinking), not raised.
     """
     tally = tally if tally is not None else Tally()
-    db = InMemoryExampleDatabase()
-    base = settings(max_examples=examples, deadline=None, database=db, phases=SEARCH_PHASES,
+    base = settings(max_examples=examples, deadline=None, database=None, phases=SEARCH_PHASES,
                     suppress_health_check=list(HealthCheck), print_blob=False)
     start = time.perf_counter()
-    random.seed(run_seed)  # hypothesis seeds its search from this (@seed would drop the db)
+    random.seed(run_seed)  # hypothesis seeds its search from the random module
     try:
         base(given(target.strategy)(_guarded(target, tally, limit, stop_at)))()
-    except Exception:
+    except Exception as first:  # any failure: shrink it, then report it
+        found: BaseException = first
         shrink = settings(base, phases=SHRINK_PHASES)
-        counted = Tally()  # shrinking re-runs inputs: not new generated inputs
+        counted = Tally()  # the same inputs again: not new generated inputs
+        random.seed(run_seed)
         try:
             shrink(given(target.strategy)(_guarded(target, counted, limit, None)))()
         except unittest.SkipTest:
-            pass  # the failure was not kept: report it unshrunk
+            pass
         except Exception as small:
-            first = small
-        tally.failures.append(_failure(target, first))
+            found = small
+        tally.failures.append(_failure(target, found))
     finally:
         tally.seconds += time.perf_counter() - start
     return tally
