@@ -1,9 +1,11 @@
 """Fuzz-test sizes from the hypothesis profile: ``ci`` (default, every run) or ``nightly``.
 
 ``HYPOTHESIS_PROFILE=nightly pytest tests/io`` runs every reader's fuzz tests with
-:data:`NIGHTLY_EXAMPLES` examples per test instead of :data:`CI_EXAMPLES` (see
-``docs/robustness.md`` for the counts per reader). A test's ``share`` scales the profile's size
-for readers whose single example is slow (a ROS bag is written per example).
+:data:`NIGHTLY_EXAMPLES` examples per test instead of :data:`CI_EXAMPLES`; the counted nightly
+run, every reader to :data:`NIGHTLY_EXAMPLES` inputs with hang and memory guards, is
+``benchmarks/fuzz_nightly.py`` over the targets of ``tests/fuzz`` (``docs/robustness.md``).
+A test's ``share`` scales the profile's size for readers whose single example is slow (a ROS
+bag is written per example).
 ``ROMAP_FUZZ_SCALE`` (default 1) scales every test's size once more, to fit a run of a profile
 into a CPU budget (``ROMAP_FUZZ_SCALE=0.1`` runs a tenth of it).
 """
@@ -12,12 +14,16 @@ from __future__ import annotations
 
 import os
 
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 
 CI_EXAMPLES = 100
 NIGHTLY_EXAMPLES = 100_000
 settings.register_profile("ci", max_examples=CI_EXAMPLES, deadline=None)
-settings.register_profile("nightly", max_examples=NIGHTLY_EXAMPLES, deadline=None)
+# Throughput: no example database, no shrinking (a failure prints its seed and blob: rerun that
+# test with the dev profile to shrink it; benchmarks/fuzz_nightly.py shrinks by itself).
+settings.register_profile("nightly", max_examples=NIGHTLY_EXAMPLES, deadline=None,
+                          database=None, phases=(Phase.explicit, Phase.generate),
+                          print_blob=True)
 settings.register_profile("dev", max_examples=1000, deadline=None)  # a quick deeper look
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
