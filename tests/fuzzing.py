@@ -12,7 +12,11 @@ into a CPU budget (``ROMAP_FUZZ_SCALE=0.1`` runs a tenth of it).
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
+import tempfile
+from pathlib import Path
 
 from hypothesis import HealthCheck, Phase, settings
 
@@ -36,3 +40,15 @@ def fuzz(share: float = 1.0) -> settings:
     (at least 10)."""
     return settings(max_examples=max(10, round(settings.default.max_examples * share * SCALE)),
                     deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+
+
+_SCRATCH: list[Path] = []
+
+
+def scratch_file(name: str) -> Path:
+    """A path in one scratch folder per test process (removed at exit): fuzz tests rewrite the
+    same file for every example instead of making a temporary folder each time."""
+    if not _SCRATCH:
+        _SCRATCH.append(Path(tempfile.mkdtemp(prefix="romap-fuzz-")))
+        atexit.register(shutil.rmtree, _SCRATCH[0], True)
+    return _SCRATCH[0] / name

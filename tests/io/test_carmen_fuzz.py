@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import bz2
 import gzip
-import tempfile
-from pathlib import Path
 
 import numpy as np
 from hypothesis import given
@@ -14,7 +12,7 @@ from hypothesis import strategies as st
 from romap.errors import InputError
 from romap.io.carmen import read_carmen
 from romap.scan_log import ScanLog
-from tests.fuzzing import fuzz
+from tests.fuzzing import fuzz, scratch_file
 from tests.io.test_carmen import flaser, odom, rawlaser, robotlaser
 
 TEMPLATES = [
@@ -35,19 +33,18 @@ TOKENS = st.sampled_from(["", "x", "nan", "-inf", "1e999", "-1", "0", "7", "9999
 
 def _check(data: bytes, name: str = "log") -> None:
     """Read ``data`` strictly and leniently: a ScanLog or an InputError, nothing else."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / name
-        path.write_bytes(data)
-        for lenient in (False, True):
-            try:
-                log = read_carmen(path, lenient=lenient)
-            except InputError as err:
-                assert "\n" not in str(err)
-                continue
-            assert isinstance(log, ScanLog) and len(log) > 0
-            assert log.beam_ranges.shape == log.beam_angles.shape == (log.offsets[-1],)
-            finite = log.beam_ranges[np.isfinite(log.beam_ranges)]
-            assert np.all(finite > 0)
+    path = scratch_file(name)
+    path.write_bytes(data)
+    for lenient in (False, True):
+        try:
+            log = read_carmen(path, lenient=lenient)
+        except InputError as err:
+            assert "\n" not in str(err)
+            continue
+        assert isinstance(log, ScanLog) and len(log) > 0
+        assert log.beam_ranges.shape == log.beam_angles.shape == (log.offsets[-1],)
+        finite = log.beam_ranges[np.isfinite(log.beam_ranges)]
+        assert np.all(finite > 0)
 
 
 @st.composite

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import tempfile
 from collections.abc import Callable
-from pathlib import Path
 
 from hypothesis import given
 from hypothesis import strategies as st
@@ -15,7 +13,7 @@ from romap.io.csv_format import format_csv_map, parse_csv_map
 from romap.io.json_format import format_json_map, parse_json_map
 from romap.io.paper_format import format_paper_map, parse_paper_map
 from romap.segment_map import SegmentMap
-from tests.fuzzing import fuzz
+from tests.fuzzing import fuzz, scratch_file
 from tests.io.random_maps import random_map
 
 PARSERS: dict[str, Callable[[str, str], SegmentMap]] = {
@@ -70,10 +68,9 @@ def test_mutated_valid_files(kind: str, data: st.DataObject) -> None:
        valid_prefix=st.booleans())
 def test_arbitrary_bytes_on_disk(kind: str, blob: bytes, valid_prefix: bool) -> None:
     data = (VALID[kind].encode() if valid_prefix else b"") + blob
-    with tempfile.TemporaryDirectory() as folder:
-        path = Path(folder) / f"m{kind}"
-        path.write_bytes(data)
-        try:
-            read_map(path)
-        except InputError as err:
-            assert "\n" not in str(err)
+    path = scratch_file(f"m{kind}")
+    path.write_bytes(data)
+    try:
+        read_map(path)
+    except InputError as err:
+        assert "\n" not in str(err)

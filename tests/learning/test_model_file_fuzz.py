@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import copy
 import json
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -16,7 +15,7 @@ from romap.errors import InputError
 from romap.labeler import Labeler
 from romap.learning.defaults import default_model_path
 from romap.limits import MAX_CHAIN_SWEEPS, MAX_SEED, check_sampler_sizes
-from tests.fuzzing import fuzz
+from tests.fuzzing import fuzz, scratch_file
 
 DOC = json.loads(Path(default_model_path()).read_text())
 JSON_VALUES = st.recursive(
@@ -59,17 +58,16 @@ def _edit(doc: dict, path: tuple, action: str, value: Any) -> None:
 
 
 def _check(text: str) -> None:
-    with tempfile.TemporaryDirectory() as folder:
-        path = Path(folder) / "model.json"
-        path.write_text(text, encoding="utf-8", errors="surrogatepass")
-        try:
-            labeler = Labeler.load(path)
-        except InputError as err:
-            assert str(err).startswith(f"{path}:") and "\n" not in str(err)
-            return
-        assert check_sampler_sizes(labeler.n_chains, labeler.n_sweeps, labeler.burn_in) is None
-        assert labeler.n_chains * labeler.n_sweeps <= MAX_CHAIN_SWEEPS
-        assert 0 <= labeler.seed <= MAX_SEED
+    path = scratch_file("model.json")
+    path.write_text(text, encoding="utf-8", errors="surrogatepass")
+    try:
+        labeler = Labeler.load(path)
+    except InputError as err:
+        assert str(err).startswith(f"{path}:") and "\n" not in str(err)
+        return
+    assert check_sampler_sizes(labeler.n_chains, labeler.n_sweeps, labeler.burn_in) is None
+    assert labeler.n_chains * labeler.n_sweeps <= MAX_CHAIN_SWEEPS
+    assert 0 <= labeler.seed <= MAX_SEED
 
 
 @fuzz()
