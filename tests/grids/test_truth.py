@@ -57,7 +57,7 @@ def test_bad_truth_files_name_the_file_and_key(tmp_path: Path, doc: dict, expect
 
 
 def test_missing_and_non_json_files(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match="cannot read"):
+    with pytest.raises(InputError, match="none.json: no such file"):  # as every reader says
         read_room_truth(tmp_path / "none.json")
     (tmp_path / "bad.json").write_text("{")
     with pytest.raises(InputError, match="not JSON"):
@@ -78,3 +78,20 @@ def test_two_rooms_and_their_door() -> None:
     doors = truth_doorways(labels, grid)
     assert len(doors) == 1
     assert np.hypot(doors[0][0] - 4.1, doors[0][1] - 2.0) < 0.15
+
+
+@pytest.mark.parametrize(("text", "reason"), [
+    # found by the nightly fuzz run: json.loads raised ValueError (an integer of 5,000 digits)
+    ('{"format": "romap-room-truth", "version": ' + "7" * 5000 + "}",
+     "not JSON: not valid JSON: an integer of 5000 digits"),
+    ("[" * 100_000 + "]" * 100_000, "nested too deeply"),  # RecursionError in json.loads
+    ('{"format": 1, "format": 2}', "duplicate key 'format'"),
+    (b"\xff{}", "not UTF-8 text"),
+])
+def test_hostile_truth_files_are_one_line_errors(tmp_path: Path, text: str | bytes,
+                                                 reason: str) -> None:
+    path = tmp_path / "truth.json"
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    with pytest.raises(InputError, match=reason) as info:
+        read_room_truth(path)
+    assert str(info.value).startswith(str(path)) and "\n" not in str(info.value)

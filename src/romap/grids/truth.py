@@ -15,7 +15,6 @@ out; scoring is restricted to the grown regions' cells (:func:`grown_truth`).
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,13 +63,16 @@ def _region(path: Path, k: int, item: object) -> TruthRoom:
 def read_room_truth(path: str | Path) -> list[TruthRoom]:
     """The regions of a truth file (see the module docstring); bad files raise
     :class:`InputError` naming the file and key."""
+    from romap.io.atomic import read_text  # noqa: PLC0415
+    from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, loads_located  # noqa: PLC0415
+
     path = Path(path)
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(path, f"cannot read the truth file: {exc.strerror}") from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(path, f"not JSON: {exc}") from None
+    try:  # the strict decoder of map and model files: no 5,000-digit integers, no deep nesting
+        doc = loads_located(read_text(path))
+    except JsonSyntaxError as err:
+        raise InputError(path, f"not JSON: {err.reason}", err.line) from None
+    except DuplicateKeyError as err:
+        raise InputError(path, f"not JSON: duplicate key {err.key!r} in object", err.line) from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT or doc.get("version") != 1:
         raise InputError(path, f"format: expected {FORMAT!r} version 1")
     regions = doc.get("regions")
