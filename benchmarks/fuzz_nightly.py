@@ -68,7 +68,8 @@ def worker(args: argparse.Namespace) -> int:
         result = {"reader": args.worker, "seed": args.seed, "stopped": False, "rounds": 0}
 
         def save() -> None:
-            result["targets"] = {name: vars(t) for name, t in tallies.items()}
+            result["targets"] = {name: {k: v for k, v in vars(t).items() if k != "last"}
+                                 for name, t in tallies.items()}
             result["inputs"] = sum(t.inputs for t in tallies.values())
             _write(out, result)
 
@@ -179,7 +180,8 @@ def main() -> int:
     print(_summary(results))
     failures = [f for r in results for t in r.get("targets", {}).values() for f in t["failures"]]
     for f in failures:
-        print(f"\nFAIL {f['target']}: {f['error']}\n  at {f['where']}\n{f['example']}")
+        print(f"\nFAIL {f['target']}: {f['error']}\n  at {f['where']}\n  input "
+              f"{f.get('input', '')[:500]}\n{f['example']}")
     return 1 if failures else 0
 
 

@@ -58,6 +58,7 @@ class Tally:
     reader_seconds: float = 0.0
     seconds: float = 0.0
     failures: list[dict[str, str]] = field(default_factory=list)
+    last: Any = None  # the input fed last (after a shrink: the smallest failing one)
 
 
 def one_line(err: InputError) -> None:
@@ -91,6 +92,7 @@ def _guarded(target: Target, tally: Tally, limit: float,
         if stop_at is not None and time.monotonic() > stop_at:
             raise StopFuzzing
         tally.inputs += 1
+        tally.last = value
         start = time.perf_counter()
         try:
             with time_limit(limit):
@@ -102,13 +104,13 @@ def _guarded(target: Target, tally: Tally, limit: float,
     return test
 
 
-def _failure(target: Target, err: BaseException) -> dict[str, str]:
+def _failure(target: Target, err: BaseException, value: Any) -> dict[str, str]:
     notes = "\n".join(getattr(err, "__notes__", []))
     frames = traceback.extract_tb(err.__traceback__)
     where = next((f"{f.filename}:{f.lineno} in {f.name}" for f in reversed(frames)
                   if "/romap/" in f.filename), "")
     return {"target": target.name, "error": f"{type(err).__name__}: {err}"[:2000],
-            "where": where, "example": notes[:4000]}
+            "where": where, "example": notes[:4000], "input": repr(value)[:4000]}
 
 
 def run_target(target: Target, examples: int, *, run_seed: int, limit: float = 10.0,
@@ -133,10 +135,10 @@ def run_target(target: Target, examples: int, *, run_seed: int, limit: float = 1
         try:
             shrink(given(target.strategy)(_guarded(target, counted, limit, None)))()
         except unittest.SkipTest:
-            pass
+            counted.last = tally.last
         except Exception as small:
             found = small
-        tally.failures.append(_failure(target, found))
+        tally.failures.append(_failure(target, found, counted.last))
     finally:
         tally.seconds += time.perf_counter() - start
     return tally

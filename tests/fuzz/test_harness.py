@@ -40,7 +40,7 @@ def test_other_exceptions_fail_with_a_shrunk_input() -> None:
     tally = run_target(Target("value", st.binary(max_size=40), feed), 500, run_seed=1)
     [failure] = tally.failures
     assert failure["error"] == "ValueError: a byte above 200"
-    assert "value=b'\\xc9'" in failure["example"]  # shrunk to the one smallest failing byte
+    assert failure["input"] == "b'\\xc9'"  # shrunk to the one smallest failing byte
 
 
 def test_a_multi_line_input_error_is_a_failure() -> None:
@@ -73,7 +73,7 @@ def test_an_input_that_hangs_is_reported() -> None:
     tally = run_target(Target("hang", st.integers(0, 5), feed), 50, run_seed=0, limit=0.2)
     [failure] = tally.failures
     assert failure["error"] == "InputHangError: no answer after 0.2 s"
-    assert "n=3" in failure["example"] or "value=3" in failure["example"]
+    assert failure["input"] == "3"  # shrunk to the smallest input that hangs
 
 
 def test_time_limit_is_cleared_after_the_input() -> None:
