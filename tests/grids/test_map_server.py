@@ -82,3 +82,19 @@ def test_read_grid_dispatch(tmp_path: Path) -> None:
         read_grid(image)
     with pytest.raises(InputError, match="gives its own resolution"):
         read_grid(_map(tmp_path), resolution=0.05)
+
+
+@pytest.mark.parametrize(("text", "reason"), [
+    # found by the nightly fuzz run: 2,000 unclosed "{" kept PyYAML busy for more than 10 s
+    ("image: map.pgm\nresolution: 0.05\nmode: " + "{" * 2000, "brackets nested more than 32"),
+    ("image: map.pgm\nresolution: " + "[" * 600 + "]" * 600, "brackets nested more than 32"),
+    # block nesting: PyYAML recursed past Python's stack (RecursionError)
+    ("a:\n" + "".join(" " * i + "a:\n" for i in range(1, 1200)), "nested too deeply"),
+    ("image: map.pgm\nresolution: 0.05\n#" + "x" * (1 << 20), "romap reads at most 1048576"),
+])
+def test_hostile_yaml_is_refused_in_one_line(tmp_path: Path, text: str, reason: str) -> None:
+    path = _map(tmp_path)
+    path.write_text(text)
+    with pytest.raises(InputError, match=reason) as info:
+        read_grid(path)
+    assert str(info.value).startswith(str(path)) and "\n" not in str(info.value)

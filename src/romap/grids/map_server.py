@@ -29,6 +29,28 @@ KNOWN_KEYS = ("image", "resolution", "origin", "negate", "occupied_thresh", "fre
               "mode")
 
 
+#: A map_server YAML file is a few lines; PyYAML's time grows faster than linearly with flow
+#: nesting (2,000 unclosed "{" took more than 10 s, 500 overflowed the stack), so bound both.
+MAX_YAML_BYTES = 1 << 20
+MAX_YAML_NESTING = 32
+
+
+def _check_yaml_shape(path: Path, text: str) -> None:
+    """Refuse, in linear time, YAML text too long or nested too deeply to be a map_server file."""
+    if len(text) > MAX_YAML_BYTES:
+        raise InputError(path, f"a map_server YAML file of {len(text)} characters (romap reads "
+                         f"at most {MAX_YAML_BYTES})")
+    depth = 0
+    for char in text:
+        if char in "[{":
+            depth += 1
+            if depth > MAX_YAML_NESTING:
+                raise InputError(path, f"not valid YAML for a map: brackets nested more than "
+                                 f"{MAX_YAML_NESTING} deep")
+        elif char in "]}":
+            depth = max(depth - 1, 0)
+
+
 def _load_yaml(path: Path) -> dict[str, Any]:
     try:
         import yaml  # noqa: PLC0415
@@ -38,8 +60,11 @@ def _load_yaml(path: Path) -> dict[str, Any]:
     from romap.io.atomic import read_text  # noqa: PLC0415
 
     text = read_text(path)
+    _check_yaml_shape(path, text)
     try:
         doc = yaml.safe_load(text)
+    except RecursionError:  # block nesting deeper than Python's stack (PyYAML recurses)
+        raise InputError(path, "not valid YAML: nested too deeply") from None
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         line = None if mark is None else mark.line + 1
