@@ -42,8 +42,12 @@ FAST = settings(deadline=None, database=None, phases=(Phase.explicit, Phase.gene
 def _draw(strategy: st.SearchStrategy, n: int) -> tuple[list, float]:
     """``n`` inputs of ``strategy`` and the CPU seconds hypothesis took to make them."""
     drawn: list = []
+
+    def keep(value: object) -> None:
+        drawn.append(value)
+
     start = time.process_time()
-    settings(FAST, max_examples=n)(given(strategy)(drawn.append))()
+    settings(FAST, max_examples=n)(given(strategy)(keep))()
     return drawn, time.process_time() - start
 
 
