@@ -85,13 +85,14 @@ def _cli_ms(items: list, scratch: Path, n: int = 8) -> float:
 
 def _shrink_seconds(target: Target) -> tuple[float, str]:
     def planted(data: bytes) -> None:
-        if b"(" in data[-40:] and b"W" in data:
+        if b"nan" in data:  # one of the hostile pieces an edit may insert
             raise ValueError("planted failure")
         target.feed(data)
     start = time.perf_counter()
     tally = run_target(Target("planted", target.strategy, planted), 2000, run_seed=3)
-    example = tally.failures[0]["example"] if tally.failures else "not found"
-    return time.perf_counter() - start, example.replace("\n", " ")[:120]
+    found = f"{tally.failures[0]['input'][:120]} after {tally.inputs} inputs" if tally.failures \
+        else "not found"
+    return time.perf_counter() - start, found
 
 
 def main() -> int:
