@@ -57,7 +57,7 @@ def test_bad_truth_files_name_the_file_and_key(tmp_path: Path, doc: dict, expect
 
 
 def test_missing_and_non_json_files(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match="none.json: no such file"):  # as every reader says
+    with pytest.raises(InputError, match=r"none\.json: no such file"):  # as every reader says
         read_room_truth(tmp_path / "none.json")
     (tmp_path / "bad.json").write_text("{")
     with pytest.raises(InputError, match="not JSON"):
