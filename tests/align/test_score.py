@@ -62,12 +62,10 @@ def _score_with_drift(heading_bias_deg: float) -> float:
 def test_the_score_separates_a_drifted_log_from_the_clean_one() -> None:
     clean = clean_log()
     good = misalignment_score(clean, extract_map(clean))
-    drifted, worse = _score_with_drift(3.0), _score_with_drift(10.0)
+    drifted, worse = _score_with_drift(3.0), _score_with_drift(6.0)
     # The simulated path is open (no revisit): drift only bends walls, so the score falls
-    # gradually; measured 0.98 clean, 0.83 at 3 degree/m, 0.75 at 6, 0.48 at 10 degree/m (fusion
-    # splits a bending wall into straight pieces instead of fitting one chord; with chords the
-    # scores were 0.66 at 3 and 0.58 at 6 degree/m).
-    assert good >= 0.9 and good - drifted >= 0.1 and drifted > worse
+    # gradually; measured 0.98 clean, 0.66 at 3 degree/m, 0.58 at 6 degree/m.
+    assert good >= 0.9 and good - drifted >= 0.2 and drifted > worse
     assert warning_line(good, "map") is None
     line = warning_line(worse, "map")
     assert worse < WARN_BELOW and line is not None

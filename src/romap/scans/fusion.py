@@ -11,27 +11,30 @@ Two lines are *compatible* when
   line by at least ``overlap_fraction`` of the shorter: side-by-side copies of one surface from
   slightly misaligned scans. A recessed door only touches its wall's ends, so it stays apart.
 
-Lines are grouped incrementally (:mod:`romap.scans.incremental`): in scan order, each line is
-tested against the running fused line (the *representative*) of every group near it, not against
-the group's members, and joins the compatible group with the most points; other compatible
-groups merge into it only when the points stay on one line (``straight_tolerance``), so the
-walls either side of a corridor bend stay two segments. Every group becomes one segment refitted
-by total least squares to all the points of its members (from their summed sufficient
-statistics), its end points the extent of the members' support projected on the fitted line.
-The grouping is run twice (``passes``): the second pass, longest fused segments first, joins
-fused segments that became compatible once refitted.
+Compatible lines are joined by union-find; every group becomes one segment refitted by total
+least squares to all the points of its members (from their summed sufficient statistics), its end
+points the extent of the members' support projected on the fitted line. The grouping is run twice
+(``passes``): the second pass joins fused segments that became compatible once refitted.
+
+Candidate pairs come from a hash grid: every line is entered in each square cell (``cell_size``)
+its tolerance-expanded bounding box touches, in its angle bin and both neighbouring angle bins
+(bins two angle tolerances wide), so that any pair within two angle tolerances shares a grid key.
+Only lines with the same key are compared, and pairs already in one group are skipped, which keeps
+the work near linear in the number of lines.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
-from romap.scans.bends import split_bends
+from romap import numba_cache
 from romap.scans.extract import ScanLines
-from romap.scans.incremental import incremental_groups
 from romap.segment_map import NO_HALLWAY, SegmentMap
+
+numba_cache.configure()  # before any cache=True kernel is defined
 
 
 @dataclass(frozen=True)
@@ -62,11 +65,6 @@ class FusionParams:
             Default 2.
         min_points: fused segments with fewer points are dropped. Default 10.
         min_length: fused segments shorter than this are dropped (m). Default 0.2.
-        straight_tolerance: two groups a line is compatible with are merged only when their
-            points together lie within this root mean square distance of one line, and a
-            fused group farther from its line is split where it bends (m; see
-            :mod:`romap.scans.bends`), so that the walls either side of a corridor bend stay
-            apart. Default 0.04, the offset tolerance.
     """
 
     angle_tolerance: float = float(np.deg2rad(5.0))
@@ -81,7 +79,148 @@ class FusionParams:
     min_scans: int = 2
     min_points: int = 10
     min_length: float = 0.2
-    straight_tolerance: float = 0.04
+
+
+@numba.njit(cache=True)
+def _find(parent: np.ndarray, i: int) -> int:
+    root = i
+    while parent[root] != root:
+        root = parent[root]
+    while parent[i] != root:
+        nxt = parent[i]
+        parent[i] = root
+        i = nxt
+    return root
+
+
+@numba.njit(cache=True)
+def _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,  # noqa: PLR0917
+                overlap_offset_tol, overlap_fraction) -> bool:
+    if lengths[i] < lengths[j]:
+        i, j = j, i
+    li = lengths[i]
+    if li <= 0.0:
+        return False
+    dx = (ends[i, 0] - starts[i, 0]) / li
+    dy = (ends[i, 1] - starts[i, 1]) / li
+    lj = lengths[j]
+    parallel = True
+    if lj > 0.0:
+        ex = (ends[j, 0] - starts[j, 0]) / lj
+        ey = (ends[j, 1] - starts[j, 1]) / lj
+        parallel = abs(dx * ex + dy * ey) >= cos_tol
+        # A short line's angle is noisy: past the angle tolerance it may still join a line at
+        # least three times and 1 m longer when its turn across its own length stays within
+        # twice the offset tolerance (short lines among themselves could chain wall to door).
+        if not parallel and (li < max(3.0 * lj, 1.0)
+                             or abs(dx * ey - dy * ex) * lj > 2.0 * offset_tol):
+            return False
+    ax = starts[j, 0] - starts[i, 0]
+    ay = starts[j, 1] - starts[i, 1]
+    bx = ends[j, 0] - starts[i, 0]
+    by = ends[j, 1] - starts[i, 1]
+    offset = max(abs(-ax * dy + ay * dx), abs(-bx * dy + by * dx))
+    ta = ax * dx + ay * dy
+    tb = bx * dx + by * dy
+    lo = min(ta, tb)
+    hi = max(ta, tb)
+    if offset <= offset_tol:
+        return max(lo - li, -hi) <= gap_tol
+    # Side by side copies of one surface (scans slightly misaligned): overlapping, a bit apart.
+    overlap = min(hi, li) - max(lo, 0.0)
+    return (parallel and offset <= overlap_offset_tol
+            and overlap >= overlap_fraction * max(lj, 1e-12))
+
+
+@numba.njit(cache=True)
+def _union_groups(keys, members, t_lo, t_hi, starts, ends, lengths, cos_tol,  # noqa: PLR0917
+                  offset_tol, gap_tol, overlap_offset_tol, overlap_fraction, reach, n,
+                  cell_lo, n_y, n_bins):
+    """Union-find over lines sharing a grid key.
+
+    Entries are sorted by key, then by ``t_lo``, the start of their extent ``[t_lo, t_hi]``
+    along the key's angle bin: a line cannot be compatible with entries starting more than
+    ``reach`` past its own end, so the inner loop stops there (a sweep).
+
+    A pair of lines shares every cell of the intersection of their cell ranges (``cell_lo``
+    (n, 2): each line's first cell, see :func:`_grid_entries`); it is tested only in the first of
+    them, its *canonical cell* (the intersection's lowest x and y). Within one angle bin the
+    sweep sees the same pair in the same order in every cell (order and extents depend on the
+    bin, not the cell), so this drops repeated visits only: the same pairs are tested, in the
+    same orientation, and the groups (each the component of its smallest line index) are the
+    same.
+    """
+    parent = np.arange(n)
+    m = len(keys)
+    a = 0
+    while a < m:
+        b = a
+        while b < m and keys[b] == keys[a]:
+            b += 1
+        cell = keys[a] // n_bins
+        kx = cell // n_y
+        ky = cell - kx * n_y
+        for p in range(a, b):
+            i = members[p]
+            ix, iy = cell_lo[i, 0], cell_lo[i, 1]
+            for q in range(p + 1, b):
+                if t_lo[q] > t_hi[p] + reach:
+                    break
+                j = members[q]
+                if max(ix, cell_lo[j, 0]) != kx or max(iy, cell_lo[j, 1]) != ky:
+                    continue  # tested in the canonical cell of the pair
+                ri = _find(parent, i)
+                rj = _find(parent, j)
+                if ri == rj:
+                    continue
+                if _compatible(starts, ends, lengths, i, j, cos_tol, offset_tol, gap_tol,
+                               overlap_offset_tol, overlap_fraction):
+                    parent[max(ri, rj)] = min(ri, rj)
+        a = b
+    for i in range(n):
+        parent[i] = _find(parent, i)
+    return parent
+
+
+def _grid_entries(starts: np.ndarray, ends: np.ndarray, p: FusionParams) -> tuple:
+    """(keys, line indices, t_lo, t_hi) of every grid cell / angle bin a line is entered in,
+    sorted by key and t_lo (the line's extent along the bin's direction), then each line's first
+    cell (n, 2), the number of cells along y and of angle bins (``key = (cx * n_y + cy) *
+    n_bins + bin``)."""
+    n = len(starts)
+    reach = max(p.offset_tolerance, p.gap_tolerance, p.overlap_offset_tolerance)
+    lo = np.minimum(starts, ends) - reach
+    hi = np.maximum(starts, ends) + reach
+    origin = lo.min(axis=0) if n else np.zeros(2)
+    c0 = np.floor((lo - origin) / p.cell_size).astype(np.int64)
+    c1 = np.floor((hi - origin) / p.cell_size).astype(np.int64)
+    n_y = int(c1[:, 1].max()) + 1 if n else 1
+    bin_width = 2.0 * p.angle_tolerance
+    n_bins = max(int(np.floor(np.pi / bin_width)), 1)
+    bin_width = np.pi / n_bins
+    vec = ends - starts
+    theta = np.mod(np.arctan2(vec[:, 1], vec[:, 0]), np.pi)
+    pos = theta / bin_width
+    own = np.minimum(np.floor(pos).astype(np.int64), n_bins - 1)
+    span_x = c1[:, 0] - c0[:, 0] + 1
+    span_y = c1[:, 1] - c0[:, 1] + 1
+    n_cells = span_x * span_y
+    line = np.repeat(np.arange(n), n_cells)
+    offset = np.arange(len(line)) - np.repeat(np.cumsum(n_cells) - n_cells, n_cells)
+    cx = c0[line, 0] + offset % span_x[line]
+    cy = c0[line, 1] + offset // span_x[line]
+    cell = cx * n_y + cy
+    bins = np.concatenate([(own[line] + k) % n_bins for k in (-1, 0, 1)])
+    members = np.concatenate([line, line, line])
+    keys = np.tile(cell, 3) * n_bins + bins
+    # Extent of each entry's line along its bin's direction, for the sweep.
+    centre = (bins + 0.5) * bin_width
+    c, s = np.cos(centre), np.sin(centre)
+    t0 = starts[members, 0] * c + starts[members, 1] * s
+    t1 = ends[members, 0] * c + ends[members, 1] * s
+    t_lo, t_hi = np.minimum(t0, t1), np.maximum(t0, t1)
+    order = np.lexsort((t_lo, keys))
+    return keys[order], members[order], t_lo[order], t_hi[order], c0, n_y, n_bins
 
 
 def _tls_from_moments(counts: np.ndarray, moments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -157,38 +296,28 @@ def _group(lines: ScanLines, groups: np.ndarray, end_support: int = 1,
     return ScanLines(starts, ends, scans, counts, moments, first, last)
 
 
-def _pass_order(lines: ScanLines, first: bool) -> np.ndarray:
-    """The order lines are fused in: scan order in the first pass (ties broken by position, so
-    the result does not depend on the order lines are given in), most points first in later
-    passes (long fused walls first, the pieces they absorb after)."""
-    coords = (lines.ends[:, 1], lines.ends[:, 0], lines.starts[:, 1], lines.starts[:, 0])
-    return np.lexsort((*coords, lines.scans if first else -lines.counts))
-
-
 def fuse_groups(lines: ScanLines,
                 params: FusionParams | None = None) -> tuple[ScanLines, np.ndarray]:
     """Fused lines and, for every input line, the index of the fused line it went into."""
     p = params or FusionParams()
     current = lines
     assignment = np.arange(len(lines))
-    tolerances = (float(np.cos(p.angle_tolerance)), float(p.offset_tolerance),
-                  float(p.gap_tolerance), float(p.overlap_offset_tolerance),
-                  float(p.overlap_fraction))
     for n_pass in range(max(p.passes, 1)):
         if len(current) == 0:
             break
-        first = n_pass == 0
-        order = _pass_order(current, first)
-        ordered = current.subset(order)
-        roots = np.empty(len(current), np.int64)
-        roots[order] = order[incremental_groups(
-            ordered.starts, ordered.ends, ordered.counts, ordered.moments, tolerances,
-            angle_tolerance=p.angle_tolerance, straight_tolerance=p.straight_tolerance,
-            cell_size=p.cell_size)]
+        keys, members, t_lo, t_hi, cell_lo, n_y, n_bins = _grid_entries(current.starts,
+                                                                         current.ends, p)
+        # Compatible lines come within this distance of each other somewhere.
+        reach = float(np.hypot(p.gap_tolerance, max(p.offset_tolerance,
+                                                    p.overlap_offset_tolerance))) + 1e-9
+        roots = _union_groups(keys, members, t_lo, t_hi, current.starts, current.ends,
+                              current.lengths, float(np.cos(p.angle_tolerance)),
+                              float(p.offset_tolerance), float(p.gap_tolerance),
+                              float(p.overlap_offset_tolerance), float(p.overlap_fraction),
+                              reach, len(current), cell_lo, n_y, n_bins)
         _, inverse = np.unique(roots, return_inverse=True)
-        _, inverse = np.unique(split_bends(current.counts, current.moments, inverse,
-                                           p.straight_tolerance), return_inverse=True)
         assignment = inverse[assignment]
+        first = n_pass == 0
         current = _group(current, inverse, p.end_support if first else 1,
                          p.end_support_lines if first else 1)
     return current, assignment
