@@ -31,7 +31,7 @@ from romap.inference.convergence import RHAT_THRESHOLD, split_rhat
 from romap.inference.gibbs import make_sweeper
 from romap.inference.result import label_counts
 from romap.inference.starts import local_start, uses_local
-from romap.inference.tempering import SweeperCache, anneal_schedule, beta_ladder
+from romap.inference.tempering import SweeperCache, beta_ladder
 from romap.labels import N_LABELS
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
@@ -146,10 +146,7 @@ def sample_unit(model: RomapModel, inst: HallwayInstance, h: int, rule: Stopping
         if uses_local(start, c):
             local = local_start(model, inst) if local is None else local
             chain.set_start(local)
-        for beta, size in anneal_schedule(anneal):
-            chain.advance(size, beta, acc)
-            chain.block_pass()
-        chain.run(n_sweeps - chain.done, swap_every, acc)
+        chain.first_run(anneal, n_sweeps, swap_every, acc)
         chains.append(chain)
     done, chunk = n_sweeps, n_sweeps - burn_in
     while True:

@@ -8,7 +8,7 @@ import numpy as np
 
 from romap.inference.block_moves import BlockMover
 from romap.inference.result import SampleAccumulator
-from romap.inference.tempering import SweeperCache, swap_replicas
+from romap.inference.tempering import SweeperCache, anneal_schedule, swap_replicas
 from romap.labels import N_LABELS
 from romap.model.instance import HallwayInstance
 from romap.model.model import RomapModel
@@ -68,6 +68,15 @@ class Chain:
         if self.mover is not None:
             self.energies[0] = self.mover.sweep(self.states[0], float(self.energies[0]),
                                                 self.block_rng)
+
+    def first_run(self, anneal: int, n_sweeps: int, swap_every: int,
+                  acc: SampleAccumulator) -> None:
+        """Annealing stages (a block pass after each), then sweeps up to ``n_sweeps``: the
+        start every driver gives a fresh chain."""
+        for beta, size in anneal_schedule(anneal):
+            self.advance(size, beta, acc)
+            self.block_pass()
+        self.run(n_sweeps - self.done, swap_every, acc)
 
     def run(self, size: int, swap_every: int, acc: SampleAccumulator) -> None:
         """The remaining sweeps: a swap pass (several replicas) after every ``swap_every``

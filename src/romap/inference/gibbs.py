@@ -33,7 +33,7 @@ from romap.inference.block_moves import BlockMover
 from romap.inference.chains import Chain, SweepFn
 from romap.inference.result import GibbsResult, SampleAccumulator
 from romap.inference.starts import check_start, local_start, uses_local
-from romap.inference.tempering import SweeperCache, anneal_schedule, beta_ladder
+from romap.inference.tempering import SweeperCache, beta_ladder
 from romap.labels import N_LABELS
 from romap.model.instance import HallwayInstance, build_instances
 from romap.model.model import RomapModel
@@ -142,10 +142,7 @@ def gibbs(model: RomapModel, seg_map: SegmentMap, *, n_chains: int = 4, n_sweeps
             elif uses_local(start, c):
                 local = local_start(model, inst) if local is None else local
                 chain.set_start(local)
-            for beta, size in anneal_schedule(anneal):
-                chain.advance(size, beta, acc)
-                chain.block_pass()
-            chain.run(n_sweeps - chain.done, swap_every, acc)
+            chain.first_run(anneal, n_sweeps, swap_every, acc)
             acc.final[c, inst.index] = chain.states[0]
         acc.close_hallway(inst)
     return acc.result(decision, keep_samples, n_kept)
