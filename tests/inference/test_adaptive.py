@@ -69,6 +69,13 @@ def test_hard_unit_runs_to_the_cap_and_is_reported() -> None:
     labeler = Labeler.from_model(model, exact_states=3**9, max_mcse=0.0125, max_sweeps=2600)
     with pytest.warns(SamplerConvergenceWarning, match="cap of 2600 sweeps"):
         labeler.predict(seg_map)
+    # exact small units only (the shipped default): no Monte Carlo limit to name, R-hat only
+    plain = Labeler.from_model(model, exact_states=3**9, max_mcse=0.0)
+    with pytest.warns(SamplerConvergenceWarning,
+                      match=r"disagree after 1000 sweeps per chain \(largest R-hat ([0-9.]+|inf), "
+                            r"limit 1\.05\)") as record:
+        plain.predict(seg_map)
+    assert all("Monte Carlo" not in str(w.message) for w in record)
 
 
 def test_batch_counts_split_and_error_by_hand() -> None:

@@ -13,6 +13,7 @@ labeller turns unconverged units into :class:`~.convergence.SamplerConvergenceWa
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -102,6 +103,11 @@ def label_map(model: RomapModel, seg_map: SegmentMap, *, exact_states: int,
 def unconverged_message(report: UnitReport, rule: StoppingRule, where: str = "") -> str:
     """One line for a unit that hit the cap (the CLI prints it as a warning)."""
     prefix = f"{where}: " if where else ""
+    if math.isinf(rule.max_mcse):  # no convergence sampling asked for: the plain R-hat check
+        return (f"{prefix}Gibbs chains disagree after {rule.max_sweeps} sweeps per chain "
+                f"(largest R-hat {report.max_rhat:.3g}, limit {rule.max_rhat}); its labels and "
+                "marginals may depend on the seed: add chains or block moves (--chains, "
+                "--block-every), or sample until converged (--max-mcse)")
     return (f"{prefix}sampling stopped at its cap of {rule.max_sweeps} sweeps per chain before "
             f"its marginals converged (largest R-hat {report.max_rhat:.3g}, limit "
             f"{rule.max_rhat}; largest Monte Carlo error {report.max_mcse:.3g}, limit "
