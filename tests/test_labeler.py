@@ -222,6 +222,24 @@ def test_cli_label_bad_model_is_one_line_error(tmp_path: Path,
     assert err == f"romap label: error: {tmp_path / 'missing.json'}: no such file"
 
 
+@pytest.mark.parametrize(("flags", "named"), [
+    (["--exact-states", "-5"], "--exact-states in [0, 531441]"),
+    (["--exact-states", "99999999999999999999"], "--exact-states in [0, 531441]"),
+    (["--max-mcse", "nan"], "--max-mcse in [0, 0.5]"),
+    (["--max-mcse", "0.01", "--max-sweeps", "10"], "--max-sweeps (10) must be at least"),
+])
+def test_cli_label_trust_flags_out_of_range(tmp_path: Path, capsys: pytest.CaptureFixture,
+                                            flags: list[str], named: str) -> None:
+    """Enumeration and convergence budgets are range-checked in one line, before any work
+    (a budget of 10^20 labellings used to reach numpy's allocator)."""
+    map_path, out = tmp_path / "t.map", tmp_path / "o.json"
+    write_paper_map(synthetic_map(np.random.default_rng(5), 4), map_path)
+    code = main(["label", str(map_path), "--out", str(out), *flags])
+    err = capsys.readouterr().err
+    assert code == 1 and named in err and err.count("\n") == 1
+    assert not out.exists()
+
+
 def test_cli_label_shared_maps(segments_dir: Path, tmp_path: Path) -> None:
     """Leave-one-environment-out on the paper's data: fit on three, label the fourth."""
     maps = {e: read_paper_map(segments_dir / f"{e}.map") for e in "alnu"}

@@ -29,6 +29,8 @@ MAX_RANGE = 1e4
 MAX_LINE_CHARS = 4_000_000
 #: Longest number literal (characters) in a text map; longer ones are refused, not parsed.
 MAX_NUMBER_CHARS = 64
+#: Largest ``exact_states`` budget (3^12 labellings: 4 MB of energies, a few seconds per unit).
+MAX_EXACT_STATES = 3**12
 
 
 def check_sampler_sizes(n_chains: int, n_sweeps: int, burn_in: int, *,

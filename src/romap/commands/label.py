@@ -33,6 +33,7 @@ from romap.labeler import Labeler
 from romap.labelling import label_hallways
 from romap.learning.defaults import default_model, default_model_info
 from romap.learning.model_file import read_training_record
+from romap.limits import MAX_EXACT_STATES
 from romap.plot import picture_format, plot_map
 from romap.segment_map import NO_HALLWAY
 
@@ -80,8 +81,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def check_trust_flags(labeler: Labeler) -> None:
     """Refuse out-of-range ``--exact-states``, ``--max-mcse``, ``--max-sweeps`` in one line."""
-    if labeler.exact_states < 0 or not 0 <= labeler.max_mcse <= 0.5:
-        msg = (f"need --exact-states >= 0 and --max-mcse in [0, 0.5], got "
+    if not 0 <= labeler.exact_states <= MAX_EXACT_STATES or not 0 <= labeler.max_mcse <= 0.5:
+        msg = (f"need --exact-states in [0, {MAX_EXACT_STATES}] and --max-mcse in [0, 0.5], got "
                f"{labeler.exact_states} and {labeler.max_mcse}")
         raise RomapError(msg)
     if labeler.max_mcse > 0 and labeler.max_sweeps < labeler.n_sweeps:

@@ -17,7 +17,7 @@ from typing import Any
 from romap.errors import InputError
 from romap.io.atomic import read_text
 from romap.io.json_lines import DuplicateKeyError, JsonSyntaxError, loads_located
-from romap.limits import MAX_SEED, check_sampler_sizes
+from romap.limits import MAX_EXACT_STATES, MAX_SEED, check_sampler_sizes
 
 FORMAT_NAME = "romap-model"
 FORMAT_VERSION = 1
@@ -29,7 +29,7 @@ PARAM_KEYS = ("features", "sigma", "n_chains", "n_sweeps", "burn_in", "seed", "b
 #: Sampler settings (romap.inference) with their ranges: sweeps and replicas stay bounded.
 MAX_TEMPS = 64
 _SAMPLER_INTS = {"anneal": (0, 10**6), "n_temps": (1, MAX_TEMPS), "swap_every": (1, 10**6),
-                 "block_every": (0, 10**6), "exact_states": (0, 3**12),
+                 "block_every": (0, 10**6), "exact_states": (0, MAX_EXACT_STATES),
                  "max_sweeps": (1, 10**7)}
 MODEL_KEYS = frozenset({"templates", "feature_names", "weights"})
 BACKENDS = ("auto", "numba", "numpy")
