@@ -18,11 +18,20 @@ from tests.view.conftest import labelled_map
 REPO = Path(__file__).resolve().parents[2]
 
 
-def test_view_serves_and_stops_cleanly(tmp_path: Path) -> None:
+def _ignore_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@pytest.mark.parametrize("inherited", ["default", "ignored"])
+def test_view_serves_and_stops_cleanly(tmp_path: Path, inherited: str) -> None:
+    """Ctrl-C stops the viewer, also when it was started with SIGINT ignored (as a shell's
+    background job is): an ignored SIGINT is inherited across exec."""
     path = labelled_map(tmp_path / "mine.json")
     env = {**os.environ, "PYTHONPATH": str(REPO / "src")}
+    before = _ignore_sigint if inherited == "ignored" else None
     proc = subprocess.Popen([sys.executable, "-m", "romap", "view", str(path), "--no-browser"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=before)  # noqa: PLW1509 - only sets one signal
     try:
         first = proc.stderr.readline()  # type: ignore[union-attr]
         assert "serving" in first and "http://127.0.0.1:" in first, first

@@ -7,6 +7,7 @@ Serves a page on 127.0.0.1 (see :mod:`romap.view`), opens it in the browser unle
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import threading
 import webbrowser
@@ -35,6 +36,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
+def _ctrl_c_stops() -> None:
+    """Make Ctrl-C (SIGINT) stop the server even when this process inherited it ignored or
+    blocked (a parent that ignores SIGINT, e.g. a shell's background job, passes that on)."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def run(args: argparse.Namespace) -> int:
     from romap.view import ViewerServer, open_session  # noqa: PLC0415 - server only here
 
@@ -52,6 +63,7 @@ def run(args: argparse.Namespace) -> int:
           flush=True)
     if not args.no_browser:
         threading.Thread(target=webbrowser.open, args=(server.url,), daemon=True).start()
+    _ctrl_c_stops()
     try:
         server.serve_forever()
     except KeyboardInterrupt:
